@@ -1,0 +1,33 @@
+# The two commands of the README: `make demo` (the main job) and `make test`.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: test demo setup lint bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	@command -v dot >/dev/null 2>&1 || ./scripts/install-graphviz.sh || echo "graphviz 'dot' unavailable: tree pictures fall back to .dot files"
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/mypy src
+
+test: $(STAMP) lint
+	$(BIN)/pytest -n 2 tests
+
+demo: $(STAMP)
+	$(BIN)/motiontree demo --out out/demo
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/tick.py
+	$(BIN)/python benchmarks/mg.py
+
+clean:
+	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,1 @@
+"""Sub-commands of the `motiontree` CLI; each module defines ``register(subparsers)``."""
