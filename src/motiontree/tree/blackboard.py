@@ -1,0 +1,83 @@
+"""The blackboard of one tree execution (§III-C): typed (key, value) entries."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from motiontree.tree.errors import BlackboardKeyError, BlackboardTypeError
+from motiontree.tree.params import Checker, make_checker
+
+
+class Blackboard:
+    """Typed key/value store shared by the skills of *one* tree execution.
+
+    Never process-global: each :class:`~motiontree.tree.tree.Tree` owns one. Skills pull their
+    params from it before they tick and push them back right after (so the rightmost skill
+    ticked last wins, §III-C). Keys are declared with a param type; :meth:`set` type-checks.
+
+    Example::
+
+        bb = Blackboard()
+        bb.declare("force_threshold_n", "float", 10.0)
+        bb["force_threshold_n"]  # 10.0
+    """
+
+    __slots__ = ("_checkers", "data", "types")
+
+    def __init__(self) -> None:
+        # ``data`` is public for the tick path, which reads it without a method call.
+        self.data: dict[str, Any] = {}
+        self.types: dict[str, str] = {}
+        self._checkers: dict[str, Checker] = {}
+
+    def declare(self, key: str, type_name: str = "any", value: Any = None) -> None:
+        """Create ``key`` with a type and an initial value (kept if the key already exists)."""
+        if key in self.types and self.types[key] != type_name and "any" not in (
+            self.types[key], type_name
+        ):
+            raise BlackboardTypeError(
+                skill="<blackboard>", param=key, key=key, expected=self.types[key],
+                value=f"redeclared as {type_name}",
+            )
+        if key not in self.types or self.types[key] == "any":
+            self.types[key] = type_name
+            self._checkers[key] = make_checker(type_name)
+        if key not in self.data or self.data[key] is None:
+            self.set(key, value)
+
+    def checker(self, key: str) -> Checker:
+        """The type predicate of ``key``."""
+        return self._checkers[key]
+
+    def set(self, key: str, value: Any, *, skill: str = "<user>") -> None:
+        """Write a declared key, checking its type."""
+        if key not in self._checkers:
+            raise BlackboardKeyError(f"blackboard key {key!r} was never declared")
+        if not self._checkers[key](value):
+            raise BlackboardTypeError(
+                skill=skill, param=key, key=key, expected=self.types[key], value=value
+            )
+        self.data[key] = value
+
+    def __getitem__(self, key: str) -> Any:
+        try:
+            return self.data[key]
+        except KeyError:
+            raise BlackboardKeyError(f"blackboard key {key!r} was never declared") from None
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.set(key, value)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self.data
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.data)
+
+    def __len__(self) -> int:
+        return len(self.data)
+
+    def snapshot(self) -> dict[str, Any]:
+        """A shallow copy of all entries (for recording)."""
+        return dict(self.data)

@@ -1,0 +1,105 @@
+"""What a node sees while it ticks: time, blackboard, world model, event listeners."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Protocol
+
+from motiontree.tree.blackboard import Blackboard
+from motiontree.tree.status import Status
+
+if TYPE_CHECKING:
+    from motiontree.tree.node import Node
+
+
+class ConditionLike(Protocol):
+    """What the tree needs of a condition (``motiontree.world.conditions.Condition``)."""
+
+    def evaluate(self, ctx: Any) -> bool: ...
+
+    def param_names(self) -> frozenset[str]: ...
+
+
+@dataclass(frozen=True, slots=True)
+class TreeEvent:
+    """One event for tools: ``kind`` is ``"activate"``, ``"preempt"`` or ``"status"``."""
+
+    kind: str
+    path: str
+    old: Status
+    new: Status
+    time_s: float
+
+
+Listener = Callable[[TreeEvent], None]
+
+
+class TickContext:
+    """Passed down every tick. ``now`` is the clock time of this tick (s), read once per tick.
+
+    Primitives use ``ctx.now`` for time, ``ctx.blackboard`` for shared data beyond their
+    params and ``ctx.world`` for the world model (may be ``None``).
+    """
+
+    __slots__ = ("blackboard", "data", "listeners", "now", "tick_count", "world")
+
+    def __init__(self, blackboard: Blackboard, world: Any = None) -> None:
+        self.blackboard = blackboard
+        self.data = blackboard.data  # the tick path reads the dict directly
+        self.world = world
+        self.now = 0.0
+        self.tick_count = 0
+        self.listeners: list[Listener] = []
+
+    def emit(self, kind: str, node: Node, old: Status, new: Status) -> None:
+        ev = TreeEvent(kind, node.path, old, new, self.now)
+        for listener in self.listeners:
+            listener(ev)
+
+
+def _lookup_error_types() -> tuple[type[BaseException], ...]:
+    try:
+        from motiontree.world.model import WorldModelError
+    except ImportError:
+        return (LookupError,)
+    return (WorldModelError, LookupError)
+
+
+class NodeConditionContext:
+    """The ``ConditionContext`` a node gives its conditions: object params resolved against
+    the world model *now* (§III-C "synchronized with the world model"), values from the
+    node's freshly pulled params."""
+
+    __slots__ = ("_node", "_tick")
+
+    _errors: tuple[type[BaseException], ...] | None = None
+
+    def __init__(self, node: Node, tick: TickContext) -> None:
+        self._node = node
+        self._tick = tick
+
+    @property
+    def world(self) -> Any:
+        return self._tick.world
+
+    def value(self, param: str) -> Any:
+        return self._node.values.get(param)
+
+    def resolve(self, param: str) -> Any:
+        v = self._node.values.get(param)
+        if v is None or hasattr(v, "label"):
+            return v
+        world = self._tick.world
+        if world is None:
+            return None
+        if NodeConditionContext._errors is None:
+            NodeConditionContext._errors = _lookup_error_types()
+        try:
+            if isinstance(v, str):
+                return world.by_label(v)
+            if isinstance(v, int) and not isinstance(v, bool):
+                return None if v < 0 else world.get(v)
+        except NodeConditionContext._errors:
+            return None  # a label not (yet) in the scene is an unbound object
+        return None

@@ -1,0 +1,199 @@
+"""eBT nodes: the shared skill machinery (params, pre/post/hold conditions, activation).
+
+The tick of every node follows §III-B/C of the paper::
+
+    pull params from the blackboard
+    if the node is not RUNNING (activation): check pre-conditions  -> FAILURE if false
+    elif running: check hold conditions -> preempt the body, FAILURE if false
+    tick the body (primitive function or processor over the children)
+    on SUCCESS check post-conditions -> FAILURE if false
+    push params back to the blackboard (primitives) / re-sync them (compound skills)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping, Sequence
+from typing import Any, ClassVar
+
+from motiontree.tree.context import ConditionLike, NodeConditionContext, TickContext
+from motiontree.tree.errors import BlackboardTypeError
+from motiontree.tree.params import Checker, ParamSpec
+from motiontree.tree.status import FAILURE, IDLE, RUNNING, SUCCESS, Status
+
+Link = tuple[str, str, Checker]
+
+
+class Node:
+    """Base of all eBT nodes. Users subclass :class:`~motiontree.tree.primitive.Primitive`
+    or build :class:`Skill`/:class:`Procedure` nodes; they do not subclass Node directly."""
+
+    __slots__ = (
+        "_cond_ctx", "_links", "children", "consts", "hold", "name", "parent", "path", "post",
+        "pre", "remap", "skill_type", "specs", "status", "values",
+    )
+
+    #: primitives push their params after the tick; compound nodes only re-read them
+    pushes: ClassVar[bool] = False
+
+    def __init__(
+        self,
+        name: str,
+        *,
+        params: Mapping[str, Any] | None = None,
+        remap: Mapping[str, str] | None = None,
+        pre: Sequence[ConditionLike] = (),
+        post: Sequence[ConditionLike] = (),
+        hold: Sequence[ConditionLike] = (),
+        specs: Sequence[ParamSpec] = (),
+        skill_type: str | None = None,
+        children: Sequence[Node] = (),
+    ) -> None:
+        self.name = name
+        self.path = name
+        self.parent: Node | None = None
+        self.children: list[Node] = list(children)
+        self.status: Status = IDLE
+        self.specs: dict[str, ParamSpec] = {s.name: s for s in specs}
+        self.consts: dict[str, Any] = dict(params or {})
+        self.remap: dict[str, str] = dict(remap or {})
+        self.pre = tuple(pre)
+        self.post = tuple(post)
+        self.hold = tuple(hold)
+        self.skill_type = skill_type or name
+        self.values: dict[str, Any] = {}
+        self._links: tuple[Link, ...] = ()
+        self._cond_ctx: NodeConditionContext | None = None
+
+    # ----------------------------------------------------------------- introspection
+    @property
+    def kind(self) -> str:
+        """``"procedure"``, ``"skill"``, ``"decorator"`` or ``"primitive"``."""
+        return "node"
+
+    @property
+    def processor_name(self) -> str | None:
+        """Name of the processor (compound nodes) or ``None`` (primitives)."""
+        return None
+
+    def blackboard_key(self, param: str) -> str:
+        """The blackboard key a param is bound to (its name unless remapped)."""
+        return self.remap.get(param, param)
+
+    def effective_params(self) -> dict[str, Any]:
+        """The param values the node saw at its last tick (or its initial values)."""
+        return dict(self.values)
+
+    def conditions(self) -> dict[str, tuple[ConditionLike, ...]]:
+        return {"pre": self.pre, "post": self.post, "hold": self.hold}
+
+    def walk(self) -> Iterator[Node]:
+        """This node and all descendants, depth first, left to right."""
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} {self.path} {self.status.value}>"
+
+    # ----------------------------------------------------------------- compile
+    def bind(self, ctx: TickContext) -> None:
+        """Attach to a tree execution: precompile the pull/push list for the blackboard."""
+        bb = ctx.blackboard
+        links: list[Link] = []
+        values: dict[str, Any] = {}
+        for name, spec in self.specs.items():
+            if name in self.consts:
+                values[name] = self.consts[name]  # literal value: private to this node
+                continue
+            key = self.blackboard_key(name)
+            bb.declare(key, spec.type, spec.default)
+            links.append((name, key, bb.checker(key)))
+            values[name] = bb.data[key]
+        self.values = values
+        self._links = tuple(links)
+        self._cond_ctx = NodeConditionContext(self, ctx)
+
+    # ----------------------------------------------------------------- tick
+    def tick(self, ctx: TickContext) -> Status:
+        """Tick once (§III-B). Returns SUCCESS, FAILURE or RUNNING."""
+        links = self._links
+        data = ctx.data
+        values = self.values
+        for local, key, _ in links:
+            values[local] = data[key]
+        old = self.status
+        if old is not RUNNING:
+            if self.pre and not self._conditions_hold(self.pre):
+                # pre-condition failed at activation: FAILURE without ticking the body
+                return self._set(ctx, old, FAILURE)
+            self._start(ctx)
+            if ctx.listeners:
+                ctx.emit("activate", self, old, RUNNING)
+        elif self.hold and not self._conditions_hold(self.hold):
+            # hold condition false while running: preempt the body (SkiROS2-style extension)
+            self._end(ctx, True)
+            return self._set(ctx, old, FAILURE)
+        status = self._body(ctx)
+        if status is not RUNNING:
+            if not self.pushes:
+                for local, key, _ in links:
+                    values[local] = data[key]
+            if status is SUCCESS and self.post and not self._conditions_hold(self.post):
+                status = FAILURE
+            self._end(ctx, False)
+        if self.pushes:
+            for local, key, check in links:
+                v = values[local]
+                if v is not data[key]:
+                    if not check(v):
+                        raise BlackboardTypeError(
+                            skill=self.path, param=local, key=key,
+                            expected=ctx.blackboard.types[key], value=v,
+                        )
+                    data[key] = v
+        elif status is RUNNING:
+            for local, key, _ in links:
+                values[local] = data[key]
+        return self._set(ctx, old, status)
+
+    def _set(self, ctx: TickContext, old: Status, new: Status) -> Status:
+        self.status = new
+        if ctx.listeners and old is not new:
+            ctx.emit("status", self, old, new)
+        return new
+
+    def _conditions_hold(self, conds: tuple[ConditionLike, ...]) -> bool:
+        cctx = self._cond_ctx
+        return all(c.evaluate(cctx) for c in conds)
+
+    def check_pre(self, ctx: TickContext) -> bool:
+        """Pull params and evaluate the pre-conditions without ticking (used by procedures)."""
+        for local, key, _ in self._links:
+            self.values[local] = ctx.data[key]
+        return self._conditions_hold(self.pre)
+
+    def halt(self, ctx: TickContext) -> None:
+        """Preempt: stop a RUNNING node and its running descendants; their
+        ``on_end(preempted=True)`` runs and they become IDLE."""
+        if self.status is RUNNING:
+            self._end(ctx, True)
+            old = self.status
+            self.status = IDLE
+            if ctx.listeners:
+                ctx.emit("preempt", self, old, IDLE)
+
+    def reset(self) -> None:
+        """Forget the last status (IDLE) without running hooks; for a fresh execution."""
+        self.status = IDLE
+        for c in self.children:
+            c.reset()
+
+    # ----------------------------------------------------------------- subclass hooks
+    def _start(self, ctx: TickContext) -> None:
+        """Called at activation (after pre-conditions held)."""
+
+    def _body(self, ctx: TickContext) -> Status:
+        raise NotImplementedError
+
+    def _end(self, ctx: TickContext, preempted: bool) -> None:
+        """Called when the node stops: finished (``preempted=False``) or halted."""

@@ -1,0 +1,97 @@
+"""Compound skills (S) and abstract procedures (P)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from motiontree.tree.context import ConditionLike, TickContext
+from motiontree.tree.node import Node
+from motiontree.tree.params import ParamSpec
+from motiontree.tree.processors import Processor
+from motiontree.tree.status import FAILURE, RUNNING, Status
+
+
+class Skill(Node):
+    """A compound skill: params, pre/post/hold conditions, a processor and children.
+
+    Without params or conditions it is just a processor node (the paper's "compound skills
+    can boil down to nodes containing only a processor"). Example::
+
+        Skill("Branch1", Selector(), children=[done, push, align])
+    """
+
+    __slots__ = ("processor",)
+
+    def __init__(
+        self,
+        name: str,
+        processor: Processor,
+        *,
+        children: Sequence[Node] = (),
+        params: Mapping[str, Any] | None = None,
+        remap: Mapping[str, str] | None = None,
+        pre: Sequence[ConditionLike] = (),
+        post: Sequence[ConditionLike] = (),
+        hold: Sequence[ConditionLike] = (),
+        specs: Sequence[ParamSpec] = (),
+        skill_type: str | None = None,
+    ) -> None:
+        super().__init__(
+            name, params=params, remap=remap, pre=pre, post=post, hold=hold, specs=specs,
+            skill_type=skill_type, children=children,
+        )
+        self.processor = processor
+        processor.check_children(len(self.children))
+
+    @property
+    def kind(self) -> str:
+        return "decorator" if self.processor.is_decorator else "skill"
+
+    @property
+    def processor_name(self) -> str | None:
+        return self.processor.name
+
+    def _start(self, ctx: TickContext) -> None:
+        self.processor.reset()
+
+    def _body(self, ctx: TickContext) -> Status:
+        return self.processor.tick(self.children, ctx)
+
+    def _end(self, ctx: TickContext, preempted: bool) -> None:
+        if preempted:
+            for c in self.children:
+                if c.status is RUNNING:
+                    c.halt(ctx)
+
+
+class Procedure(Node):
+    """An abstract procedure (P): at activation it expands to the first implementation
+    (in the given order, deterministic) whose pre-conditions hold, then ticks that one until
+    it finishes. FAILURE when no implementation's pre-conditions hold."""
+
+    __slots__ = ("chosen",)
+
+    @property
+    def kind(self) -> str:
+        return "procedure"
+
+    def __init__(self, name: str, implementations: Sequence[Node], **kw: Any) -> None:
+        super().__init__(name, children=implementations, **kw)
+        self.chosen: Node | None = None
+
+    def _start(self, ctx: TickContext) -> None:
+        self.chosen = None
+        for impl in self.children:
+            if impl.check_pre(ctx):
+                self.chosen = impl
+                return
+
+    def _body(self, ctx: TickContext) -> Status:
+        if self.chosen is None:
+            return FAILURE
+        return self.chosen.tick(ctx)
+
+    def _end(self, ctx: TickContext, preempted: bool) -> None:
+        if preempted and self.chosen is not None:
+            self.chosen.halt(ctx)
