@@ -1,0 +1,328 @@
+"""MotionGenerator: integrates eqs. (1)–(5) and their rotational analogue at the control rate.
+
+Pure-Python float math on 3-vectors: at these sizes it is several times faster than numpy
+(see benchmarks/mg.py), and the MG runs at 1 kHz beside a MuJoCo controller.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+from motiontree.motion.check import check_config, errors
+from motiontree.motion.config import MotionConfig, Quat, Vec3, as_quaternion, as_vector
+from motiontree.motion.platform import Platform
+
+_TWO_PI = 2.0 * math.pi
+Wrench = tuple[float, float, float, float, float, float]
+ZERO6: Wrench = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True, slots=True)
+class Fault:
+    """Why the MG went to hold: ``reason`` for people, ``code`` for programs."""
+
+    code: str
+    reason: str
+    t_s: float
+
+
+class MGOutput(NamedTuple):
+    """One step's reference for the low-level controller (task frame, SI units).
+
+    ``wrench_cmd`` is the saturated control wrench (F̄_c, T̄_c) of eq. (3); ``fault`` is
+    set while the MG holds because of a fault; ``holding`` is True in any hold.
+    """
+
+    position: Vec3
+    quaternion: Quat
+    velocity: Vec3
+    angular_velocity: Vec3
+    wrench_cmd: Wrench
+    fault: Fault | None
+    holding: bool
+    t_s: float
+
+
+def quat_multiply(a: Sequence[float], b: Sequence[float]) -> Quat:
+    """Hamilton product a ⊗ b of (w, x, y, z) quaternions."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+
+
+def attitude_error(q: Sequence[float], q_target: Sequence[float]) -> Vec3:
+    """Rotation vector (rad, task frame) of q ⊗ q_target⁻¹ along the shortest path (log map)."""
+    w, x, y, z = quat_multiply(q, (q_target[0], -q_target[1], -q_target[2], -q_target[3]))
+    if w < 0.0:  # q and -q are one attitude: take the short way round
+        w, x, y, z = -w, -x, -y, -z
+    s = math.sqrt(x * x + y * y + z * z)
+    if s < 1e-12:
+        return (2.0 * x, 2.0 * y, 2.0 * z)
+    scale = 2.0 * math.atan2(s, w) / s
+    return (scale * x, scale * y, scale * z)
+
+
+class MotionGenerator:
+    """Turns the superposed MotionConfig and the sensed wrench into a reference pose/twist.
+
+    Call :meth:`reset` with the robot's current pose, then :meth:`step` once per control
+    period. The excitation clock ``t_s`` runs continuously from reset, whatever the config
+    does (docs/motion.md, "time base"). NaN/inf in the wrench, or a config that fails its
+    safety check, put the MG in hold and report a :class:`Fault`; it never outputs NaN.
+
+    >>> mg = MotionGenerator(Platform())
+    >>> mg.reset((0.5, 0.0, 0.3), (1.0, 0.0, 0.0, 0.0))
+    >>> out = mg.step(MotionConfig(x_g=(0.5, 0.0, 0.3)), (0.0,) * 6)
+    >>> out.velocity
+    (0.0, 0.0, 0.0)
+    """
+
+    def __init__(self, platform: Platform, dt_s: float = 0.001) -> None:
+        if not (isinstance(dt_s, int | float) and math.isfinite(dt_s) and dt_s > 0.0):
+            raise ValueError(f"MotionGenerator: dt_s must be a finite positive number, got {dt_s}")
+        self.platform = platform
+        self.dt_s = float(dt_s)
+        self._cfg: MotionConfig | None = None
+        self._p: Vec3 = (0.0, 0.0, 0.0)
+        self._q: Quat = (1.0, 0.0, 0.0, 0.0)
+        self._v: Vec3 = (0.0, 0.0, 0.0)
+        self._w: Vec3 = (0.0, 0.0, 0.0)
+        self._t = 0.0
+        self._steps = 0
+        self._t0 = 0.0
+        self._holding = False
+        self._fault: Fault | None = None
+        self._last_wrench: Wrench = ZERO6
+        self._d: tuple[Any, ...] = ()  # per-config constants, see _load
+
+    # ---- state -------------------------------------------------------------------------
+    def reset(
+        self, position: Sequence[float], quaternion: Sequence[float], t_s: float = 0.0
+    ) -> None:
+        """Start at rest at the given pose; the excitation clock restarts at ``t_s``."""
+        p = as_vector("MotionGenerator.reset", "position", position, 3)
+        self._p = (p[0], p[1], p[2])
+        self._q = as_quaternion("MotionGenerator.reset", "quaternion", quaternion)
+        self._v = (0.0, 0.0, 0.0)
+        self._w = (0.0, 0.0, 0.0)
+        self._t0 = float(t_s)
+        self._steps = 0
+        self._t = self._t0
+        self._holding = False
+        self._fault = None
+        self._last_wrench = ZERO6
+
+    @property
+    def t_s(self) -> float:
+        """The continuous excitation clock (s)."""
+        return self._t
+
+    @property
+    def holding(self) -> bool:
+        return self._holding
+
+    @property
+    def fault(self) -> Fault | None:
+        return self._fault
+
+    def hold(self, fault: Fault | None = None) -> None:
+        """Safe hold: reference frozen at the current pose, zero twist, excitation off.
+
+        The stiffness stays in force on the robot side (the controller keeps tracking the
+        frozen pose); the watchdog calls this when the tree stalls. Latched until
+        :meth:`release`.
+        """
+        self._holding = True
+        self._v = (0.0, 0.0, 0.0)
+        self._w = (0.0, 0.0, 0.0)
+        if fault is not None:
+            self._fault = fault
+
+    def release(self) -> None:
+        """Leave hold (and clear the fault); motion restarts from rest at the held pose."""
+        self._holding = False
+        self._fault = None
+        self._cfg = None  # re-check the config on the next step
+
+    # ---- the step ----------------------------------------------------------------------
+    def _load(self, config: MotionConfig) -> None:
+        self._cfg = config
+        d = config._derived.get("mg")
+        if d is None or d[0] is not self.platform:
+            d = self._prepare(config)
+            config._derived["mg"] = d
+        if d[1]:
+            self.hold(Fault("unsafe_config", d[1], self._t))
+        self._d = d
+
+    def _prepare(self, config: MotionConfig) -> tuple[Any, ...]:
+        """Per-config constants and the safety verdict, computed once per config object."""
+        m, inertia = self.platform.mass_kg, self.platform.inertia_kgm2
+        v_max, omega_max, a_max, alpha_max = (
+            config.v_max,
+            config.omega_max,
+            config.a_max,
+            config.alpha_max,
+        )
+        ok = min(v_max, omega_max, a_max, alpha_max) > 0.0
+        if ok:  # same formulas as platform.derive, inlined: this runs per new config
+            f_max = m * a_max / 2.0
+            b = f_max / v_max
+            t_max = inertia * alpha_max / 2.0
+            b_r = t_max / omega_max
+            k, kappa, c_f, c_t = config.k, config.kappa, config.c_F, config.c_T
+            # fast numeric screen; the full (slower) check only runs to word a rejection
+            ok = (
+                max(k) < b * b / (4.0 * m)
+                and max(kappa) < b_r * b_r / (4.0 * inertia)
+                and -f_max <= min(c_f)
+                and max(c_f) <= f_max
+                and -t_max <= min(c_t)
+                and max(c_t) <= t_max
+            )
+        else:
+            f_max = b = t_max = b_r = 0.0
+        der = (f_max, b, 0.0, t_max, b_r)
+        reason = ""
+        if not ok:
+            reason = "; ".join(i.message for i in errors(check_config(config, self.platform)))
+        # the attitude offset is applied in the task frame: q_t = q_off ⊗ q_g
+        q_off = config.q_off
+        qt = config.q_g if q_off == (1.0, 0.0, 0.0, 0.0) else quat_multiply(q_off, config.q_g)
+        xg, xo = config.x_g, config.x_off
+        target = (xg[0] + xo[0], xg[1] + xo[1], xg[2] + xo[2])
+        fterms = tuple(
+            (t.axis - 1, t.amplitude, _TWO_PI * t.frequency_hz, t.phase_rad)
+            for t in config.force_excitation
+        )
+        tterms = (
+            tuple(
+                (t.axis - 1, t.amplitude, _TWO_PI * t.frequency_hz, t.phase_rad)
+                for t in config.torque_excitation
+            )
+            if config.torque_excitation
+            else ()
+        )
+        return (self.platform, reason, der, 1.0 / m, 1.0 / inertia, target, qt, fterms, tterms)
+
+    def step(self, config: MotionConfig, wrench_sensed: Sequence[float]) -> MGOutput:
+        """Advance one period with ``config`` and the sensed external wrench [F; T] (N, N·m)."""
+        if config is not self._cfg:
+            self._load(config)
+        w = wrench_sensed.tolist() if hasattr(wrench_sensed, "tolist") else wrench_sensed
+        try:
+            fdx, fdy, fdz, tdx, tdy, tdz = w
+            finite = math.isfinite(fdx + fdy + fdz + tdx + tdy + tdz)
+        except (TypeError, ValueError):
+            return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {w!r}")
+        if not finite:  # NaN or inf anywhere makes the sum non-finite
+            return self._faulted("non_finite_wrench", f"non-finite sensed wrench {tuple(w)!r}")
+        self._steps += 1
+        t = self._t
+        self._t = self._t0 + self._steps * self.dt_s  # no drift from summing dt
+        if self._holding:
+            return MGOutput(self._p, self._q, self._v, self._w, ZERO6, self._fault, True, t)
+        cfg = config
+        _, _, der, inv_m, inv_i, target, qt, fterms, tterms = self._d
+        dt = self.dt_s
+        sin = math.sin
+        sqrt = math.sqrt
+        # eq. (5): excitation on the continuous clock t, one term per sinusoid
+        ef = list(cfg.c_F)
+        for axis, amp, omega, phase in fterms:
+            ef[axis] += amp * sin(omega * t + phase)
+        et = list(cfg.c_T)
+        for axis, amp, omega, phase in tterms:
+            et[axis] += amp * sin(omega * t + phase)
+
+        # ---- translation: eqs. (1)-(4)
+        px, py, pz = self._p
+        vx, vy, vz = self._v
+        k1, k2, k3 = cfg.k
+        fx = -k1 * (px - target[0]) + ef[0]
+        fy = -k2 * (py - target[1]) + ef[1]
+        fz = -k3 * (pz - target[2]) + ef[2]
+        f_max = der[0]
+        n = sqrt(fx * fx + fy * fy + fz * fz)
+        if n > f_max:  # eq. (3): saturate the control force by its norm
+            s = f_max / n
+            fx, fy, fz = fx * s, fy * s, fz * s
+        b = der[1]
+        fw = cfg.F_w
+        ax = (fx + fdx + fw[0] - b * vx) * inv_m
+        ay = (fy + fdy + fw[1] - b * vy) * inv_m
+        az = (fz + fdz + fw[2] - b * vz) * inv_m
+        lim = cfg.a_max
+        n = sqrt(ax * ax + ay * ay + az * az)
+        if n > lim:  # only a disturbance beyond F_max can get here (§II worst case)
+            s = lim / n
+            ax, ay, az = ax * s, ay * s, az * s
+        vx += ax * dt
+        vy += ay * dt
+        vz += az * dt
+        lim = cfg.v_max
+        n = sqrt(vx * vx + vy * vy + vz * vz)
+        if n > lim:
+            s = lim / n
+            vx, vy, vz = vx * s, vy * s, vz * s
+        self._v = (vx, vy, vz)
+        self._p = (px + vx * dt, py + vy * dt, pz + vz * dt)  # semi-implicit Euler
+
+        # ---- rotation: I·ω̇ + b_r·ω = T̄_c + T_d, T_c = -κ·log(q ⊗ q_t⁻¹) + T_e
+        ex, ey, ez = attitude_error(self._q, qt)
+        c1, c2, c3 = cfg.kappa
+        tx = -c1 * ex + et[0]
+        ty = -c2 * ey + et[1]
+        tz = -c3 * ez + et[2]
+        t_max = der[3]
+        n = sqrt(tx * tx + ty * ty + tz * tz)
+        if n > t_max:
+            s = t_max / n
+            tx, ty, tz = tx * s, ty * s, tz * s
+        br = der[4]
+        wx, wy, wz = self._w
+        alx = (tx + tdx - br * wx) * inv_i
+        aly = (ty + tdy - br * wy) * inv_i
+        alz = (tz + tdz - br * wz) * inv_i
+        lim = cfg.alpha_max
+        n = sqrt(alx * alx + aly * aly + alz * alz)
+        if n > lim:
+            s = lim / n
+            alx, aly, alz = alx * s, aly * s, alz * s
+        wx += alx * dt
+        wy += aly * dt
+        wz += alz * dt
+        lim = cfg.omega_max
+        n = sqrt(wx * wx + wy * wy + wz * wz)
+        if n > lim:
+            s = lim / n
+            wx, wy, wz = wx * s, wy * s, wz * s
+        self._w = (wx, wy, wz)
+        # q ← exp(ω·dt) ⊗ q: ω is in the task frame, so it multiplies from the left
+        half = 0.5 * dt
+        hx, hy, hz = wx * half, wy * half, wz * half
+        hn = sqrt(hx * hx + hy * hy + hz * hz)
+        if hn > 1e-15:
+            sh = sin(hn) / hn
+            dq = (math.cos(hn), hx * sh, hy * sh, hz * sh)
+            qw, qx, qy, qz = quat_multiply(dq, self._q)
+            qn = 1.0 / sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
+            self._q = (qw * qn, qx * qn, qy * qn, qz * qn)
+        return MGOutput(
+            self._p, self._q, self._v, self._w, (fx, fy, fz, tx, ty, tz), None, False, t
+        )
+
+    def _faulted(self, code: str, reason: str) -> MGOutput:
+        self.hold(Fault(code, reason, self._t))
+        self._steps += 1
+        t = self._t
+        self._t = self._t0 + self._steps * self.dt_s
+        return MGOutput(self._p, self._q, self._v, self._w, ZERO6, self._fault, True, t)
