@@ -1,1 +1,35 @@
-"""motiontree.world."""
+"""motiontree.world: the scene graph, ontology, Allen algebra and conditions of skills.
+
+See ``docs/world.md`` for the conventions (frames, quaternions ``w, x, y, z``, Turtle
+format, condition YAML).
+"""
+
+from motiontree.world.allen import ALLEN_TOLERANCE_M, AllenRelation, allen_relation
+from motiontree.world.errors import (
+    ConditionEvaluationError,
+    ConditionSpecError,
+    OntologyError,
+    TurtleFormatError,
+    WorldError,
+    WorldModelError,
+)
+from motiontree.world.model import WorldModel, WorldObject
+from motiontree.world.ontology import Ontology, piston_ontology
+from motiontree.world.piston import build_piston_world
+
+__all__ = [
+    "ALLEN_TOLERANCE_M",
+    "AllenRelation",
+    "ConditionEvaluationError",
+    "ConditionSpecError",
+    "Ontology",
+    "OntologyError",
+    "TurtleFormatError",
+    "WorldError",
+    "WorldModel",
+    "WorldModelError",
+    "WorldObject",
+    "allen_relation",
+    "build_piston_world",
+    "piston_ontology",
+]

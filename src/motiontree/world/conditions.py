@@ -1,0 +1,413 @@
+"""Conditions over world objects (paper §III-A.3): the pre-/post-conditions of skills.
+
+Each condition is a small frozen dataclass whose fields are the whole meaning, so a static
+analyser can read them (and prune contradicting branches) without evaluating anything.
+:meth:`Condition.evaluate` reads the world through a :class:`ConditionContext` that maps
+skill parameter names to the world objects they are bound to right now.
+
+A condition about a parameter that is unbound (``resolve`` returns ``None``) is false,
+so ``Not`` of it is true; a missing property makes a comparison false. Values that cannot
+be compared raise :class:`ConditionEvaluationError` — that is a bug, not a world state.
+
+The YAML form is parsed by :func:`condition_from_spec` and checked by
+:func:`validate_condition` (both in :mod:`motiontree.world.condition_spec`, re-exported).
+"""
+
+from __future__ import annotations
+
+import operator
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from motiontree.world.allen import ALLEN_TOLERANCE_M, AXES, AllenRelation, allen_relation
+from motiontree.world.errors import ConditionEvaluationError
+from motiontree.world.model import WorldModel, WorldObject
+
+OPERATORS: dict[str, Callable[[Any, Any], bool]] = {
+    "==": operator.eq,
+    "!=": operator.ne,
+    ">": operator.gt,
+    "<": operator.lt,
+    ">=": operator.ge,
+    "<=": operator.le,
+}
+ORDERING_OPERATORS: frozenset[str] = frozenset({">", "<", ">=", "<="})
+
+
+class ConditionContext(Protocol):
+    """What a condition needs from the running tree: the world and the current bindings."""
+
+    world: WorldModel
+
+    def resolve(self, param: str) -> WorldObject | None:
+        """The world object ``param`` is bound to now; ``None`` if unbound or abstract."""
+        ...
+
+    def value(self, param: str) -> Any:
+        """The current (blackboard) value of skill parameter ``param``."""
+        ...
+
+
+@dataclass
+class StaticContext:
+    """A :class:`ConditionContext` over fixed bindings — for tests, tools and the CLI.
+
+    ``bindings`` maps a parameter to an object id or label (``None`` = unbound);
+    ``values`` maps a parameter to its plain value (thresholds referenced by ``$name``).
+    """
+
+    world: WorldModel
+    bindings: Mapping[str, int | str | None] = field(default_factory=dict)
+    values: Mapping[str, Any] = field(default_factory=dict)
+
+    def resolve(self, param: str) -> WorldObject | None:
+        ref = self.bindings.get(param)
+        if ref is None:
+            return None
+        obj = self.world.get(ref) if isinstance(ref, int) else self.world.by_label(ref)
+        return obj if obj.is_grounded else None
+
+    def value(self, param: str) -> Any:
+        return self.values.get(param)
+
+
+@dataclass(frozen=True)
+class ParamRef:
+    """A threshold that is the current value of skill parameter ``name`` (``"$name"``)."""
+
+    name: str
+
+    def __str__(self) -> str:
+        return f"${self.name}"
+
+
+Value = float | int | bool | str | ParamRef
+
+
+def _resolve_value(v: Value, ctx: ConditionContext) -> Any:
+    return ctx.value(v.name) if isinstance(v, ParamRef) else v
+
+
+def _value_spec(v: Value) -> Any:
+    return str(v) if isinstance(v, ParamRef) else v
+
+
+def _value_params(v: Value) -> frozenset[str]:
+    return frozenset({v.name}) if isinstance(v, ParamRef) else frozenset()
+
+
+def _compare(cond: Condition, left: Any, op: str, right: Any) -> bool:
+    try:
+        return bool(OPERATORS[op](left, right))
+    except TypeError as exc:
+        raise ConditionEvaluationError(
+            str(cond), f"cannot compare {left!r} {op} {right!r}"
+        ) from exc
+
+
+def _placed(ctx: ConditionContext, param: str) -> WorldObject | None:
+    """The bound object if it is an instance of the context's world (has a pose)."""
+    obj = ctx.resolve(param)
+    if obj is None or obj.id < 0 or obj.id not in ctx.world:
+        return None
+    return obj
+
+
+class Condition(ABC):
+    """A boolean test of the world, evaluated every tick a skill checks its conditions."""
+
+    @abstractmethod
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        """Whether the condition holds for the current world and bindings."""
+
+    @abstractmethod
+    def param_names(self) -> frozenset[str]:
+        """Every skill parameter the condition reads (objects and ``$`` thresholds)."""
+
+    @abstractmethod
+    def to_spec(self) -> object:
+        """The YAML form; ``condition_from_spec(c.to_spec()) == c``."""
+
+
+@dataclass(frozen=True)
+class IsType(Condition):
+    """``isType(x, t)``: the object bound to ``param`` is a ``type_name`` (or a subclass)."""
+
+    param: str
+    type_name: str
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        obj = ctx.resolve(self.param)
+        return obj is not None and ctx.world.is_type(obj, self.type_name)
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.param})
+
+    def to_spec(self) -> object:
+        return {"is_type": [self.param, self.type_name]}
+
+    def __str__(self) -> str:
+        return f"isType({self.param}, {self.type_name})"
+
+
+@dataclass(frozen=True)
+class IsGrounded(Condition):
+    """``isGrounded(x)``: ``param`` is bound to an instantiated object (id >= 0)."""
+
+    param: str
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        obj = ctx.resolve(self.param)
+        return obj is not None and obj.id >= 0
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.param})
+
+    def to_spec(self) -> object:
+        return {"is_grounded": self.param}
+
+    def __str__(self) -> str:
+        return f"isGrounded({self.param})"
+
+
+@dataclass(frozen=True)
+class HasProperty(Condition):
+    """``hasProperty(x, p)``: the object bound to ``param`` has property ``key``."""
+
+    param: str
+    key: str
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        obj = ctx.resolve(self.param)
+        return obj is not None and self.key in obj.properties
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.param})
+
+    def to_spec(self) -> object:
+        return {"has_property": [self.param, self.key]}
+
+    def __str__(self) -> str:
+        return f"hasProperty({self.param}, {self.key})"
+
+
+@dataclass(frozen=True)
+class PropertyCompare(Condition):
+    """``property(op x[key] value)``: e.g. ``src[WrenchNorm] > 10`` (N)."""
+
+    param: str
+    key: str
+    op: str
+    value: Value
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        obj = ctx.resolve(self.param)
+        if obj is None or self.key not in obj.properties:
+            return False
+        return _compare(self, obj.properties[self.key], self.op, _resolve_value(self.value, ctx))
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.param}) | _value_params(self.value)
+
+    def to_spec(self) -> object:
+        return {"property": [self.param, self.key, self.op, _value_spec(self.value)]}
+
+    def __str__(self) -> str:
+        return f"property({self.param}[{self.key}] {self.op} {self.value})"
+
+
+@dataclass(frozen=True)
+class RelationCondition(Condition):
+    """``relation(s, predicate, o)``: the direct edge or stored triple exists."""
+
+    subject: str
+    predicate: str
+    obj: str
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        s, o = _placed(ctx, self.subject), _placed(ctx, self.obj)
+        return (
+            s is not None and o is not None and ctx.world.has_relation(s.id, self.predicate, o.id)
+        )
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.subject, self.obj})
+
+    def to_spec(self) -> object:
+        return {"relation": [self.subject, self.predicate, self.obj]}
+
+    def __str__(self) -> str:
+        return f"relation({self.subject}, {self.predicate}, {self.obj})"
+
+
+@dataclass(frozen=True)
+class AllenCondition(Condition):
+    """ "a RELATION b on AXIS" between the world-axis-aligned boxes of two objects.
+
+    ``AllenCondition("gripper", AllenRelation.DURING, "x", "target")`` holds when the
+    gripper's x-extent lies strictly inside the target's.
+    """
+
+    a: str
+    relation: AllenRelation
+    axis: str
+    b: str
+    tolerance_m: float = ALLEN_TOLERANCE_M
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        oa, ob = _placed(ctx, self.a), _placed(ctx, self.b)
+        if oa is None or ob is None:
+            return False
+        i = AXES[self.axis]
+        a_lo, a_hi = ctx.world.world_box(oa.id)
+        b_lo, b_hi = ctx.world.world_box(ob.id)
+        try:
+            rel = allen_relation(
+                float(a_lo[i]), float(a_hi[i]), float(b_lo[i]), float(b_hi[i]), self.tolerance_m
+            )
+        except ValueError as exc:
+            raise ConditionEvaluationError(
+                str(self), f"{oa.label!r} or {ob.label!r} has no extent on {self.axis}: {exc}"
+            ) from exc
+        return rel is self.relation
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.a, self.b})
+
+    def to_spec(self) -> object:
+        spec: list[object] = [self.a, self.relation.value, self.axis, self.b]
+        if self.tolerance_m != ALLEN_TOLERANCE_M:
+            spec.append(self.tolerance_m)
+        return {"allen": spec}
+
+    def __str__(self) -> str:
+        return f"allen({self.a} {self.relation.value} {self.b} on {self.axis})"
+
+
+@dataclass(frozen=True)
+class DistanceCompare(Condition):
+    """Signed ``a − b`` (or ``|a − b|``) of the object origins along a world axis, in m.
+
+    The paper's "vertical distance to the target < 4 cm" is
+    ``DistanceCompare("piston", "target", "z", "<", 0.04, absolute=True)``.
+    """
+
+    a: str
+    b: str
+    axis: str
+    op: str
+    value: Value
+    absolute: bool = False
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        oa, ob = _placed(ctx, self.a), _placed(ctx, self.b)
+        if oa is None or ob is None:
+            return False
+        i = AXES[self.axis]
+        d = float(ctx.world.world_pose(oa.id)[0][i] - ctx.world.world_pose(ob.id)[0][i])
+        if self.absolute:
+            d = abs(d)
+        return _compare(self, d, self.op, _resolve_value(self.value, ctx))
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset({self.a, self.b}) | _value_params(self.value)
+
+    def to_spec(self) -> object:
+        key = "abs_distance" if self.absolute else "distance"
+        return {key: [self.a, self.b, self.axis, self.op, _value_spec(self.value)]}
+
+    def __str__(self) -> str:
+        d = f"|{self.a} - {self.b}|" if self.absolute else f"({self.a} - {self.b})"
+        return f"distance_{self.axis}{d} {self.op} {self.value}"
+
+
+@dataclass(frozen=True)
+class Not(Condition):
+    """Negation of one condition."""
+
+    child: Condition
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        return not self.child.evaluate(ctx)
+
+    def param_names(self) -> frozenset[str]:
+        return self.child.param_names()
+
+    def to_spec(self) -> object:
+        return {"not": self.child.to_spec()}
+
+    def __str__(self) -> str:
+        return f"not {self.child}"
+
+
+@dataclass(frozen=True)
+class All(Condition):
+    """Conjunction: every child holds (evaluated left to right, short-circuit)."""
+
+    children: tuple[Condition, ...]
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        return all(c.evaluate(ctx) for c in self.children)
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset().union(*(c.param_names() for c in self.children))
+
+    def to_spec(self) -> object:
+        return {"all": [c.to_spec() for c in self.children]}
+
+    def __str__(self) -> str:
+        return "(" + " and ".join(str(c) for c in self.children) + ")"
+
+
+@dataclass(frozen=True)
+class AnyOf(Condition):
+    """Disjunction: at least one child holds (left to right, short-circuit)."""
+
+    children: tuple[Condition, ...]
+
+    def evaluate(self, ctx: ConditionContext) -> bool:
+        return any(c.evaluate(ctx) for c in self.children)
+
+    def param_names(self) -> frozenset[str]:
+        return frozenset().union(*(c.param_names() for c in self.children))
+
+    def to_spec(self) -> object:
+        return {"any": [c.to_spec() for c in self.children]}
+
+    def __str__(self) -> str:
+        return "(" + " or ".join(str(c) for c in self.children) + ")"
+
+
+Any_ = AnyOf
+"""Alias of :class:`AnyOf` (the contract's name)."""
+
+# Re-exported so users import everything about conditions from one module; placed last
+# because condition_spec builds the classes defined above.
+from motiontree.world.condition_spec import (  # noqa: E402
+    condition_from_spec,
+    validate_condition,
+)
+
+__all__ = [
+    "OPERATORS",
+    "All",
+    "AllenCondition",
+    "AnyOf",
+    "Any_",
+    "Condition",
+    "ConditionContext",
+    "DistanceCompare",
+    "HasProperty",
+    "IsGrounded",
+    "IsType",
+    "Not",
+    "ParamRef",
+    "PropertyCompare",
+    "RelationCondition",
+    "StaticContext",
+    "Value",
+    "condition_from_spec",
+    "validate_condition",
+]

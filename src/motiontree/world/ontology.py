@@ -1,0 +1,159 @@
+"""Type hierarchy of world objects (the paper's ontology, §III-A.2).
+
+The ontology answers one question in the hot path: "is type ``t`` a kind of ``ancestor``?"
+(``isType(x, Workpiece)`` holds for a ``Piston``). The answer comes from a precomputed
+closure dict, so conditions never touch rdflib while the tree ticks; Turtle I/O lives in
+:mod:`motiontree.world.turtle`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from motiontree.world.errors import OntologyError
+
+ROOT_CLASS = "Thing"
+
+
+class Ontology:
+    """A set of named classes with (possibly multiple) parents.
+
+    >>> onto = Ontology()
+    >>> onto.add_class("Workpiece", "Thing")
+    >>> onto.add_class("Piston", "Workpiece")
+    >>> onto.is_subclass("Piston", "Workpiece")
+    True
+
+    ``Thing`` always exists and is the root. Adding a class whose parent is ``None`` makes
+    it a direct child of ``Thing``. Calling :meth:`add_class` again for an existing class
+    adds another parent (RDF allows several ``rdfs:subClassOf``).
+    """
+
+    def __init__(self) -> None:
+        self._parents: dict[str, set[str]] = {ROOT_CLASS: set()}
+        # name -> every ancestor including itself; rebuilt lazily after edits.
+        self._closure: dict[str, frozenset[str]] | None = None
+
+    def add_class(self, name: str, parent: str | None = None) -> None:
+        """Declare ``name`` as a subclass of ``parent`` (``Thing`` when ``None``)."""
+        if not isinstance(name, str) or not name:
+            raise OntologyError("class name must be a non-empty string", class_name=str(name))
+        parent = ROOT_CLASS if parent is None else parent
+        if parent not in self._parents:
+            raise OntologyError(f"unknown parent class {parent!r}", class_name=name)
+        if name == ROOT_CLASS:
+            raise OntologyError("the root class cannot have a parent", class_name=name)
+        if name in self._parents and self.is_subclass(parent, name):
+            raise OntologyError(
+                f"making it a subclass of {parent!r} creates a cycle", class_name=name
+            )
+        self._parents.setdefault(name, set()).add(parent)
+        self._closure = None
+
+    def has_class(self, name: str) -> bool:
+        """Whether ``name`` is a declared class."""
+        return name in self._parents
+
+    def classes(self) -> list[str]:
+        """All class names, sorted."""
+        return sorted(self._parents)
+
+    def parents(self, name: str) -> frozenset[str]:
+        """Direct parents of ``name`` (empty for ``Thing``)."""
+        self._require(name)
+        return frozenset(self._parents[name])
+
+    def ancestors(self, name: str) -> frozenset[str]:
+        """``name`` and every class it is (transitively) a subclass of."""
+        self._require(name)
+        return self._get_closure()[name]
+
+    def is_subclass(self, t: str, ancestor: str) -> bool:
+        """Whether ``t`` is ``ancestor`` or a transitive subclass of it (reflexive).
+
+        Unknown names are not errors here: an unknown ``t`` is a subclass only of itself,
+        so the check stays cheap and total in the tick loop. Use :meth:`has_class` or
+        :func:`motiontree.world.conditions.validate_condition` to reject typos at load time.
+        """
+        if t == ancestor:
+            return True
+        anc = self._get_closure().get(t)
+        return anc is not None and ancestor in anc
+
+    def edges(self) -> list[tuple[str, str]]:
+        """Every ``(class, parent)`` pair, sorted — the ``rdfs:subClassOf`` triples."""
+        return sorted((c, p) for c, ps in self._parents.items() for p in ps)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._parents
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Ontology) and self._parents == other._parents
+
+    __hash__ = None  # type: ignore[assignment]  # mutable
+
+    def _require(self, name: str) -> None:
+        if name not in self._parents:
+            raise OntologyError("unknown class", class_name=name)
+
+    def _get_closure(self) -> dict[str, frozenset[str]]:
+        if self._closure is None:
+            closure: dict[str, frozenset[str]] = {}
+
+            def visit(n: str) -> frozenset[str]:
+                got = closure.get(n)
+                if got is None:
+                    acc = {n}
+                    for p in self._parents[n]:
+                        acc |= visit(p)
+                    got = closure[n] = frozenset(acc)
+                return got
+
+            for n in self._parents:
+                visit(n)
+            self._closure = closure
+        return self._closure
+
+
+def ontology_from_edges(edges: Iterable[tuple[str, str | None]]) -> Ontology:
+    """Build an ontology from ``(class, parent)`` pairs given in any order."""
+    pending: list[tuple[str, str | None]] = list(edges)
+    onto = Ontology()
+    while pending:
+        rest: list[tuple[str, str | None]] = []
+        progressed = False
+        for name, parent in pending:
+            if parent is None or parent in onto:
+                if name != ROOT_CLASS:
+                    onto.add_class(name, parent)
+                progressed = True
+            else:
+                rest.append((name, parent))
+        if not progressed:
+            raise OntologyError(f"parent {rest[0][1]!r} is never declared", class_name=rest[0][0])
+        pending = rest
+    return onto
+
+
+PISTON_ONTOLOGY_EDGES: tuple[tuple[str, str], ...] = (
+    ("Object", "Thing"),
+    ("Robot", "Object"),
+    ("Gripper", "Object"),
+    ("Sensor", "Object"),
+    ("Workpiece", "Object"),
+    ("Piston", "Workpiece"),
+    ("ConnectingRod", "Workpiece"),
+    ("Fixture", "Object"),
+    ("MotorBlock", "Fixture"),
+    ("Location", "Object"),
+    ("Cylinder", "Location"),
+)
+
+
+def piston_ontology() -> Ontology:
+    """The default ontology of the piston-insertion task (paper §IV).
+
+    Thing > Object > {Robot, Gripper, Sensor, Workpiece > {Piston, ConnectingRod},
+    Fixture > {MotorBlock}, Location > Cylinder}.
+    """
+    return ontology_from_edges(PISTON_ONTOLOGY_EDGES)

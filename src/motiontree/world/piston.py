@@ -1,0 +1,100 @@
+"""The world model of the paper's piston-insertion task (§IV, Fig. 5).
+
+Scene graph (relative poses, m; world frame z up, origin at the robot base)::
+
+    robot (Robot)  hasA gripper (Gripper)  contain piston (Piston)  hasA rod (ConnectingRod)
+                   hasA ft_sensor (Sensor), WrenchNorm = 0.0 N (the paper's ``src``)
+    table (Fixture)  contain motor_block (MotorBlock)  contain target (Cylinder)
+
+The rod hangs below the piston head, as it enters the bore first.
+
+Sizes are chosen so the Allen checks of branch 1 mean what the paper says: the piston
+head (74 mm) fits the bore (``target``, 76 mm) with 1 mm clearance per side, so
+``{allen: [piston, during, target, x]}`` holds when the piston is within 1 mm on x; the
+gripper fingertip box (70 mm) is within ``target`` when it is within 3 mm. The simulator
+will overwrite poses and ``WrenchNorm`` through :meth:`WorldModel.set_property`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from motiontree.world.model import WorldModel, WorldObject
+from motiontree.world.ontology import piston_ontology
+
+TABLE_SIZE_M = (0.8, 0.8, 0.7)
+TABLE_POSITION_M = (0.6, 0.0, 0.35)
+MOTOR_BLOCK_SIZE_M = (0.3, 0.2, 0.2)
+BORE_DIAMETER_M = 0.076
+BORE_DEPTH_M = 0.12
+PISTON_HEAD_SIZE_M = (0.074, 0.074, 0.06)
+ROD_SIZE_M = (0.02, 0.02, 0.15)
+GRIPPER_SIZE_M = (0.07, 0.07, 0.1)
+ROBOT_BASE_SIZE_M = (0.2, 0.2, 0.3)
+PISTON_BELOW_GRIPPER_M = 0.08
+
+
+def target_world_position_m() -> tuple[float, float, float]:
+    """World position of the bore centre (``target``) in the default scene."""
+    x, y, z_table = TABLE_POSITION_M
+    table_top = z_table + TABLE_SIZE_M[2] / 2
+    block_top = table_top + MOTOR_BLOCK_SIZE_M[2]
+    return (x, y, block_top - BORE_DEPTH_M / 2)
+
+
+def build_piston_world(
+    *, gripper_position_m: Sequence[float] | None = None, wrench_norm_n: float = 0.0
+) -> WorldModel:
+    """The piston scene with the default :func:`piston_ontology`.
+
+    ``gripper_position_m`` is the gripper's position relative to the robot base (the
+    robot sits at the world origin); by default 20 cm above the bore, aligned.
+    """
+    wm = WorldModel(piston_ontology())
+    tx, ty, tz = target_world_position_m()
+    if gripper_position_m is None:
+        gripper_position_m = (tx, ty, tz + 0.2 + PISTON_BELOW_GRIPPER_M)
+
+    def add(type_: str, label: str, parent: int | None, relation: str, **props: object) -> int:
+        obj = WorldObject(wm.next_id(), type_, label, dict(props))
+        return wm.add(obj, parent, relation).id
+
+    robot = add("Robot", "robot", None, "contain", position=(0.0, 0.0, 0.0), size=ROBOT_BASE_SIZE_M)
+    gripper = add(
+        "Gripper", "gripper", robot, "hasA", position=tuple(gripper_position_m), size=GRIPPER_SIZE_M
+    )
+    add("Sensor", "ft_sensor", robot, "hasA", WrenchNorm=float(wrench_norm_n))
+    piston = add(
+        "Piston",
+        "piston",
+        gripper,
+        "contain",
+        position=(0.0, 0.0, -PISTON_BELOW_GRIPPER_M),
+        size=PISTON_HEAD_SIZE_M,
+    )
+    add(
+        "ConnectingRod",
+        "rod",
+        piston,
+        "hasA",
+        position=(0.0, 0.0, -(PISTON_HEAD_SIZE_M[2] / 2 + ROD_SIZE_M[2] / 2)),
+        size=ROD_SIZE_M,
+    )
+    table = add("Fixture", "table", None, "contain", position=TABLE_POSITION_M, size=TABLE_SIZE_M)
+    block = add(
+        "MotorBlock",
+        "motor_block",
+        table,
+        "contain",
+        position=(0.0, 0.0, TABLE_SIZE_M[2] / 2 + MOTOR_BLOCK_SIZE_M[2] / 2),
+        size=MOTOR_BLOCK_SIZE_M,
+    )
+    add(
+        "Cylinder",
+        "target",
+        block,
+        "contain",
+        position=(0.0, 0.0, MOTOR_BLOCK_SIZE_M[2] / 2 - BORE_DEPTH_M / 2),
+        size=(BORE_DIAMETER_M, BORE_DIAMETER_M, BORE_DEPTH_M),
+    )
+    return wm
