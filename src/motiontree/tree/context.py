@@ -84,10 +84,12 @@ class NodeConditionContext:
         return self._tick.world
 
     def value(self, param: str) -> Any:
-        return self._node.values.get(param)
+        values = self._node.values
+        # tree-level params (thresholds) are read from the blackboard when the node lacks them
+        return values[param] if param in values else self._tick.data.get(param)
 
     def resolve(self, param: str) -> Any:
-        v = self._node.values.get(param)
+        v = self.value(param)
         if v is None or hasattr(v, "label"):
             return v
         world = self._tick.world

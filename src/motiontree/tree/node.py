@@ -28,8 +28,8 @@ class Node:
     or build :class:`Skill`/:class:`Procedure` nodes; they do not subclass Node directly."""
 
     __slots__ = (
-        "_cond_ctx", "_links", "children", "consts", "hold", "name", "parent", "path", "post",
-        "pre", "remap", "skill_type", "specs", "status", "values",
+        "_cond_ctx", "_links", "_writes", "children", "consts", "hold", "name", "parent", "path",
+        "post", "pre", "remap", "skill_type", "specs", "status", "values",
     )
 
     #: primitives push their params after the tick; compound nodes only re-read them
@@ -62,6 +62,7 @@ class Node:
         self.skill_type = skill_type or name
         self.values: dict[str, Any] = {}
         self._links: tuple[Link, ...] = ()
+        self._writes: tuple[tuple[str, str, Any], ...] = ()
         self._cond_ctx: NodeConditionContext | None = None
 
     # ----------------------------------------------------------------- introspection
@@ -100,17 +101,27 @@ class Node:
         """Attach to a tree execution: precompile the pull/push list for the blackboard."""
         bb = ctx.blackboard
         links: list[Link] = []
+        writes: list[tuple[str, str, Any]] = []
         values: dict[str, Any] = {}
         for name, spec in self.specs.items():
-            if name in self.consts:
-                values[name] = self.consts[name]  # literal value: private to this node
+            if name in self.consts and self.pushes:
+                values[name] = self.consts[name]  # literal value: private to this primitive
                 continue
             key = self.blackboard_key(name)
             bb.declare(key, spec.type, spec.default)
             links.append((name, key, bb.checker(key)))
+            if name in self.consts:
+                # a compound skill publishes its literal params at activation, for its children
+                v = self.consts[name]
+                if not bb.checker(key)(v):
+                    raise BlackboardTypeError(
+                        skill=self.path, param=name, key=key, expected=bb.types[key], value=v
+                    )
+                writes.append((name, key, v))
             values[name] = bb.data[key]
         self.values = values
         self._links = tuple(links)
+        self._writes = tuple(writes)
         self._cond_ctx = NodeConditionContext(self, ctx)
 
     # ----------------------------------------------------------------- tick
@@ -123,6 +134,9 @@ class Node:
             values[local] = data[key]
         old = self.status
         if old is not RUNNING:
+            for local, key, v in self._writes:
+                data[key] = v
+                values[local] = v
             if self.pre and not self._conditions_hold(self.pre):
                 # pre-condition failed at activation: FAILURE without ticking the body
                 return self._set(ctx, old, FAILURE)

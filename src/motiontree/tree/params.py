@@ -95,6 +95,8 @@ class ParamSpec:
     default: Any = None
     required: bool = False
     description: str = ""
+    #: ontology class of an ``object`` param (checked against the world's ontology)
+    object_class: str | None = None
 
     def __post_init__(self) -> None:
         parse_type(self.type)
