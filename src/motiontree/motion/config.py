@@ -99,6 +99,8 @@ class Sinusoid:
     frequency_hz: float
     phase_rad: float = 0.0
     source: str = ""
+    # (axis index 0..2, amplitude, 2π·f, phase): the MG's per-step form, built once
+    compiled: tuple[int, float, float, float] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         src = self.source or "Sinusoid"
@@ -111,6 +113,8 @@ class Sinusoid:
         object.__setattr__(self, "amplitude", amp)
         object.__setattr__(self, "frequency_hz", freq)
         object.__setattr__(self, "phase_rad", as_float(src, "phase_rad", self.phase_rad))
+        compiled = (self.axis - 1, amp, 2.0 * math.pi * freq, self.phase_rad)
+        object.__setattr__(self, "compiled", compiled)
 
 
 _VEC3_FIELDS = ("x_g", "x_off", "k", "kappa", "F_w", "c_F", "c_T")

@@ -15,7 +15,6 @@ from motiontree.motion.check import check_config, errors
 from motiontree.motion.config import MotionConfig, Quat, Vec3, as_quaternion, as_vector
 from motiontree.motion.platform import Platform
 
-_TWO_PI = 2.0 * math.pi
 Wrench = tuple[float, float, float, float, float, float]
 ZERO6: Wrench = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
@@ -172,22 +171,25 @@ class MotionGenerator:
             config.a_max,
             config.alpha_max,
         )
-        ok = min(v_max, omega_max, a_max, alpha_max) > 0.0
+        ok = v_max > 0.0 and omega_max > 0.0 and a_max > 0.0 and alpha_max > 0.0
         if ok:  # same formulas as platform.derive, inlined: this runs per new config
             f_max = m * a_max / 2.0
             b = f_max / v_max
             t_max = inertia * alpha_max / 2.0
             b_r = t_max / omega_max
-            k, kappa, c_f, c_t = config.k, config.kappa, config.c_F, config.c_T
+            k_bound = b * b / (4.0 * m)
+            r_bound = b_r * b_r / (4.0 * inertia)
+            k1, k2, k3 = config.k
+            r1, r2, r3 = config.kappa
+            f1, f2, f3 = config.c_F
+            t1, t2, t3 = config.c_T
             # fast numeric screen; the full (slower) check only runs to word a rejection
             ok = (
-                max(k) < b * b / (4.0 * m)
-                and max(kappa) < b_r * b_r / (4.0 * inertia)
-                and -f_max <= min(c_f)
-                and max(c_f) <= f_max
-                and -t_max <= min(c_t)
-                and max(c_t) <= t_max
-            )
+                k1 < k_bound and k2 < k_bound and k3 < k_bound
+                and r1 < r_bound and r2 < r_bound and r3 < r_bound
+                and abs(f1) <= f_max and abs(f2) <= f_max and abs(f3) <= f_max
+                and abs(t1) <= t_max and abs(t2) <= t_max and abs(t3) <= t_max
+            )  # fmt: skip
         else:
             f_max = b = t_max = b_r = 0.0
         der = (f_max, b, 0.0, t_max, b_r)
@@ -199,18 +201,8 @@ class MotionGenerator:
         qt = config.q_g if q_off == (1.0, 0.0, 0.0, 0.0) else quat_multiply(q_off, config.q_g)
         xg, xo = config.x_g, config.x_off
         target = (xg[0] + xo[0], xg[1] + xo[1], xg[2] + xo[2])
-        fterms = tuple(
-            (t.axis - 1, t.amplitude, _TWO_PI * t.frequency_hz, t.phase_rad)
-            for t in config.force_excitation
-        )
-        tterms = (
-            tuple(
-                (t.axis - 1, t.amplitude, _TWO_PI * t.frequency_hz, t.phase_rad)
-                for t in config.torque_excitation
-            )
-            if config.torque_excitation
-            else ()
-        )
+        fterms = tuple([t.compiled for t in config.force_excitation])
+        tterms = tuple([t.compiled for t in config.torque_excitation])
         return (self.platform, reason, der, 1.0 / m, 1.0 / inertia, target, qt, fterms, tterms)
 
     def step(self, config: MotionConfig, wrench_sensed: Sequence[float]) -> MGOutput:
@@ -271,7 +263,10 @@ class MotionGenerator:
         lim = cfg.v_max
         n = sqrt(vx * vx + vy * vy + vz * vz)
         if n > lim:
-            s = lim / n
+            # a lowered v_max is reached braking at a_max, not by a velocity jump
+            ox, oy, oz = self._v
+            lim = max(lim, sqrt(ox * ox + oy * oy + oz * oz) - cfg.a_max * dt)
+            s = lim / n if n > lim else 1.0
             vx, vy, vz = vx * s, vy * s, vz * s
         self._v = (vx, vy, vz)
         self._p = (px + vx * dt, py + vy * dt, pz + vz * dt)  # semi-implicit Euler
@@ -303,7 +298,9 @@ class MotionGenerator:
         lim = cfg.omega_max
         n = sqrt(wx * wx + wy * wy + wz * wz)
         if n > lim:
-            s = lim / n
+            ox, oy, oz = self._w
+            lim = max(lim, sqrt(ox * ox + oy * oy + oz * oz) - cfg.alpha_max * dt)
+            s = lim / n if n > lim else 1.0
             wx, wy, wz = wx * s, wy * s, wz * s
         self._w = (wx, wy, wz)
         # q ← exp(ω·dt) ⊗ q: ω is in the task frame, so it multiplies from the left
