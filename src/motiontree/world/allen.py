@@ -68,9 +68,12 @@ AXES: dict[str, int] = {"x": 0, "y": 1, "z": 2}
 
 
 def _cmp(u: float, v: float, tol: float) -> int:
-    if u < v - tol:
+    # Compare the difference, not ``u < v - tol``: fl(u - v) == -fl(v - u) exactly, so the
+    # result is antisymmetric and swapping the arguments always gives the inverse relation.
+    d = u - v
+    if d < -tol:
         return -1
-    if u > v + tol:
+    if d > tol:
         return 1
     return 0
 

@@ -249,10 +249,14 @@ def _validate(
         return
     args = spec[kind] if isinstance(spec[kind], list) else [spec[kind]]
     onto = world.ontology if world is not None else None
-    for i, arg in enumerate(args):
-        ref = arg[1:] if isinstance(arg, str) and arg.startswith("$") else None
-        if ref is not None and ref not in params:
-            raise ConditionSpecError(f"{here}[{i}]", f"unknown parameter {ref!r} in threshold")
+    thresholds = {3: cond.value} if isinstance(cond, c.PropertyCompare) else {}
+    if isinstance(cond, c.DistanceCompare):
+        thresholds = {4: cond.value}
+    for i, value in thresholds.items():
+        if isinstance(value, c.ParamRef) and value.name not in params:
+            raise ConditionSpecError(
+                f"{here}[{i}]", f"unknown parameter {value.name!r} in threshold"
+            )
     object_slots = _object_slots(cond)
     for i in object_slots:
         name = args[i]

@@ -383,12 +383,30 @@ class AnyOf(Condition):
 Any_ = AnyOf
 """Alias of :class:`AnyOf` (the contract's name)."""
 
-# Re-exported so users import everything about conditions from one module; placed last
-# because condition_spec builds the classes defined above.
-from motiontree.world.condition_spec import (  # noqa: E402
-    condition_from_spec,
-    validate_condition,
-)
+
+def condition_from_spec(spec: object) -> Condition:
+    """Parse the YAML form of a condition; see :mod:`motiontree.world.condition_spec`.
+
+    Raises :class:`~motiontree.world.errors.ConditionSpecError` with the path of the problem.
+    """
+    from motiontree.world import condition_spec  # deferred: it imports this module
+
+    return condition_spec.condition_from_spec(spec)
+
+
+def validate_condition(
+    cond: Condition,
+    params: Mapping[str, str],
+    world: WorldModel | None = None,
+    *,
+    defaults: Mapping[str, str] | None = None,
+) -> None:
+    """Check ``cond`` against declared params (and a world); see
+    :func:`motiontree.world.condition_spec.validate_condition`."""
+    from motiontree.world import condition_spec
+
+    condition_spec.validate_condition(cond, params, world, defaults=defaults)
+
 
 __all__ = [
     "OPERATORS",

@@ -1,0 +1,80 @@
+"""Ontology: reflexive, transitive subclass checks from a precomputed closure."""
+
+from __future__ import annotations
+
+import contextlib
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from motiontree.world.errors import OntologyError
+from motiontree.world.ontology import Ontology, ontology_from_edges, piston_ontology
+
+
+def test_piston_ontology_hierarchy() -> None:
+    o = piston_ontology()
+    assert o.is_subclass("Piston", "Workpiece")
+    assert o.is_subclass("Piston", "Object")
+    assert o.is_subclass("Piston", "Thing")
+    assert o.is_subclass("Cylinder", "Location")
+    assert o.is_subclass("MotorBlock", "Fixture")
+    assert not o.is_subclass("Piston", "Fixture")
+    assert not o.is_subclass("Workpiece", "Piston")
+    assert set(o.classes()) >= {"Robot", "Gripper", "Sensor", "ConnectingRod"}
+
+
+def test_reflexive_and_unknown_names_are_total() -> None:
+    o = piston_ontology()
+    assert o.is_subclass("Piston", "Piston")
+    assert o.is_subclass("Nope", "Nope")
+    assert not o.is_subclass("Nope", "Thing")
+
+
+def test_multiple_parents_and_closure_refresh() -> None:
+    o = Ontology()
+    o.add_class("A")
+    o.add_class("B")
+    o.add_class("C", "A")
+    assert not o.is_subclass("C", "B")
+    o.add_class("C", "B")  # second parent
+    assert o.is_subclass("C", "B") and o.is_subclass("C", "A")
+    assert o.parents("C") == {"A", "B"}
+
+
+def test_errors_name_the_class() -> None:
+    o = Ontology()
+    with pytest.raises(OntologyError, match=r"'X'.*unknown parent"):
+        o.add_class("X", "Missing")
+    o.add_class("A")
+    o.add_class("B", "A")
+    with pytest.raises(OntologyError, match="cycle"):
+        o.add_class("A", "B")
+    with pytest.raises(OntologyError, match="unknown class"):
+        o.ancestors("Missing")
+    with pytest.raises(OntologyError, match="never declared"):
+        ontology_from_edges([("A", "B")])
+
+
+names = st.sampled_from([f"C{i}" for i in range(8)])
+
+
+@given(st.lists(st.tuples(names, names), max_size=20))
+def test_closure_equals_reachability(pairs: list[tuple[str, str]]) -> None:
+    o = Ontology()
+    for n in sorted({n for p in pairs for n in p}):
+        o.add_class(n)
+    for child, parent in pairs:
+        # a pair that would close a cycle is rejected and leaves the ontology unchanged
+        with contextlib.suppress(OntologyError):
+            o.add_class(child, parent)
+    for a in o.classes():
+        # naive reachability over direct parents
+        seen, stack = {a}, [a]
+        while stack:
+            for p in o.parents(stack.pop()):
+                if p not in seen:
+                    seen.add(p)
+                    stack.append(p)
+        for b in o.classes():
+            assert o.is_subclass(a, b) == (b in seen)
