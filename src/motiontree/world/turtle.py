@@ -259,7 +259,9 @@ class _SceneReader:
         return TurtleFormatError(reason, file=self.file, node=None if node is None else str(node))
 
     def build(self, world: WorldModel) -> WorldModel:
-        for s in sorted(set(self.g.subjects(MT.objectId, None)), key=str):
+        individuals = set(self.g.subjects(MT.objectId, None))
+        individuals |= set(self.g.subjects(RDF.type, OWL.NamedIndividual))
+        for s in sorted(individuals, key=str):
             self.objects[s] = self.read_object(s)
         for s, obj in self.objects.items():
             self.read_links(s, obj)
