@@ -90,7 +90,8 @@ class Executor:
             self.clock.wait_until(next_t)
             status = self.tick()
             n += 1
-            next_t += self.period_s
+            # multiply instead of accumulating so the tick times do not drift
+            next_t = start + n * self.period_s
             if stop_when_done and status is not RUNNING:
                 break
             if until is not None and until(self):

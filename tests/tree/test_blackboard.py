@@ -1,0 +1,52 @@
+"""The blackboard: typed entries, one instance per tree execution (§III-C)."""
+
+from __future__ import annotations
+
+import pytest
+
+from motiontree.tree import Blackboard, BlackboardKeyError, BlackboardTypeError, Tree
+
+from .helpers import Counter
+
+
+def test_declare_and_typed_set() -> None:
+    bb = Blackboard()
+    bb.declare("force_threshold_n", "float", 10.0)
+    assert bb["force_threshold_n"] == 10.0
+    bb["force_threshold_n"] = 12
+    with pytest.raises(BlackboardTypeError, match="expected float"):
+        bb["force_threshold_n"] = "high"
+
+
+def test_unknown_key_is_a_typed_error() -> None:
+    bb = Blackboard()
+    with pytest.raises(BlackboardKeyError, match="never declared"):
+        bb["nope"]
+    with pytest.raises(BlackboardKeyError):
+        bb.set("nope", 1)
+
+
+def test_redeclare_with_other_type_is_an_error() -> None:
+    bb = Blackboard()
+    bb.declare("k", "int", 1)
+    bb.declare("k", "int", 5)  # same type: value kept
+    assert bb["k"] == 1
+    with pytest.raises(BlackboardTypeError):
+        bb.declare("k", "str")
+
+
+def test_each_tree_has_its_own_blackboard() -> None:
+    a, b = Tree(Counter("c")), Tree(Counter("c"))
+    a.tick(0.0)
+    a.tick(0.1)
+    b.tick(0.0)
+    assert (a.blackboard["n"], b.blackboard["n"]) == (2, 1)
+    assert a.blackboard is not b.blackboard
+
+
+def test_snapshot_is_a_copy() -> None:
+    bb = Blackboard()
+    bb.declare("x", "int", 1)
+    snap = bb.snapshot()
+    bb["x"] = 2
+    assert snap == {"x": 1} and len(bb) == 1 and list(bb) == ["x"] and "x" in bb
