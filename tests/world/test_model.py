@@ -166,3 +166,17 @@ def test_chain_matches_scipy_composition(chain: list[tuple[list[float], list[flo
     exp = expected_r.as_quat()
     exp_wxyz = np.array([exp[3], exp[0], exp[1], exp[2]])
     assert min(np.abs(got_q - exp_wxyz).max(), np.abs(got_q + exp_wxyz).max()) < 1e-9
+
+
+def test_pose_change_invalidates_only_the_subtree() -> None:
+    wm, robot, grip, piston = small_world()
+    other = wm.add(WorldObject(3, "Fixture", "table", {"position": (5.0, 0.0, 0.0)})).id
+    table_pose, piston_pose = wm.world_pose(other), wm.world_pose(piston)
+    wm.set_property(grip, "position", (0.0, 0.0, 2.0))
+    assert wm.world_pose(other) is table_pose  # unrelated branch stays cached
+    assert wm.world_pose(piston) is not piston_pose
+    np.testing.assert_allclose(wm.world_pose(piston)[0], [1.0, 0.1, 2.0], atol=1e-12)
+    wm.set_property(grip, "size", (0.1, 0.1, 0.1))
+    np.testing.assert_allclose(wm.world_box(grip)[1], [1.05, 0.05, 2.05], atol=1e-12)
+    wm.remove_property(robot, "position")
+    np.testing.assert_allclose(wm.world_pose(piston)[0], [0.0, 0.1, 2.0], atol=1e-12)

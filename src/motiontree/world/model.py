@@ -214,12 +214,19 @@ class WorldModel:
                 "property key must be a non-empty string", subject=id, field=str(key)
             )
         obj.properties[key] = normalize_property(key, value, obj.label)
-        self._touch(geometry=key in GEOMETRY_KEYS)
+        if key in GEOMETRY_KEYS:
+            self._invalidate_subtree(id)
+        self._touch(geometry=False)
+        if key in GEOMETRY_KEYS:
+            self.geometry_version += 1
 
     def remove_property(self, id: int, key: str) -> None:
         """Delete a property (no error if it was absent)."""
         if self.get(id).properties.pop(key, None) is not None:
-            self._touch(geometry=key in GEOMETRY_KEYS)
+            if key in GEOMETRY_KEYS:
+                self._invalidate_subtree(id)
+                self.geometry_version += 1
+            self._touch(geometry=False)
 
     def add_relation(self, subject_id: int, predicate: str, object_id: int) -> None:
         """Store the triple ``(subject, predicate, object)`` beside the tree.
@@ -384,6 +391,16 @@ class WorldModel:
                 subject=subject,
                 field="relation",
             )
+
+    def _invalidate_subtree(self, id: int) -> None:
+        # A pose or size change moves only this object's box and its descendants' poses;
+        # the rest of the scene (e.g. the target while the gripper is synced) stays cached.
+        stack = [id]
+        while stack:
+            i = stack.pop()
+            self._pose_cache.pop(i, None)
+            self._box_cache.pop(i, None)
+            stack.extend(self._children[i])
 
     def _touch(self, *, geometry: bool) -> None:
         self.version += 1
