@@ -1,0 +1,91 @@
+"""Safety verdicts come back as data: severity, code, field, axis, value and bound."""
+
+from __future__ import annotations
+
+import pytest
+
+from motiontree.motion import (
+    MotionConfig,
+    Platform,
+    Sinusoid,
+    UnsafeMotionConfig,
+    check_config,
+    derive,
+    ensure_safe,
+    errors,
+)
+
+P = Platform()
+D = derive(MotionConfig(), P)
+
+
+def codes(cfg: MotionConfig) -> list[tuple[str, str, str]]:
+    return [(i.severity, i.code, i.field) for i in check_config(cfg, P)]
+
+
+def test_default_config_has_no_issues() -> None:
+    assert check_config(MotionConfig(), P) == []
+    assert MotionConfig().validate(P) == []
+
+
+def test_under_damped_axis_is_an_error_naming_axis_and_bound() -> None:
+    cfg = MotionConfig(k=(2000.0, 2000.0, D.stiffness_bound_n_per_m))
+    (issue,) = check_config(cfg, P)
+    assert (issue.severity, issue.code, issue.field, issue.axis) == (
+        "error",
+        "underdamped",
+        "k_3",
+        3,
+    )
+    assert issue.bound == pytest.approx(D.stiffness_bound_n_per_m)
+    assert "b²/4m" in issue.message
+
+
+def test_under_damped_rotational_axis_is_an_error() -> None:
+    cfg = MotionConfig(kappa=(D.stiffness_bound_nm_per_rad * 2, 1.0, 1.0))
+    assert codes(cfg) == [("error", "underdamped", "kappa_1")]
+
+
+def test_just_below_the_bound_is_accepted() -> None:
+    cfg = MotionConfig(k=(D.stiffness_bound_n_per_m * 0.999,) * 3)
+    assert errors(check_config(cfg, P)) == []
+
+
+def test_constant_force_beyond_f_max_is_an_error() -> None:
+    cfg = MotionConfig(c_F=(0.0, 0.0, -(D.force_max_n + 1.0)))
+    assert ("error", "constant_beyond_limit", "c_F3") in codes(cfg)
+
+
+def test_excitation_peak_beyond_f_max_is_a_warning() -> None:
+    cfg = MotionConfig(c_F=(100.0, 0.0, 0.0), force_excitation=(Sinusoid(1, 60.0, 2.0),))
+    assert codes(cfg) == [("warning", "excitation_beyond_limit", "A_F1")]
+
+
+def test_combined_peak_over_several_axes_beyond_f_max_is_a_warning() -> None:
+    terms = tuple(Sinusoid(i, 100.0, 1.0) for i in (1, 2, 3))
+    assert codes(MotionConfig(force_excitation=terms)) == [
+        ("warning", "excitation_beyond_limit", "A_F")
+    ]
+
+
+def test_torque_constant_beyond_t_max_is_an_error() -> None:
+    cfg = MotionConfig(c_T=(0.0, 0.0, D.torque_max_nm * 2))
+    assert ("error", "constant_beyond_limit", "c_T3") in codes(cfg)
+
+
+def test_zero_stiffness_with_constant_force_is_a_drift_warning() -> None:
+    cfg = MotionConfig(k=(2000.0, 2000.0, 0.0), c_F=(0.0, 0.0, -80.0))
+    assert codes(cfg) == [("warning", "drift", "k_3")]
+
+
+@pytest.mark.parametrize("name", ["v_max", "omega_max", "a_max", "alpha_max"])
+def test_non_positive_limit_is_an_error(name: str) -> None:
+    cfg = MotionConfig(**{name: 0.0})  # type: ignore[arg-type]
+    assert codes(cfg) == [("error", "non_positive_limit", name)]
+
+
+def test_ensure_safe_raises_unsafe_motion_config_naming_the_field() -> None:
+    with pytest.raises(UnsafeMotionConfig) as err:
+        ensure_safe(MotionConfig(k=(1e9, 1.0, 1.0)), P, source="Align")
+    assert err.value.field == "k_1" and err.value.source == "Align"
+    ensure_safe(MotionConfig(), P)  # clean config: no exception
