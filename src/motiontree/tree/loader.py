@@ -343,8 +343,10 @@ class _Builder:
                         continue
                     self.cond.validate_condition(c, types, self.world, defaults=defaults)
                 except Exception as e:  # ConditionSpecError of the world package
-                    where = getattr(e, "path", "")
-                    self.err(getattr(e, "reason", str(e)), line=ln, path=path, field=f"{f}{where}")
+                    where = str(getattr(e, "path", "") or "")
+                    sep = "" if not where or where.startswith("[") else "."
+                    self.err(getattr(e, "reason", str(e)), line=ln, path=path,
+                             field=f"{f}{sep}{where}")
                     continue
                 out[f].append(c)
         return out

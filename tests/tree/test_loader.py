@@ -1,0 +1,315 @@
+"""Tree files: loading, parameter handling and validation errors (before anything ticks)."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from motiontree.tree import (
+    ParamSpec,
+    Registry,
+    Status,
+    TreeDefinitionError,
+    TreeValidationError,
+    load_tree,
+    load_tree_text,
+)
+from motiontree.tree.examples import Contribute, MotionCtrl
+from motiontree.world.model import WorldModel, WorldObject
+
+from .helpers import Counter
+
+
+def _lib() -> Registry:
+    lib = Registry()
+    for cls in (Contribute, MotionCtrl, Counter):
+        lib.register(cls)
+    return lib
+
+
+def _world() -> WorldModel:
+    w = WorldModel()
+    w.add(WorldObject(w.next_id(), "Hole", "hole", {"position": (0.5, 0, 0), "size": (0.04,) * 3}))
+    w.add(WorldObject(w.next_id(), "Tool", "src", {"position": (0, 0, 0), "WrenchNorm": 0.0}))
+    return w
+
+
+def _load(text: str, world: WorldModel | None = None):  # type: ignore[no-untyped-def]
+    return load_tree_text(textwrap.dedent(text), _lib(), file="t.yaml", world=world)
+
+
+def _error(text: str, world: WorldModel | None = None) -> TreeDefinitionError:
+    with pytest.raises(TreeDefinitionError) as e:
+        _load(text, world)
+    return e.value
+
+
+GOOD = """\
+params:
+  force_threshold_n: {type: float, default: 10.0}
+skills:
+  Shake:
+    primitive: Contribute
+    params: {motion: shake}
+  CheckCollision:
+    primitive: Contribute
+    params: {motion: retreat}
+    pre: {property: [src, WrenchNorm, ">", "$force_threshold_n"]}
+  Insert:
+    params:
+      src: {type: object, default: src}
+    processor: ParallelFf
+    children:
+      - skill: Shake
+      - decorator: ForceSuccess
+        child: {skill: CheckCollision}
+      - skill: Counter
+tree: {skill: Insert}
+"""
+
+
+def test_full_tree_loads_and_ticks() -> None:
+    tree = _load(GOOD, _world())
+    assert tree.paths() == ["Insert", "Insert/Shake", "Insert/ForceSuccess",
+                            "Insert/ForceSuccess/CheckCollision", "Insert/Counter"]
+    assert tree.tick(0.0) is Status.RUNNING
+    assert tree.node("Insert/ForceSuccess/CheckCollision").status is Status.FAILURE
+
+
+def test_param_threshold_in_condition_is_read_each_activation() -> None:
+    world = _world()
+    tree = _load(GOOD, world)
+    check = tree.node("Insert/ForceSuccess/CheckCollision")
+    world.set_property(world.by_label("src").id, "WrenchNorm", 12.0)
+    tree.tick(0.0)
+    assert check.status is Status.RUNNING
+    tree.blackboard["force_threshold_n"] = 20.0
+    tree.halt()
+    tree.tick(0.1)
+    assert check.status is Status.FAILURE  # 12 N is no longer above the threshold
+
+
+def test_mapping_vector_and_number_params_from_yaml() -> None:
+    class Config(Counter):
+        params = (*Counter.params, ParamSpec("fields", "mapping"), ParamSpec("v", "vector[3]"),
+                  ParamSpec("gain", "float", default=1.0))
+
+    lib = _lib()
+    lib.register(Config)
+    tree = load_tree_text(textwrap.dedent("""\
+        tree:
+          skill: Config
+          params: {fields: {k_3: 0.0, c_F3: -80.0}, v: [0, 0.1, 0.2], gain: 3}
+    """), lib)
+    assert tree.root.values["fields"] == {"k_3": 0.0, "c_F3": -80.0}
+    assert tree.root.values["v"] == [0, 0.1, 0.2] and tree.root.values["gain"] == 3
+    assert type(tree.root.values["fields"]) is dict  # no YAML mark types leak into values
+
+
+def test_inline_compound_remap_and_procedure() -> None:
+    tree = _load("""\
+        skills:
+          FastAlign: {type: Align, primitive: Contribute, params: {motion: fast}}
+          SlowAlign: {type: Align, primitive: Contribute, params: {motion: slow}}
+        tree:
+          processor: Sequence
+          name: Root
+          children:
+            - procedure: Align
+            - skill: Counter
+              name: C
+              remap: {n: count}
+    """)
+    assert tree.paths()[:4] == ["Root", "Root/Align", "Root/Align/FastAlign",
+                                "Root/Align/SlowAlign"]
+    assert tree.node("Root/C").blackboard_key("n") == "count"
+    tree.tick(0.0)
+    assert tree.node("Root/Align/FastAlign").status is Status.RUNNING
+
+
+def test_unknown_skill_names_file_line_path_field() -> None:
+    e = _error("""\
+        tree:
+          processor: Sequence
+          name: Insert
+          children:
+            - skill: Pussh
+    """)
+    assert (e.file, e.line, e.node_path, e.field) == ("t.yaml", 5, "Insert/Pussh", "skill")
+    assert "unknown skill 'Pussh'" in e.reason
+    assert str(e).startswith("t.yaml:5: node Insert/Pussh: field skill: unknown skill")
+    assert "\n" not in str(e)
+
+
+def test_unknown_processor() -> None:
+    e = _error("tree: {processor: Selecta, children: [Counter]}")
+    assert e.field == "processor" and "unknown processor 'Selecta'" in e.reason
+
+
+def test_unknown_param_and_wrong_type() -> None:
+    e = _error("tree: {skill: Counter, params: {m: 1}}")
+    assert e.field == "params.m" and "unknown param 'm'" in e.reason
+    e = _error("tree: {skill: Counter, params: {n: one}}")
+    assert e.field == "params.n" and "expected int" in e.reason
+
+
+def test_missing_required_param() -> None:
+    e = _error("tree: {skill: Contribute}")
+    assert e.field == "params.motion" and "missing required param 'motion'" in e.reason
+
+
+def test_required_param_satisfied_by_tree_level_param() -> None:
+    tree = _load("""\
+        params: {motion: {type: str, default: align}}
+        tree: {skill: Contribute}
+    """)
+    tree.tick(0.0)
+    assert tree.blackboard["contributions"] == ["align"]
+
+
+def test_condition_naming_unknown_param() -> None:
+    e = _error("""\
+        tree:
+          skill: Counter
+          pre: {is_grounded: target}
+    """)
+    assert (e.line, e.field) == (3, "pre") and "target" in e.reason
+
+
+def test_condition_naming_unknown_object_or_property() -> None:
+    e = _error("""\
+        skills:
+          S:
+            params: {src: {type: object, default: nothere}}
+            processor: Sequence
+            pre: {is_grounded: src}
+            children: [Counter]
+        tree: {skill: S}
+    """, _world())
+    assert e.field.startswith("pre") and "nothere" in e.reason
+    e = _error("""\
+        skills:
+          S:
+            params: {src: {type: object, default: src}}
+            processor: Sequence
+            pre: {property: [src, Colour, "==", red]}
+            children: [Counter]
+        tree: {skill: S}
+    """, _world())
+    assert e.field == "pre.property[1]" and "Colour" in e.reason
+
+
+def test_bad_condition_spec_is_located() -> None:
+    e = _error("""\
+        params: {target: object}
+        tree: {skill: Counter, pre: {property: [target, WrenchNorm, "~", 1]}}
+    """)
+    assert e.field.startswith("pre") and e.line == 2
+
+
+def test_children_counts() -> None:
+    e = _error("tree: {decorator: Inverter, children: [Counter, Counter]}")
+    assert e.field == "child" and "exactly one child" in e.reason
+    e = _error("""\
+        skills:
+          P: {primitive: Counter, children: [Counter]}
+        tree: {skill: P}
+    """)
+    assert "primitive has no processor or children" in e.reason
+    e = _error("tree: {processor: Sequence, children: []}")
+    assert "at least one child" in e.reason
+
+
+def test_decorator_arguments_are_checked() -> None:
+    e = _error("tree: {decorator: Timeout, child: Counter}")
+    assert e.field == "timeout_s"
+    e = _error("tree: {decorator: Retry, attempts: 1.5, child: Counter}")
+    assert e.field == "attempts"
+    tree = _load("tree: {decorator: Timeout, timeout_s: 2, child: Counter}")
+    assert tree.root.processor.timeout_s == 2.0  # type: ignore[attr-defined]
+
+
+def test_cyclic_skill_reference() -> None:
+    e = _error("""\
+        skills:
+          A: {processor: Sequence, children: [B]}
+          B: {processor: Sequence, children: [A]}
+        tree: {skill: A}
+    """)
+    assert "cyclic skill reference: A -> B -> A" in e.reason and e.node_path == "A/B/A"
+
+
+def test_several_errors_are_reported_at_once() -> None:
+    with pytest.raises(TreeValidationError) as e:
+        _load("""\
+            tree:
+              processor: Sequence
+              children:
+                - skill: Nope
+                - skill: Counter
+                  params: {n: x}
+                - processor: Bogus
+                  children: [Counter]
+        """)
+    assert [x.line for x in e.value.errors] == [4, 6, 7]
+    assert str(e.value).count("\n") == 3 and isinstance(e.value, TreeDefinitionError)
+
+
+def test_unknown_keys_duplicates_and_syntax_errors() -> None:
+    e = _error("tree: {skill: Counter, parms: {n: 1}}")
+    assert e.field == "parms"
+    e = _error("tree: {skill: Counter}\ntree: {skill: Counter}\n")
+    assert (e.line, e.field) == (2, "tree") and "duplicate key" in e.reason
+    e = _error("tree: {skill: [}\n")
+    assert "YAML syntax" in e.reason and e.line == 1
+    e = _error("tree: !!python/object/apply:os.system [echo]\n")
+    assert "YAML syntax" in e.reason
+    e = _error("skills: {}\n")
+    assert e.field == "tree"
+    e = _error("[1, 2]\n")
+    assert "mapping" in e.reason
+
+
+def test_conflicting_blackboard_types() -> None:
+    class IntN(Counter):
+        pass
+
+    class StrN(Counter):
+        params = (ParamSpec("n", "str"),)
+
+    lib = _lib()
+    lib.register(IntN)
+    lib.register(StrN)
+    with pytest.raises(TreeDefinitionError, match="blackboard key 'n' is int"):
+        load_tree_text("tree: {processor: Sequence, children: [IntN, StrN]}", lib)
+
+
+def test_load_from_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    p = tmp_path / "tree.yaml"
+    p.write_text("tree: {skill: Counter}\n")
+    assert load_tree(p, _lib()).root.name == "Counter"
+    with pytest.raises(TreeDefinitionError, match="cannot read"):
+        load_tree(tmp_path / "missing.yaml", _lib())
+
+
+_yaml_atoms = st.sampled_from(
+    ["tree", "skills", "params", "skill", "processor", "children", "decorator", "child",
+     "Counter", "Sequence", "Selector", "Timeout", "pre", "n", 1, -2.5, None, True, "$n"]
+)
+_docs = st.recursive(_yaml_atoms, lambda inner: st.lists(inner, max_size=4)
+                     | st.dictionaries(_yaml_atoms.filter(lambda x: isinstance(x, str)), inner,
+                                       max_size=4), max_leaves=20)
+
+
+@settings(max_examples=150, deadline=None)
+@given(_docs)
+def test_fuzz_only_definition_errors_escape(doc: object) -> None:
+    from motiontree.tree import build_tree
+
+    try:
+        build_tree({"tree": doc} if not isinstance(doc, dict) else doc, _lib())
+    except TreeDefinitionError:
+        pass
