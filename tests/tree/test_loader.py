@@ -310,6 +310,8 @@ def test_fuzz_only_definition_errors_escape(doc: object) -> None:
     from motiontree.tree import build_tree
 
     try:
-        build_tree({"tree": doc} if not isinstance(doc, dict) else doc, _lib())
-    except TreeDefinitionError:
-        pass
+        tree = build_tree({"tree": doc} if not isinstance(doc, dict) else doc, _lib())
+    except TreeDefinitionError as e:
+        assert e.reason and e.file == "<python>"  # a located error, never a crash
+    else:
+        assert tree.root.path == tree.paths()[0]

@@ -118,7 +118,7 @@ def test_unknown_constructor_param_is_rejected() -> None:
 
 def test_function_decorator_makes_a_primitive_class() -> None:
     @primitive(params=[ParamSpec("flag", "bool", default=True)])
-    def CheckFlag(node: Primitive, ctx: TickContext) -> Status:
+    def CheckFlag(node: Primitive, ctx: TickContext) -> Status:  # noqa: N802
         """Succeeds when flag is set."""
         return Status.SUCCESS if node["flag"] else Status.FAILURE
 

@@ -1,0 +1,9 @@
+"""Statuses are singletons compared by identity."""
+
+from motiontree.tree import Status
+from motiontree.tree import status as st
+
+
+def test_four_statuses_and_aliases() -> None:
+    assert [s.value for s in Status] == ["IDLE", "RUNNING", "SUCCESS", "FAILURE"]
+    assert st.RUNNING is Status.RUNNING and st.IDLE is Status("IDLE")
