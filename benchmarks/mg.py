@@ -51,7 +51,8 @@ def main() -> None:
     sp = importlib.import_module("motiontree.motion.superpose")
 
     def uncached() -> None:
-        mg.step(sp._merge(rebuilt, base).config, wrench)
+        sp._CACHE.clear()  # force a real merge through the public entry point
+        mg.step(superpose(rebuilt, base).config, wrench)
 
     def cached() -> None:
         mg.step(superpose(contribs, base).config, wrench)
@@ -62,7 +63,8 @@ def main() -> None:
         mg.step(cfg, wrench)
 
     def merge_only() -> None:
-        sp._merge(rebuilt, base)
+        sp._CACHE.clear()
+        superpose(rebuilt, base)
 
     # numpy variant of the translational half only, for the choice documented in generator.py
     m, b, f_max, dt = 10.0, 750.0, 150.0, 0.001

@@ -209,7 +209,9 @@ class MotionGenerator:
         """Advance one period with ``config`` and the sensed external wrench [F; T] (N, N·m)."""
         if config is not self._cfg:
             self._load(config)
-        w = wrench_sensed.tolist() if hasattr(wrench_sensed, "tolist") else wrench_sensed
+        w = wrench_sensed
+        if type(w) is not tuple and hasattr(w, "tolist"):  # numpy: floats, not np.float64
+            w = w.tolist()
         try:
             fdx, fdy, fdz, tdx, tdy, tdz = w
             finite = math.isfinite(fdx + fdy + fdz + tdx + tdy + tdz)
@@ -231,9 +233,11 @@ class MotionGenerator:
         ef = list(cfg.c_F)
         for axis, amp, omega, phase in fterms:
             ef[axis] += amp * sin(omega * t + phase)
-        et = list(cfg.c_T)
-        for axis, amp, omega, phase in tterms:
-            et[axis] += amp * sin(omega * t + phase)
+        et: Sequence[float] = cfg.c_T
+        if tterms:
+            et = list(et)
+            for axis, amp, omega, phase in tterms:
+                et[axis] += amp * sin(omega * t + phase)
 
         # ---- translation: eqs. (1)-(4)
         px, py, pz = self._p
@@ -272,7 +276,21 @@ class MotionGenerator:
         self._p = (px + vx * dt, py + vy * dt, pz + vz * dt)  # semi-implicit Euler
 
         # ---- rotation: I·ω̇ + b_r·ω = T̄_c + T_d, T_c = -κ·log(q ⊗ q_t⁻¹) + T_e
-        ex, ey, ez = attitude_error(self._q, qt)
+        # attitude_error(q, q_t), inlined (hot path): Log(q ⊗ q_t⁻¹), shortest path
+        qw, qx, qy, qz = self._q
+        tw, tx_, ty_, tz_ = qt
+        ew = qw * tw + qx * tx_ + qy * ty_ + qz * tz_
+        ex = -qw * tx_ + qx * tw - qy * tz_ + qz * ty_
+        ey = -qw * ty_ + qx * tz_ + qy * tw - qz * tx_
+        ez = -qw * tz_ - qx * ty_ + qy * tx_ + qz * tw
+        if ew < 0.0:
+            ew, ex, ey, ez = -ew, -ex, -ey, -ez
+        n = sqrt(ex * ex + ey * ey + ez * ez)
+        if n > 1e-12:
+            s = 2.0 * math.atan2(n, ew) / n
+            ex, ey, ez = ex * s, ey * s, ez * s
+        else:
+            ex, ey, ez = 2.0 * ex, 2.0 * ey, 2.0 * ez
         c1, c2, c3 = cfg.kappa
         tx = -c1 * ex + et[0]
         ty = -c2 * ey + et[1]
@@ -309,10 +327,13 @@ class MotionGenerator:
         hn = sqrt(hx * hx + hy * hy + hz * hz)
         if hn > 1e-15:
             sh = sin(hn) / hn
-            dq = (math.cos(hn), hx * sh, hy * sh, hz * sh)
-            qw, qx, qy, qz = quat_multiply(dq, self._q)
-            qn = 1.0 / sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
-            self._q = (qw * qn, qx * qn, qy * qn, qz * qn)
+            dw, dx, dy, dz = math.cos(hn), hx * sh, hy * sh, hz * sh
+            nw = dw * qw - dx * qx - dy * qy - dz * qz  # dq ⊗ q, inlined
+            nx = dw * qx + dx * qw + dy * qz - dz * qy
+            ny = dw * qy - dx * qz + dy * qw + dz * qx
+            nz = dw * qz + dx * qy - dy * qx + dz * qw
+            qn = 1.0 / sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+            self._q = (nw * qn, nx * qn, ny * qn, nz * qn)
         return MGOutput(
             self._p, self._q, self._v, self._w, (fx, fy, fz, tx, ty, tz), None, False, t
         )

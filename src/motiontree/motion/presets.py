@@ -106,15 +106,16 @@ def spiral_search(
     """A force that spirals out to ``amplitude_n`` and back in, every ``sweep_period_s``.
 
     Eq. (5) has constant amplitudes, so the spiral is made of two circles of half the
-    amplitude at f and f + 1/sweep_period_s: their sum is a circle at ≈ f whose radius
-    breathes as A·|cos(π·t/sweep_period_s)| — the beat covers the whole disc. That needs
-    two terms per axis, hence two contributions (the superposition keeps both terms).
+    amplitude at f and f + 1/T (T = ``sweep_period_s``), the second shifted by π: their
+    sum is a circle at ≈ f whose radius breathes as A·|sin(π·t/T)| — 0 → A → 0 — so the
+    beat covers the whole disc. That needs two terms per axis, hence two contributions
+    (the superposition keeps both terms). Add both to the tree's contributions.
     """
     if not (sweep_period_s > 0.0 and math.isfinite(sweep_period_s)):
         raise ValueError(f"sweep_period_s must be > 0, got {sweep_period_s}")
     half = amplitude_n / 2.0
     inner = circular_search(half, frequency_hz, axes=axes, source=f"{source}/a")
-    # phase π on the second circle: the radius starts at zero and grows (spiral out first)
+    # phase π on the second circle: the radius starts at zero (spiral out first)
     a, b = _axis(axes[0]), _axis(axes[1])
     f2 = frequency_hz + 1.0 / sweep_period_s
     outer = MotionContribution(
