@@ -333,3 +333,57 @@ def test_numpy_wrench_is_accepted() -> None:
 def test_invalid_dt_is_rejected() -> None:
     with pytest.raises(ValueError, match="dt_s"):
         MotionGenerator(PLATFORM, dt_s=0.0)
+
+
+def test_two_sinusoids_on_one_axis_both_reach_the_commanded_wrench() -> None:
+    slow = MotionContribution("Slow", {"A_F1": 5.0, "f_F1": 1.0})
+    fast = MotionContribution("Fast", {"A_F1": 3.0, "f_F1": 7.0, "phi_F1": 0.4})
+    cfg = superpose([slow, fast], MotionConfig(k=(0.0, 0.0, 2000.0))).config
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    for out in run(mg, cfg, 500):
+        t = out.t_s
+        expected = 5.0 * math.sin(2 * math.pi * t) + 3.0 * math.sin(2 * math.pi * 7.0 * t + 0.4)
+        assert out.wrench_cmd[0] == pytest.approx(expected, abs=1e-9)
+
+
+def test_weight_feedforward_cancels_the_workpiece_weight() -> None:
+    cfg = MotionConfig(k=(2000.0, 2000.0, 0.0), F_w=(0.0, 0.0, 9.81))
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    out = run(mg, cfg, 200, wrench=(0.0, 0.0, -9.81, 0.0, 0.0, 0.0))[-1]
+    assert out.velocity == (0.0, 0.0, 0.0) and out.position == (0.0, 0.0, 0.0)
+
+
+def test_clock_keeps_running_while_holding() -> None:
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    mg.hold()
+    run(mg, MotionConfig(), 250)
+    assert mg.t_s == pytest.approx(0.25)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    setup=configs_and_contributions(),
+    switches=st.lists(st.lists(st.integers(0, 5), max_size=4), min_size=2, max_size=5),
+)
+def test_limits_hold_while_the_superposition_switches_mid_motion(
+    setup: tuple[MotionConfig, list[MotionContribution]], switches: list[list[int]]
+) -> None:
+    base, pool = setup
+    assume(pool)
+    configs = [superpose([pool[i % len(pool)] for i in s], base).config for s in switches]
+    configs = [c for c in configs if not errors(check_config(c, PLATFORM))]
+    assume(configs)
+    d = derive(base, PLATFORM)
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    prev = mg.step(configs[0], ZERO)
+    for n in range(600):
+        out = mg.step(configs[(n // 100) % len(configs)], ZERO)
+        assert math.hypot(*out.velocity) <= base.v_max * (1 + 1e-9)
+        acc = math.hypot(*((a - b) / DT for a, b in zip(out.velocity, prev.velocity, strict=True)))
+        assert acc <= base.a_max * (1 + 1e-6)
+        assert math.hypot(*out.wrench_cmd[:3]) <= d.force_max_n * (1 + 1e-9)
+        prev = out

@@ -206,7 +206,12 @@ class MotionGenerator:
         return (self.platform, reason, der, 1.0 / m, 1.0 / inertia, target, qt, fterms, tterms)
 
     def step(self, config: MotionConfig, wrench_sensed: Sequence[float]) -> MGOutput:
-        """Advance one period with ``config`` and the sensed external wrench [F; T] (N, N·m)."""
+        """Advance one period with ``config`` and the sensed external wrench [F; T] (N, N·m).
+
+        The returned ``t_s`` is the clock value the excitation was evaluated at. One long
+        straight-line function on purpose: it is the 1 kHz hot path, and every call or
+        tuple it avoids is measured in benchmarks/mg.py.
+        """
         if config is not self._cfg:
             self._load(config)
         w = wrench_sensed
@@ -217,7 +222,7 @@ class MotionGenerator:
             finite = math.isfinite(fdx + fdy + fdz + tdx + tdy + tdz)
         except (TypeError, ValueError):
             return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {w!r}")
-        if not finite:  # NaN or inf anywhere makes the sum non-finite
+        if not finite:  # NaN or inf anywhere (or an overflowing sum) makes the sum non-finite
             return self._faulted("non_finite_wrench", f"non-finite sensed wrench {tuple(w)!r}")
         self._steps += 1
         t = self._t
