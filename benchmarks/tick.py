@@ -1,0 +1,289 @@
+"""Tick cost of motiontree against py_trees on the same tree shapes, measured in one run.
+
+Shapes: the paper's Fig. 6 tree (12 nodes, pre-conditions over a world model, motion
+contributions through the blackboard), a 1 000-node Sequence of succeeding leaves, a 1 000-node
+Parallel of running leaves, and a 10 000-node tree (a Parallel of 100 Selectors of 99 leaves,
+98 failing and one running). py_trees gets the equivalent classic BT: each pre-condition is a
+condition leaf in a Sequence with memory (Fig. 4), blackboard access through a py_trees client.
+
+Prints µs per tick and per node (each library's own node count), the load+validate time of a
+generated 10 000-node YAML tree, and as its LAST line ``ratio_vs_py_trees=<float>``: the
+geometric mean over the shapes of motiontree's per-node cost divided by py_trees'.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import py_trees
+from py_trees.common import Status as PtStatus
+
+from motiontree.tree import (
+    ForceSuccess,
+    ParallelFf,
+    ParamSpec,
+    Primitive,
+    Registry,
+    Selector,
+    Sequence,
+    Skill,
+    Status,
+    TickContext,
+    Tree,
+    load_tree_text,
+)
+from motiontree.world.conditions import condition_from_spec
+from motiontree.world.model import WorldModel, WorldObject
+
+SUCCESS, FAILURE, RUNNING = Status.SUCCESS, Status.FAILURE, Status.RUNNING
+
+
+# ------------------------------------------------------------------ motiontree side
+class Leaf(Primitive):
+    """Returns a fixed status (set per instance)."""
+
+    __slots__ = ("result",)
+
+    def on_tick(self, ctx: TickContext) -> Status:
+        return self.result
+
+
+def leaf(name: str, result: Status) -> Leaf:
+    n = Leaf(name)
+    n.result = result
+    return n
+
+
+class Contribute(Primitive):
+    params = (ParamSpec("motion", "str", default="x"), ParamSpec("contributions", "list"))
+
+    def on_tick(self, ctx: TickContext) -> Status:
+        c = self["contributions"]
+        if c is None:
+            self["contributions"] = c = []
+        c.append(self["motion"])
+        return RUNNING
+
+
+class MotionCtrl(Primitive):
+    params = (ParamSpec("contributions", "list"),)
+
+    def on_tick(self, ctx: TickContext) -> Status:
+        self["contributions"] = []
+        return RUNNING
+
+
+def world() -> WorldModel:
+    w = WorldModel()
+    w.add(WorldObject(w.next_id(), "Hole", "hole", {"position": (0.5, 0, 0), "size": (0.04,) * 3}))
+    w.add(WorldObject(w.next_id(), "Gripper", "gripper",
+                      {"position": (0.4, 0, 0.06), "size": (0.02,) * 3}))
+    w.add(WorldObject(w.next_id(), "Tool", "src", {"position": (0, 0, 0), "WrenchNorm": 3.0}))
+    return w
+
+
+def mt_fig6(w: WorldModel) -> Tree:
+    aligned = condition_from_spec({"allen": ["gripper", "during", "target", "x"]})
+    down = condition_from_spec({"distance": ["gripper", "target", "z", "<=", 0.0]})
+    force = condition_from_spec({"property": ["src", "WrenchNorm", ">", "$force_threshold_n"]})
+    objs = [ParamSpec("gripper", "object", "gripper"), ParamSpec("target", "object", "hole"),
+            ParamSpec("src", "object", "src")]
+    branch1 = Skill("Branch1", Selector(), children=[
+        Contribute("Done", params={"motion": "stop"}, pre=[aligned, down]),
+        Contribute("Push", params={"motion": "push"}, pre=[aligned]),
+        Contribute("Align", params={"motion": "align"}),
+    ])
+    check = Skill("CheckCollision", ParallelFf(), pre=[force], children=[
+        Contribute("ConfigMotion", params={"motion": "retreat"}), Contribute("Wait")])
+    config = Skill("Config", ParallelFf(), children=[
+        branch1,
+        Contribute("Shake", params={"motion": "shake"}),
+        Skill("B3", ForceSuccess(), children=[check]),
+    ])
+    root = Skill("Insert", ParallelFf(), children=[config, MotionCtrl("MotionCtrl")],
+                 specs=objs)
+    return Tree(root, world=w,
+                params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)})
+
+
+def mt_sequence(n: int) -> Tree:
+    return Tree(Skill("root", Sequence(), children=[leaf(f"l{i}", SUCCESS) for i in range(n - 1)]))
+
+
+def mt_parallel(n: int) -> Tree:
+    return Tree(Skill("root", ParallelFf(),
+                      children=[leaf(f"l{i}", RUNNING) for i in range(n - 1)]))
+
+
+def mt_big(groups: int, per: int) -> Tree:
+    sels = [Skill(f"s{g}", Selector(), children=[
+        leaf(f"l{i}", FAILURE if i < per - 1 else RUNNING) for i in range(per)])
+        for g in range(groups)]
+    return Tree(Skill("root", ParallelFf(), children=sels))
+
+
+# ------------------------------------------------------------------ py_trees side
+class PtLeaf(py_trees.behaviour.Behaviour):
+    def __init__(self, name: str, result: PtStatus) -> None:
+        super().__init__(name)
+        self.result = result
+
+    def update(self) -> PtStatus:
+        return self.result
+
+
+class PtCond(py_trees.behaviour.Behaviour):
+    def __init__(self, name: str, check: Callable[[], bool]) -> None:
+        super().__init__(name)
+        self.check = check
+
+    def update(self) -> PtStatus:
+        return PtStatus.SUCCESS if self.check() else PtStatus.FAILURE
+
+
+class PtContribute(py_trees.behaviour.Behaviour):
+    def __init__(self, name: str, motion: str) -> None:
+        super().__init__(name)
+        self.motion = motion
+        self.bb = self.attach_blackboard_client(name)
+        self.bb.register_key("contributions", access=py_trees.common.Access.WRITE)
+
+    def update(self) -> PtStatus:
+        c = self.bb.get("contributions") if self.bb.exists("contributions") else []
+        c.append(self.motion)
+        self.bb.set("contributions", c)
+        return PtStatus.RUNNING
+
+
+class PtMotionCtrl(PtContribute):
+    def update(self) -> PtStatus:
+        self.bb.set("contributions", [])
+        return PtStatus.RUNNING
+
+
+def _all() -> py_trees.common.ParallelPolicy.Base:
+    return py_trees.common.ParallelPolicy.SuccessOnAll(synchronise=False)
+
+
+def pt_fig6(w: WorldModel) -> py_trees.behaviour.Behaviour:
+    def pose(label: str) -> Any:
+        return w.world_box(w.by_label(label).id)
+
+    def aligned() -> bool:
+        (glo, ghi), (tlo, thi) = pose("gripper"), pose("hole")
+        return bool(tlo[0] < glo[0] and ghi[0] < thi[0])
+
+    def down() -> bool:
+        return bool(w.world_pose(w.by_label("gripper").id)[0][2]
+                    - w.world_pose(w.by_label("hole").id)[0][2] <= 0.0)
+
+    def force() -> bool:
+        return bool(w.by_label("src").properties["WrenchNorm"] > 10.0)
+
+    def guarded(name: str, conds: list[Callable[[], bool]], motion: str) -> Any:
+        kids = [PtCond(f"{name}?{i}", c) for i, c in enumerate(conds)]
+        return py_trees.composites.Sequence(name, memory=True,
+                                            children=[*kids, PtContribute(name, motion)])
+
+    branch1 = py_trees.composites.Selector("Branch1", memory=False, children=[
+        guarded("Done", [aligned, down], "stop"), guarded("Push", [aligned], "push"),
+        PtContribute("Align", "align")])
+    check = py_trees.composites.Sequence("CheckCollision", memory=True, children=[
+        PtCond("force?", force), py_trees.composites.Parallel("CheckBody", policy=_all(), children=[
+            PtContribute("ConfigMotion", "retreat"), PtContribute("Wait", "x")])])
+    config = py_trees.composites.Parallel("Config", policy=_all(), children=[
+        branch1,
+        PtContribute("Shake", "shake"),
+        py_trees.decorators.FailureIsSuccess("B3", check),
+    ])
+    return py_trees.composites.Parallel("Insert", policy=_all(),
+                                        children=[config, PtMotionCtrl("MotionCtrl", "")])
+
+
+def pt_sequence(n: int) -> Any:
+    return py_trees.composites.Sequence("root", memory=False, children=[
+        PtLeaf(f"l{i}", PtStatus.SUCCESS) for i in range(n - 1)])
+
+
+def pt_parallel(n: int) -> Any:
+    return py_trees.composites.Parallel("root", policy=_all(), children=[
+        PtLeaf(f"l{i}", PtStatus.RUNNING) for i in range(n - 1)])
+
+
+def pt_big(groups: int, per: int) -> Any:
+    sels = [py_trees.composites.Selector(f"s{g}", memory=False, children=[
+        PtLeaf(f"l{i}", PtStatus.FAILURE if i < per - 1 else PtStatus.RUNNING)
+        for i in range(per)]) for g in range(groups)]
+    return py_trees.composites.Parallel("root", policy=_all(), children=sels)
+
+
+# ------------------------------------------------------------------ measuring
+def best_us_per_tick(tick: Callable[[], object], ticks: int, repeats: int = 3) -> float:
+    tick()  # warm up (first activation)
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(ticks):
+            tick()
+        best = min(best, (time.perf_counter() - t0) / ticks)
+    return best * 1e6
+
+
+def generated_yaml(groups: int, per: int) -> str:
+    lines = [
+        "params:", "  force_threshold_n: {type: float, default: 10.0}",
+        "skills:",
+        "  Guarded:", "    primitive: Contribute",
+        "    pre: {property: [src, WrenchNorm, \">\", \"$force_threshold_n\"]}",
+        "  Group:", "    params: {src: {type: object, default: src}}",
+        "    processor: Selector", "    children:",
+    ]
+    lines += [f"      - {{skill: Guarded, name: g{i}, params: {{motion: m{i}}}}}"
+              for i in range(per)]
+    lines += ["tree:", "  processor: ParallelFf", "  name: root", "  children:"]
+    lines += [f"    - {{skill: Group, name: grp{g}}}" for g in range(groups)]
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    w = world()
+    shapes: list[tuple[str, Tree, Any, int]] = [
+        ("fig6", mt_fig6(w), pt_fig6(w), 2000),
+        ("sequence_1000", mt_sequence(1000), pt_sequence(1000), 100),
+        ("parallel_1000", mt_parallel(1000), pt_parallel(1000), 100),
+        ("tree_10000", mt_big(100, 99), pt_big(100, 99), 8),
+    ]
+    ratios = []
+    print(f"{'shape':15s} {'nodes mt/pt':>12s} {'mt us/tick':>11s} {'pt us/tick':>11s} "
+          f"{'mt us/node':>11s} {'pt us/node':>11s} {'ratio':>6s}")
+    for name, mt, pt, ticks in shapes:
+        mt_nodes = len(mt.paths())
+        pt_nodes = sum(1 for _ in pt.iterate())
+
+        def mt_tick(tree: Tree = mt, now: list[float] = [0.0]) -> object:  # noqa: B006
+            now[0] += 0.05  # the tick clock moves 50 ms per tick (20 Hz)
+            return tree.tick(now[0])
+
+        mt_us = best_us_per_tick(mt_tick, ticks)
+        pt_us = best_us_per_tick(pt.tick_once, ticks)
+        r = (mt_us / mt_nodes) / (pt_us / pt_nodes)
+        ratios.append(r)
+        print(f"{name:15s} {mt_nodes:>5d}/{pt_nodes:<6d} {mt_us:11.1f} {pt_us:11.1f} "
+              f"{mt_us / mt_nodes:11.3f} {pt_us / pt_nodes:11.3f} {r:6.3f}")
+    lib = Registry()
+    lib.register(Contribute)
+    text = generated_yaml(100, 99)
+    t0 = time.perf_counter()
+    tree = load_tree_text(text, lib, file="<generated>", world=w)
+    load_s = time.perf_counter() - t0
+    print(f"load+validate generated YAML tree: {len(tree.paths())} nodes, "
+          f"{text.count(chr(10))} lines, {load_s:.3f} s (target <= 1 s)")
+    geo = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
+    print(f"ratio_vs_py_trees={geo:.4f}")
+
+
+if __name__ == "__main__":
+    main()
