@@ -387,3 +387,15 @@ def test_limits_hold_while_the_superposition_switches_mid_motion(
         assert acc <= base.a_max * (1 + 1e-6)
         assert math.hypot(*out.wrench_cmd[:3]) <= d.force_max_n * (1 + 1e-9)
         prev = out
+
+
+def test_per_step_dt_changes_the_period_and_keeps_the_clock_continuous() -> None:
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    run(mg, MotionConfig(), 100)
+    for _ in range(100):
+        mg.step(MotionConfig(), ZERO, dt_s=0.002)
+    assert mg.t_s == pytest.approx(0.1 + 0.2)
+    assert mg.dt_s == 0.002
+    with pytest.raises(ValueError, match="dt_s"):
+        mg.step(MotionConfig(), ZERO, dt_s=math.nan)

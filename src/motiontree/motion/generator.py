@@ -102,6 +102,13 @@ class MotionGenerator:
         self._last_wrench: Wrench = ZERO6
         self._d: tuple[Any, ...] = ()  # per-config constants, see _load
 
+    def _set_dt(self, dt_s: float) -> None:
+        if not (isinstance(dt_s, int | float) and math.isfinite(dt_s) and dt_s > 0.0):
+            raise ValueError(f"MotionGenerator: dt_s must be a finite positive number, got {dt_s}")
+        self._t0 = self._t  # rebase the step-counted clock so t stays continuous
+        self._steps = 0
+        self.dt_s = float(dt_s)
+
     # ---- state -------------------------------------------------------------------------
     def reset(
         self, position: Sequence[float], quaternion: Sequence[float], t_s: float = 0.0
@@ -123,6 +130,16 @@ class MotionGenerator:
     def t_s(self) -> float:
         """The continuous excitation clock (s)."""
         return self._t
+
+    @property
+    def position(self) -> Vec3:
+        """Current reference position (m, task frame)."""
+        return self._p
+
+    @property
+    def quaternion(self) -> Quat:
+        """Current reference attitude (w, x, y, z)."""
+        return self._q
 
     @property
     def holding(self) -> bool:
@@ -205,13 +222,18 @@ class MotionGenerator:
         tterms = tuple([t.compiled for t in config.torque_excitation])
         return (self.platform, reason, der, 1.0 / m, 1.0 / inertia, target, qt, fterms, tterms)
 
-    def step(self, config: MotionConfig, wrench_sensed: Sequence[float]) -> MGOutput:
+    def step(
+        self, config: MotionConfig, wrench_sensed: Sequence[float], dt_s: float | None = None
+    ) -> MGOutput:
         """Advance one period with ``config`` and the sensed external wrench [F; T] (N, N·m).
 
         The returned ``t_s`` is the clock value the excitation was evaluated at. One long
         straight-line function on purpose: it is the 1 kHz hot path, and every call or
-        tuple it avoids is measured in benchmarks/mg.py.
+        tuple it avoids is measured in benchmarks/mg.py. ``dt_s`` overrides the period
+        from this step on (a jittery or slower loop); the clock stays continuous.
         """
+        if dt_s is not None and dt_s != self.dt_s:
+            self._set_dt(dt_s)
         if config is not self._cfg:
             self._load(config)
         w = wrench_sensed
