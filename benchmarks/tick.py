@@ -46,6 +46,7 @@ class Leaf(Primitive):
     """Returns a fixed status (set per instance)."""
 
     __slots__ = ("result",)
+    result: Status
 
     def on_tick(self, ctx: TickContext) -> Status:
         return self.result
