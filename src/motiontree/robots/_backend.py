@@ -1,0 +1,252 @@
+"""Shared machinery of the simulated robots: the 1 kHz step pipeline and the F/T sensor.
+
+Pipeline per control period (MuJoCo's split step, so control uses the *current* state):
+``mj_step1`` has already computed kinematics, the mass matrix factor and the pos/vel
+sensors for the current (q, q̇); we compute joint torques from them and the latest
+reference, then ``mj_step2`` integrates, then ``mj_step1`` prepares the next period.
+The force/torque sensor is an acceleration-stage sensor, so it reads the interaction of
+the last completed step: a 1 ms sensor latency, as on a real arm.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from motiontree.robots.interface import Reference, RobotState, Vec
+from motiontree.sim.errors import SimulationError
+from motiontree.sim.params import PistonSceneParams
+from motiontree.sim.scene import PistonScene, RobotKind
+
+GRAVITY_MPS2 = 9.81
+
+
+class SimRobotBase:
+    """A robot backend on a :class:`PistonScene`; subclasses supply the joint torques."""
+
+    control_dt_s: float
+    kind: RobotKind = "iiwa"
+
+    def __init__(
+        self,
+        scene: PistonScene | None = None,
+        params: PistonSceneParams | None = None,
+        *,
+        start_position: Vec | None = None,
+    ) -> None:
+        if scene is None:
+            scene = PistonScene(params, robot=self.kind)
+        elif scene.robot_kind != self.kind:
+            raise SimulationError(
+                f"{type(self).__name__}: scene was built for robot {scene.robot_kind!r}"
+            )
+        self.scene = scene
+        self.model, self.data = scene.model, scene.data
+        self.params = scene.params
+        self.control_dt_s = self.params.control_dt_s
+        self._substeps = self.params.substeps
+        m = self.model
+        self._nv = m.nv
+        self._tool = scene.tool_site
+        self._jac = np.zeros((6, m.nv))
+        self._twist = np.zeros(6)
+        self._err = np.zeros(6)
+        self._qerr = np.zeros(4)
+        self._qneg = np.zeros(4)
+        self._rotvec = np.zeros(3)
+        self._wrench_f = np.zeros(3)
+        adr = {
+            n: int(m.sensor_adr[m.sensor(n).id])
+            for n in (
+                "ft_force",
+                "ft_torque",
+                "tool_pos",
+                "tool_quat",
+                "tool_linvel",
+                "tool_angvel",
+            )
+        }
+        self._s_force, self._s_torque = adr["ft_force"], adr["ft_torque"]
+        self._s_pos, self._s_quat = adr["tool_pos"], adr["tool_quat"]
+        self._s_lin, self._s_ang = adr["tool_linvel"], adr["tool_angvel"]
+        if not (
+            adr["ft_torque"] == self._s_force + 3
+            and self._s_quat == self._s_pos + 3
+            and self._s_lin == self._s_pos + 7
+            and self._s_ang == self._s_pos + 10
+        ):
+            raise SimulationError("scene sensors are not laid out as the backend expects")
+        self._ft_site = m.site("ft").id
+        # Static payload below the sensor for weight compensation (what a robot's "load
+        # data" holds): rigid part (gripper + piston) and the rod, assumed hanging plumb.
+        self._m_grip = float(m.body_mass[scene.gripper_body])
+        self._m_piston = float(m.body_mass[scene.piston_body])
+        self._m_rod = float(m.body_mass[scene.rod_body])
+        self._pin_below_tool_m = self.params.pin_offset_m
+        self._wrench_out = np.zeros(6)
+        self._start = (
+            np.asarray(start_position, dtype=float)
+            if start_position is not None
+            else self.default_start_position()
+        )
+        self._ref_pos = np.zeros(3)
+        self._ref_quat = np.array([1.0, 0.0, 0.0, 0.0])
+        self._ref_twist = np.zeros(6)
+        self._cur_quat = np.zeros(4)
+        self.command(Reference(position=self._start))
+        self._init_controller()
+        self.reset()
+
+    # --- configuration -------------------------------------------------------------------
+    def default_start_position(self) -> Vec:
+        """25 cm above the nominal target, upright."""
+        return self.scene.nominal_target_position() + np.array([0.0, 0.0, 0.25])
+
+    def reset(self, start_position: Vec | None = None, *, rod_angle_rad: float = 0.0) -> None:
+        """Start again at ``start_position`` (tool point, upright) with the rod at rest."""
+        if start_position is not None:
+            self._start = np.asarray(start_position, dtype=float)
+        mujoco.mj_resetData(self.model, self.data)
+        self._place(self._start)
+        self.data.qpos[self.scene.pin_qpos] = rod_angle_rad
+        mujoco.mj_forward(self.model, self.data)
+        self.command(Reference(position=self._start.copy()))
+        self.scene.reset_truth_stats()
+        self._settle_sensor()
+
+    def _settle_sensor(self) -> None:
+        """Run one step so the acceleration-stage F/T sensor holds a valid reading."""
+        mujoco.mj_step1(self.model, self.data)
+        self._apply_control()
+        mujoco.mj_step2(self.model, self.data)
+        mujoco.mj_step1(self.model, self.data)
+        self.data.time = 0.0
+
+    def _init_controller(self) -> None:  # pragma: no cover - subclasses
+        raise NotImplementedError
+
+    def _place(self, position: Vec) -> None:  # pragma: no cover - subclasses
+        raise NotImplementedError
+
+    def _apply_control(self) -> None:  # pragma: no cover - subclasses
+        raise NotImplementedError
+
+    # --- the Robot protocol --------------------------------------------------------------
+    def command(self, ref: Reference) -> None:
+        self._ref = ref
+        self._ref_pos[:] = ref.position
+        self._ref_quat[:] = ref.quaternion
+        self._ref_twist[:3] = ref.linear_velocity
+        self._ref_twist[3:] = ref.angular_velocity
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` control periods: torques computed once per period (1 kHz) and held
+        over the period's physics substeps, as a real torque interface does."""
+        m, d = self.model, self.data
+        record = self.scene.record_step
+        apply = self._apply_control
+        step1, step2 = mujoco.mj_step1, mujoco.mj_step2
+        if self._substeps == 1:
+            for _ in range(n):
+                apply()
+                step2(m, d)
+                step1(m, d)
+                record()
+            return
+        for _ in range(n):
+            apply()
+            step2(m, d)
+            for _ in range(self._substeps - 1):
+                step1(m, d)
+                step2(m, d)
+            step1(m, d)
+            record()
+
+    def state(self) -> RobotState:
+        # framepos, framequat, framelinvel, frameangvel are consecutive in sensordata.
+        sd = self.data.sensordata[self._s_pos : self._s_pos + 13].copy()
+        quat = sd[3:7]
+        if quat[0] < 0.0:  # q and -q are the same rotation; report w >= 0
+            np.negative(quat, out=quat)
+        return RobotState(
+            time_s=self.data.time,
+            position=sd[0:3],
+            quaternion=quat,
+            linear_velocity=sd[7:10],
+            angular_velocity=sd[10:13],
+            wrench=self.sensed_wrench(),
+        )
+
+    # --- the F/T sensor --------------------------------------------------------------------
+    def sensed_wrench(self) -> Vec:
+        """Environment wrench on the tool at the tool point, world frame, weight removed.
+
+        MuJoCo's force/torque sensor reads the force the parent (flange) exerts on the
+        sensor's child subtree (gripper, piston, rod), in the site frame (hanging still it
+        reads +m g upwards). Quasi-statically parent + environment + weight balance, so
+        F_env = −F_sensed − W; the torque is first moved from the site to the tool point.
+        The held weight is compensated as a robot's load data would: rigid part at its
+        centre of mass, rod hanging plumb below the pin. Plain float arithmetic: this runs
+        at 1 kHz and numpy's per-call overhead would dominate.
+        """
+        d = self.data
+        sd = d.sensordata
+        r = d.site_xmat[self._ft_site].tolist()
+        fx, fy, fz, tx, ty, tz = sd[self._s_force : self._s_force + 6].tolist()
+        # rotate site → world (site_xmat is row-major 3x3)
+        Fx = r[0] * fx + r[1] * fy + r[2] * fz
+        Fy = r[3] * fx + r[4] * fy + r[5] * fz
+        Fz = r[6] * fx + r[7] * fy + r[8] * fz
+        Tx = r[0] * tx + r[1] * ty + r[2] * tz
+        Ty = r[3] * tx + r[4] * ty + r[5] * tz
+        Tz = r[6] * tx + r[7] * ty + r[8] * tz
+        psx, psy, psz = d.site_xpos[self._ft_site].tolist()
+        ptx, pty, ptz = d.site_xpos[self._tool].tolist()
+        lx, ly, lz = psx - ptx, psy - pty, psz - ptz
+        # torque of the parent's force about the tool point: T_site + lever × F
+        Tx += ly * Fz - lz * Fy
+        Ty += lz * Fx - lx * Fz
+        Tz += lx * Fy - ly * Fx
+        # weight torque about the tool point, (c × (0, 0, −m g)) = (−c_y m g, c_x m g, 0)
+        s = self.scene
+        igx, igy, _ = d.xipos[s.gripper_body].tolist()
+        ipx, ipy, _ = d.xipos[s.piston_body].tolist()
+        mg, mp, mr = self._m_grip, self._m_piston, self._m_rod
+        tm = d.site_xmat[self._tool].tolist()
+        pin = self._pin_below_tool_m
+        cgx = (igx * mg + ipx * mp) / (mg + mp) - ptx
+        cgy = (igy * mg + ipy * mp) / (mg + mp) - pty
+        crx, cry = -tm[2] * pin, -tm[5] * pin  # pin below the tool along the piston axis
+        g_rigid, g_rod = (mg + mp) * GRAVITY_MPS2, mr * GRAVITY_MPS2
+        wtx = -(cgy * g_rigid + cry * g_rod)
+        wty = cgx * g_rigid + crx * g_rod
+        return np.array(
+            [
+                -Fx,
+                -Fy,
+                -Fz + g_rigid + g_rod,
+                -Tx - wtx,
+                -Ty - wty,
+                -Tz,
+            ]
+        )
+
+    # --- helpers for subclasses --------------------------------------------------------------
+    def _pose_error(self) -> None:
+        """Fill ``self._err`` with (p_ref − p, rotation vector of q_ref·q⁻¹), world frame.
+
+        ``mju_subQuat`` gives the rotation taking q to q_ref in q's frame; rotating it by q
+        expresses it in the world frame (both shortest-path).
+        """
+        d = self.data
+        np.subtract(self._ref_pos, d.site_xpos[self._tool], out=self._err[:3])
+        q = d.sensordata[self._s_quat : self._s_quat + 4]
+        mujoco.mju_subQuat(self._rotvec, self._ref_quat, q)
+        mujoco.mju_rotVecQuat(self._err[3:], self._rotvec, q)
+
+
+def critical_damping(stiffness: float, mass: float, ratio: float = 1.0) -> float:
+    """Damping giving ``ratio`` of critical damping for a mass on a spring."""
+    return 2.0 * ratio * math.sqrt(stiffness * mass)

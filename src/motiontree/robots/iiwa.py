@@ -1,0 +1,193 @@
+"""The simulated KUKA LBR iiwa 7 R800 holding the piston, joint-torque controlled at 1 kHz.
+
+Control law (operational-space impedance with gravity compensation):
+
+    τ = Jᵀ [K e + D (v_ref − J q̇)] + c(q, q̇) + (I − Jᵀ J̄ᵀ) τ₀,
+    J̄ = M⁻¹ Jᵀ Λ,   Λ = (J M⁻¹ Jᵀ)⁻¹,   τ₀ = K_q (q_home − q) − D_q q̇,
+
+where e is the pose error to the reference (position, rotation vector), c the Coriolis
+and gravity torques (MuJoCo's ``qfrc_bias``, payload included) and τ₀ a null-space posture
+task keeping the elbow near the start posture. D is chosen per step from the diagonal of
+Λ for the requested damping ratio, so the tracking behaves the same across the workspace.
+The wrist pin is an unactuated degree of freedom of M, so Λ is the true task inertia with
+the rod free to swing.
+
+Example::
+
+    robot = IiwaSim(start_position=[0.55, 0.05, 0.5])
+    robot.command(Reference(position=[0.55, 0.0, 0.45]))
+    robot.step(2000)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from motiontree.robots._backend import SimRobotBase
+from motiontree.robots.interface import Vec
+from motiontree.sim.errors import IkError, SimulationError
+from motiontree.sim.mjcf_robots import IIWA_JOINT_LIMITS_RAD
+from motiontree.sim.params import PistonSceneParams
+from motiontree.sim.scene import PistonScene, RobotKind
+
+IIWA_SEED_POSTURE_RAD = (0.0, 0.38, 0.0, 1.13, 0.0, 1.62, 0.0)
+"""Elbow-up posture with the flange pointing down near the block; the IK starts here."""
+
+
+@dataclass(frozen=True)
+class IiwaGains:
+    """Cartesian impedance of the iiwa (the KUKA allows up to 5000 N/m and 300 N m/rad)."""
+
+    stiffness_n_per_m: float = 4000.0
+    rotational_stiffness_nm_per_rad: float = 250.0
+    damping_ratio: float = 0.9
+    nullspace_stiffness_nm_per_rad: float = 10.0
+    nullspace_damping_nms_per_rad: float = 1.0
+    dynamics_refresh_steps: int = 10
+    """Control periods between refreshes of Λ, the damping and the null-space projector."""
+
+
+class IiwaSim(SimRobotBase):
+    """The iiwa backend: track a :class:`Reference`, report a :class:`RobotState`."""
+
+    kind: RobotKind = "iiwa"
+
+    def __init__(
+        self,
+        scene: PistonScene | None = None,
+        params: PistonSceneParams | None = None,
+        *,
+        start_position: Vec | None = None,
+        gains: IiwaGains | None = None,
+    ) -> None:
+        self.gains = gains if gains is not None else IiwaGains()
+        super().__init__(scene, params, start_position=start_position)
+
+    def _init_controller(self) -> None:
+        m, g = self.model, self.gains
+        self._arm = np.array([m.jnt_dofadr[m.joint(f"iiwa_j{i}").id] for i in range(1, 8)])
+        self._arm_q = np.array([m.jnt_qposadr[m.joint(f"iiwa_j{i}").id] for i in range(1, 8)])
+        nv = m.nv
+        kt, kr = g.stiffness_n_per_m, g.rotational_stiffness_nm_per_rad
+        self._k = np.array([kt, kt, kt, kr, kr, kr])
+        self._minv_jt = np.zeros((6, nv))
+        self._lam = np.zeros((6, 6))
+        self._f = np.zeros(6)
+        self._kerr = np.zeros(6)
+        self._dvec = np.zeros(6)
+        self._tau = np.zeros(nv)
+        self._tau0 = np.zeros(7)
+        self._dqv = np.zeros(7)
+        self._tau_null = np.zeros(7)
+        self._null_t = np.eye(7)
+        self._kq = g.nullspace_stiffness_nm_per_rad
+        self._dq = g.nullspace_damping_nms_per_rad
+        self._refresh = max(1, int(g.dynamics_refresh_steps))
+        self._countdown = 0
+        if not (
+            np.array_equal(self._arm, np.arange(7)) and np.array_equal(self._arm_q, np.arange(7))
+        ):
+            raise SimulationError("IiwaSim: the arm joints must be the model's first 7 dofs")
+        self._q_home = np.array(IIWA_SEED_POSTURE_RAD)
+        self._lo = m.actuator_ctrlrange[:, 0].copy()
+        self._hi = m.actuator_ctrlrange[:, 1].copy()
+        self._two_zeta = 2.0 * g.damping_ratio
+
+    # --- start posture ------------------------------------------------------------------
+    def _place(self, position: Vec) -> None:
+        q = self.solve_ik(position)
+        self.data.qpos[self._arm_q] = q
+        self._q_home = q.copy()
+        self._countdown = 0
+
+    def solve_ik(
+        self, position: Vec, quaternion: Vec | None = None, *, iterations: int = 200
+    ) -> Vec:
+        """Joint angles putting the tool at ``position`` (upright unless ``quaternion``).
+
+        Damped least squares from :data:`IIWA_SEED_POSTURE_RAD`, within the joint limits;
+        raises :class:`IkError` if the pose is out of reach.
+        """
+        m = self.model
+        d = mujoco.MjData(m)
+        d.qpos[self._arm_q] = IIWA_SEED_POSTURE_RAD
+        target_q = np.array([1.0, 0.0, 0.0, 0.0] if quaternion is None else quaternion, float)
+        target_p = np.asarray(position, dtype=float)
+        jac = np.zeros((6, m.nv))
+        err = np.zeros(6)
+        qn, qe = np.zeros(4), np.zeros(4)
+        lim = np.array(IIWA_JOINT_LIMITS_RAD) * 0.98
+        for _ in range(iterations):
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            err[:3] = target_p - d.site_xpos[self._tool]
+            cur = np.zeros(4)
+            mujoco.mju_mat2Quat(cur, d.site_xmat[self._tool])
+            mujoco.mju_negQuat(qn, cur)
+            mujoco.mju_mulQuat(qe, target_q, qn)
+            if qe[0] < 0:
+                qe = -qe
+            rv = np.zeros(3)
+            mujoco.mju_quat2Vel(rv, qe, 1.0)
+            err[3:] = rv
+            if np.linalg.norm(err[:3]) < 1e-7 and np.linalg.norm(err[3:]) < 1e-6:
+                return np.array(d.qpos[self._arm_q])
+            mujoco.mj_jacSite(m, d, jac[:3], jac[3:], self._tool)
+            ja = jac[:, self._arm]
+            dq = ja.T @ np.linalg.solve(ja @ ja.T + 1e-4 * np.eye(6), err)
+            q = np.clip(d.qpos[self._arm_q] + dq, -lim, lim)
+            d.qpos[self._arm_q] = q
+        raise IkError(f"IiwaSim: no IK solution for tool position {target_p.tolist()}")
+
+    # --- 1 kHz control --------------------------------------------------------------------
+    def _refresh_dynamics(self) -> None:
+        """Λ, the per-axis damping and the null-space projector (posture-dependent terms).
+
+        Refreshed every ``dynamics_refresh_steps`` control periods: the arm moves well under
+        a millimetre in that time at MG speeds, and skipping the 6x6 inverse on the other
+        steps is what keeps the 1 kHz loop close to MuJoCo's own step cost.
+        """
+        m, d = self.model, self.data
+        jac, minv_jt, lam = self._jac, self._minv_jt, self._lam
+        mujoco.mj_solveM(m, d, minv_jt, jac)  # rows of J M⁻¹
+        lam[:] = np.linalg.inv(jac @ minv_jt.T)  # Λ = (J M⁻¹ Jᵀ)⁻¹
+        # D = 2ζ sqrt(K Λ_ii): the requested damping ratio whatever the arm's posture.
+        self._dvec[:] = self._two_zeta * np.sqrt(self._k * np.diagonal(lam))
+        # Dynamically consistent Nᵀ = I − Jᵀ J̄ᵀ with J̄ᵀ = Λ J M⁻¹ (restricted to the arm).
+        nt = np.eye(m.nv) - jac.T @ (lam @ minv_jt)
+        self._null_t[:] = nt[:7, :7]
+
+    def _apply_control(self) -> None:
+        m, d = self.model, self.data
+        jac = self._jac
+        mujoco.mj_jacSite(m, d, jac[:3], jac[3:], self._tool)
+        self._countdown -= 1
+        if self._countdown <= 0:
+            self._refresh_dynamics()
+            self._countdown = self._refresh
+        self._pose_error()
+        f = self._f
+        np.dot(jac, d.qvel, out=self._twist)
+        np.subtract(self._ref_twist, self._twist, out=f)
+        f *= self._dvec
+        np.multiply(self._k, self._err, out=self._kerr)
+        f += self._kerr
+        tau = self._tau
+        np.dot(jac.T, f, out=tau)
+        tau += d.qfrc_bias
+        # Null-space posture task τ₀ = K_q (q_home − q) − D_q q̇ on the 7 arm joints (the
+        # model's first 7 dofs; the wrist pin comes after them).
+        tau0 = self._tau0
+        np.subtract(self._q_home, d.qpos[:7], out=tau0)
+        tau0 *= self._kq
+        np.multiply(d.qvel[:7], self._dq, out=self._dqv)
+        tau0 -= self._dqv
+        np.dot(self._null_t, tau0, out=self._tau_null)
+        arm_tau = tau[:7]
+        arm_tau += self._tau_null
+        ctrl = d.ctrl
+        np.minimum(arm_tau, self._hi, out=ctrl)
+        np.maximum(ctrl, self._lo, out=ctrl)

@@ -1,0 +1,129 @@
+"""The robot interface: state in, reference out — the contract the MG and the tree code to.
+
+Units: metres, seconds, newtons; quaternions are (w, x, y, z) and rotate tool → world.
+The tool point is the piston-head centre. A backend steps its physics by one control
+period per :meth:`Robot.step`, computing joint torques at 1 kHz from the latest
+:class:`Reference`.
+
+Example::
+
+    robot = IiwaSim()
+    robot.reset()
+    s = robot.state()
+    robot.command(Reference(position=s.position + [0, 0, 0.05], quaternion=s.quaternion))
+    robot.step(1000)  # one second of simulated time
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from motiontree.sim.errors import SimulationError
+
+Vec = NDArray[np.float64]
+
+
+class ReferenceError(SimulationError, ValueError):
+    """A :class:`Reference` has the wrong shape or a non-finite value; names the field."""
+
+    def __init__(self, field_name: str, reason: str) -> None:
+        self.field = field_name
+        self.reason = reason
+        super().__init__(f"Reference: field '{field_name}': {reason}")
+
+
+def _vec(name: str, value: ArrayLike, n: int) -> Vec:
+    arr = np.array(value, dtype=float)
+    if arr.shape != (n,):
+        raise ReferenceError(name, f"needs {n} values, got shape {np.shape(value)}")
+    # A NaN/inf (or an absurd 1e300) makes the plain-float sum non-finite. References are
+    # built at 1 kHz, so the check avoids numpy's per-call overhead.
+    if not math.isfinite(sum(arr.tolist())):
+        raise ReferenceError(name, "contains a non-finite value")
+    return arr
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """What a real robot reports, once per control period.
+
+    ``wrench`` is force (N) then torque (N m) that the ENVIRONMENT exerts on the tool,
+    expressed at the tool point in the world frame, as measured by the flange
+    force/torque sensor with the static weight of the held payload compensated: F_d of
+    the MG's eq. (1). When the rod swings the sensor honestly sees its dynamics.
+    """
+
+    time_s: float
+    position: Vec
+    quaternion: Vec
+    linear_velocity: Vec
+    angular_velocity: Vec
+    wrench: Vec
+
+    @property
+    def force(self) -> Vec:
+        return self.wrench[:3]
+
+    @property
+    def torque(self) -> Vec:
+        return self.wrench[3:]
+
+    @property
+    def force_norm_n(self) -> float:
+        """The paper's WrenchNorm / ForceNorm condition input."""
+        return float(np.linalg.norm(self.wrench[:3]))
+
+
+@dataclass(frozen=True)
+class Reference:
+    """The pose and twist a backend tracks (from the MG at 1 kHz), world frame.
+
+    Inputs are validated and copied; a bad one raises :class:`ReferenceError`.
+    """
+
+    position: Vec
+    quaternion: Vec = field(default_factory=lambda: np.array([1.0, 0.0, 0.0, 0.0]))
+    linear_velocity: Vec = field(default_factory=lambda: np.zeros(3))
+    angular_velocity: Vec = field(default_factory=lambda: np.zeros(3))
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "position", _vec("position", self.position, 3))
+        q = _vec("quaternion", self.quaternion, 4)
+        w, x, y, z = q.tolist()
+        norm = math.sqrt(w * w + x * x + y * y + z * z)
+        if norm < 1e-9:
+            raise ReferenceError("quaternion", "has zero norm")
+        if abs(norm - 1.0) > 1e-12:
+            q /= norm
+        object.__setattr__(self, "quaternion", q)
+        object.__setattr__(
+            self, "linear_velocity", _vec("linear_velocity", self.linear_velocity, 3)
+        )
+        object.__setattr__(
+            self, "angular_velocity", _vec("angular_velocity", self.angular_velocity, 3)
+        )
+
+
+@runtime_checkable
+class Robot(Protocol):
+    """A robot that tracks a Cartesian reference and reports its state (see module doc)."""
+
+    control_dt_s: float
+
+    def reset(self) -> None:
+        """Return to the start configuration; time restarts at 0."""
+
+    def state(self) -> RobotState:
+        """The measured state now."""
+        ...
+
+    def command(self, ref: Reference) -> None:
+        """Set the reference tracked from the next :meth:`step` on."""
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` control periods, applying the latest command."""
