@@ -89,3 +89,8 @@ def test_ensure_safe_raises_unsafe_motion_config_naming_the_field() -> None:
         ensure_safe(MotionConfig(k=(1e9, 1.0, 1.0)), P, source="Align")
     assert err.value.field == "k_1" and err.value.source == "Align"
     ensure_safe(MotionConfig(), P)  # clean config: no exception
+
+
+def test_weight_feedforward_beyond_f_max_is_a_warning() -> None:
+    cfg = MotionConfig(F_w=(0.0, 0.0, D.force_max_n * 1.1))
+    assert codes(cfg) == [("warning", "weight_beyond_limit", "F_w")]

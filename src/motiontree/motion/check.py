@@ -36,6 +36,7 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
     Errors: a non-positive limit; an under-damped axis (k_i >= b²/4m, κ_i >= b_r²/4I,
     §II); a constant force/torque beyond F_max/T_max (it can never be delivered).
     Warnings: an excitation whose peak exceeds F_max/T_max (saturation will clip it);
+    a weight feed-forward F_w beyond F_max;
     zero stiffness on an axis with a constant force/torque (the reference drifts at
     c/b until contact — intended for guarded motion, dangerous otherwise).
     """
@@ -56,6 +57,19 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
     if issues:
         return issues
     d = derive(config, platform)
+    weight = math.sqrt(sum(f * f for f in config.F_w))
+    if weight > d.force_max_n:
+        # F_w bypasses the saturation of eq. (3): beyond F_max only the a_max clamp holds it
+        issues.append(
+            Issue(
+                "warning",
+                "weight_beyond_limit",
+                "F_w",
+                f"|F_w| = {weight:.6g} N exceeds F_max = {d.force_max_n:.6g} N",
+                value=weight,
+                bound=d.force_max_n,
+            )
+        )
     _axis_checks(
         issues,
         "k",
