@@ -315,3 +315,17 @@ def test_fuzz_only_definition_errors_escape(doc: object) -> None:
         assert e.reason and e.file == "<python>"  # a located error, never a crash
     else:
         assert tree.root.path == tree.paths()[0]
+
+
+def test_documented_example_loads() -> None:
+    from pathlib import Path
+
+    from motiontree.tree.examples import example_world
+
+    doc = Path(__file__).parents[2] / "docs" / "tree-format.md"
+    text = doc.read_text().split("## Full example")[1].split("```yaml\n")[1].split("```")[0]
+    world = example_world()
+    world.add(WorldObject(world.next_id(), "Tool", "src", {"WrenchNorm": 0.0}))  # type: ignore[attr-defined]
+    tree = load_tree_text(text, _lib(), file="tree-format.md", world=world)
+    assert tree.tick(0.0) is Status.RUNNING
+    assert tree.node("Insert/Config/ForceSuccess/Timeout/CheckCollision").status is Status.FAILURE

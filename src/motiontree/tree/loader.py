@@ -385,7 +385,9 @@ class _Builder:
         else:
             self._check_keys(spec, INSTANCE_KEYS | {"skill"}, path)
         pname = d.get("processor")
-        factory = PROCESSORS.get(str(pname))
+        if not isinstance(pname, str):
+            pname = repr(pname)  # the fuzzer found lists here; report them, never crash
+        factory = PROCESSORS.get(pname)
         if factory is None:
             self.err(f"unknown processor {pname!r}; known: {sorted(PROCESSORS)}"
                      + (" (decorators use 'decorator:')" if pname in DECORATORS else ""),
