@@ -5,6 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from motiontree.tree import (
     BlackboardTypeError,
@@ -131,3 +133,31 @@ def test_function_decorator_makes_a_primitive_class() -> None:
 def test_on_tick_must_be_overridden() -> None:
     with pytest.raises(NotImplementedError):
         Tree(Primitive("bare")).tick(0.0)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.one_of(st.none(), st.integers(-5, 5)), min_size=1, max_size=8))
+def test_rightmost_writer_wins_for_any_layout(values: list[int | None]) -> None:
+    # None = a leaf that only reads; the last writer (left to right) decides the tick's output
+    kids: list[Primitive] = [Writer(f"w{i}", params={"value": v}) if v is not None
+                             else Counter(f"r{i}") for i, v in enumerate(values)]
+    tree = Tree(Skill("root", ParallelFf(), children=kids))
+    tree.tick(0.0)
+    writers = [v for v in values if v is not None]
+    assert tree.blackboard.data.get("out") == (writers[-1] if writers else None)
+
+
+def test_primitive_resolves_object_params_against_the_world() -> None:
+    from motiontree.world.model import WorldModel, WorldObject
+
+    class Grip(Primitive):
+        params = (ParamSpec("target", "object", default="peg"),)
+
+        def on_tick(self, ctx: TickContext) -> Status:
+            return Status.SUCCESS if self.resolve("target") is not None else Status.FAILURE
+
+    world = WorldModel()
+    tree = Tree(Grip(), world=world)
+    assert tree.tick(0.0) is Status.FAILURE
+    world.add(WorldObject(world.next_id(), "Peg", "peg", {}))
+    assert tree.tick(0.1) is Status.SUCCESS

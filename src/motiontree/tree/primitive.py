@@ -72,6 +72,11 @@ class Primitive(Node):
     def __setitem__(self, param: str, value: Any) -> None:
         self.values[param] = value
 
+    def resolve(self, param: str) -> Any:
+        """The world object an ``object`` param is bound to *now* (None when unbound)."""
+        cctx = self._cond_ctx
+        return cctx.resolve(param) if cctx is not None else None
+
     def _start(self, ctx: TickContext) -> None:
         self.on_start(ctx)
 
