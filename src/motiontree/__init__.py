@@ -1,3 +1,3 @@
-"""motiontree: extended Behavior Trees that superpose motion primitives into one motion generator."""
+"""motiontree: extended Behavior Trees superposing motion primitives into one motion generator."""
 
 __version__ = "0.1.0"
