@@ -89,7 +89,8 @@ class NodeConditionContext:
         return values[param] if param in values else self._tick.data.get(param)
 
     def resolve(self, param: str) -> Any:
-        v = self.value(param)
+        values = self._node.values
+        v = values[param] if param in values else self._tick.data.get(param)
         if v is None or hasattr(v, "label"):
             return v
         world = self._tick.world

@@ -168,7 +168,10 @@ class Node:
         elif status is RUNNING:
             for local, key, _ in links:
                 values[local] = data[key]
-        return self._set(ctx, old, status)
+        self.status = status
+        if ctx.listeners and old is not status:
+            ctx.emit("status", self, old, status)
+        return status
 
     def _set(self, ctx: TickContext, old: Status, new: Status) -> Status:
         self.status = new
@@ -178,7 +181,11 @@ class Node:
 
     def _conditions_hold(self, conds: tuple[ConditionLike, ...]) -> bool:
         cctx = self._cond_ctx
-        return all(c.evaluate(cctx) for c in conds)
+        # a plain loop: cheaper than all() over a generator on the tick path
+        for c in conds:  # noqa: SIM110
+            if not c.evaluate(cctx):
+                return False
+        return True
 
     def check_pre(self, ctx: TickContext) -> bool:
         """Pull params and evaluate the pre-conditions without ticking (used by procedures)."""

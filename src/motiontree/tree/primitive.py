@@ -62,6 +62,13 @@ class Primitive(Node):
             specs=cls.params, skill_type=skill_type or cls.__name__,
         )
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        # bind the user hooks straight into the tick path: one Python call less per hook
+        cls._start = cls.on_start  # type: ignore[method-assign]
+        cls._body = cls.on_tick  # type: ignore[method-assign]
+        cls._end = cls.on_end  # type: ignore[method-assign]
+
     @property
     def kind(self) -> str:
         return "primitive"
