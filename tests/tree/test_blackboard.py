@@ -50,3 +50,18 @@ def test_snapshot_is_a_copy() -> None:
     snap = bb.snapshot()
     bb["x"] = 2
     assert snap == {"x": 1} and len(bb) == 1 and list(bb) == ["x"] and "x" in bb
+
+
+def test_mutable_defaults_are_not_shared_between_trees() -> None:
+    from motiontree.tree import ParamSpec, Primitive, Status, TickContext
+
+    class Append(Primitive):
+        params = (ParamSpec("items", "list", default=[]),)
+
+        def on_tick(self, ctx: TickContext) -> Status:
+            self["items"].append(1)
+            return Status.RUNNING
+
+    a, b = Tree(Append()), Tree(Append())
+    a.tick(0.0)
+    assert (a.blackboard["items"], b.blackboard["items"], Append.params[0].default) == ([1], [], [])

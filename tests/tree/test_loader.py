@@ -329,3 +329,26 @@ def test_documented_example_loads() -> None:
     tree = load_tree_text(text, _lib(), file="tree-format.md", world=world)
     assert tree.tick(0.0) is Status.RUNNING
     assert tree.node("Insert/Config/ForceSuccess/Timeout/CheckCollision").status is Status.FAILURE
+
+
+def test_hold_condition_from_yaml_preempts() -> None:
+    world = _world()
+    tree = _load("""\
+        params: {src: {type: object, default: src}}
+        tree:
+          skill: Counter
+          hold: {property: [src, WrenchNorm, "<", 5.0]}
+    """, world)
+    assert tree.tick(0.0) is Status.RUNNING
+    world.set_property(world.by_label("src").id, "WrenchNorm", 6.0)
+    assert tree.tick(0.1) is Status.FAILURE
+
+
+def test_threshold_reference_to_undeclared_param() -> None:
+    e = _error("""\
+        params: {src: {type: object, default: src}}
+        tree:
+          skill: Counter
+          pre: {property: [src, WrenchNorm, ">", "$nope"]}
+    """, _world())
+    assert e.field == "pre" and "nope" in e.reason and e.line == 4

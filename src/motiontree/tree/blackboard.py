@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterator
 from typing import Any
 
@@ -44,7 +45,8 @@ class Blackboard:
             self.types[key] = type_name
             self._checkers[key] = make_checker(type_name)
         if key not in self.data or self.data[key] is None:
-            self.set(key, value)
+            # defaults come from shared ParamSpecs: copy mutable ones so trees never share them
+            self.set(key, copy.deepcopy(value) if isinstance(value, list | dict) else value)
 
     def checker(self, key: str) -> Checker:
         """The type predicate of ``key``."""
