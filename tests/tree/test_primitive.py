@@ -14,6 +14,7 @@ from motiontree.tree import (
     ParamSpec,
     Primitive,
     Skill,
+    SkillExecutionError,
     Status,
     TickContext,
     Tree,
@@ -131,8 +132,25 @@ def test_function_decorator_makes_a_primitive_class() -> None:
 
 
 def test_on_tick_must_be_overridden() -> None:
-    with pytest.raises(NotImplementedError):
+    with pytest.raises(SkillExecutionError) as e:
         Tree(Primitive("bare")).tick(0.0)
+    assert isinstance(e.value.__cause__, NotImplementedError) and e.value.node_path == "bare"
+
+
+def test_failing_hook_and_non_status_result_name_the_node() -> None:
+    class Boom(Primitive):
+        def on_tick(self, ctx: TickContext) -> Status:
+            raise ZeroDivisionError("bad")
+
+    class NotAStatus(Primitive):
+        def on_tick(self, ctx: TickContext) -> Status:
+            return True  # type: ignore[return-value]
+
+    tree = Tree(Skill("root", ParallelFf(), children=[Boom("B")]))
+    with pytest.raises(SkillExecutionError, match="skill root/B: ZeroDivisionError: bad"):
+        tree.tick(0.0)
+    with pytest.raises(SkillExecutionError, match="not a Status"):
+        Tree(NotAStatus()).tick(0.0)
 
 
 @settings(max_examples=50, deadline=None)

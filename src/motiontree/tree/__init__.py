@@ -25,6 +25,7 @@ from motiontree.tree.decorators import (
 from motiontree.tree.errors import (
     BlackboardKeyError,
     BlackboardTypeError,
+    SkillExecutionError,
     TreeDefinitionError,
     TreeError,
     TreeValidationError,
@@ -82,6 +83,7 @@ __all__ = [
     "SerialStar",
     "SimClock",
     "Skill",
+    "SkillExecutionError",
     "SkillLibrary",
     "Status",
     "TickContext",

@@ -76,3 +76,15 @@ class BlackboardKeyError(TreeError, KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0]) if self.args else "unknown blackboard key"
+
+
+class SkillExecutionError(TreeError):
+    """A primitive's hook (``on_start``/``on_tick``/``on_end``) raised; names the node path.
+
+    The original exception is ``__cause__``; the tree is left as it was at the failure.
+    """
+
+    def __init__(self, node_path: str, error: BaseException) -> None:
+        self.node_path = node_path
+        self.error = error
+        super().__init__(f"skill {node_path}: {type(error).__name__}: {error}")

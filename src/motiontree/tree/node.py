@@ -16,7 +16,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from typing import Any, ClassVar
 
 from motiontree.tree.context import ConditionLike, NodeConditionContext, TickContext
-from motiontree.tree.errors import BlackboardTypeError
+from motiontree.tree.errors import BlackboardTypeError, SkillExecutionError, TreeError
 from motiontree.tree.params import Checker, ParamSpec
 from motiontree.tree.status import FAILURE, IDLE, RUNNING, SUCCESS, Status
 
@@ -133,28 +133,35 @@ class Node:
         for local, key, _ in links:
             values[local] = data[key]
         old = self.status
-        if old is not RUNNING:
-            for local, key, v in self._writes:
-                data[key] = v
-                values[local] = v
-            if self.pre and not self._conditions_hold(self.pre):
-                # pre-condition failed at activation: FAILURE without ticking the body
+        try:
+            if old is not RUNNING:
+                for local, key, v in self._writes:
+                    data[key] = v
+                    values[local] = v
+                if self.pre and not self._conditions_hold(self.pre):
+                    # pre-condition failed at activation: FAILURE without ticking the body
+                    return self._set(ctx, old, FAILURE)
+                self._start(ctx)
+                if ctx.listeners:
+                    ctx.emit("activate", self, old, RUNNING)
+            elif self.hold and not self._conditions_hold(self.hold):
+                # hold condition false while running: preempt the body (SkiROS2-style extension)
+                self._end(ctx, True)
                 return self._set(ctx, old, FAILURE)
-            self._start(ctx)
-            if ctx.listeners:
-                ctx.emit("activate", self, old, RUNNING)
-        elif self.hold and not self._conditions_hold(self.hold):
-            # hold condition false while running: preempt the body (SkiROS2-style extension)
-            self._end(ctx, True)
-            return self._set(ctx, old, FAILURE)
-        status = self._body(ctx)
-        if status is not RUNNING:
-            if not self.pushes:
-                for local, key, _ in links:
-                    values[local] = data[key]
-            if status is SUCCESS and self.post and not self._conditions_hold(self.post):
-                status = FAILURE
-            self._end(ctx, False)
+            status = self._body(ctx)
+            if status.__class__ is not Status:
+                raise TypeError(f"the tick returned {status!r}, not a Status")
+            if status is not RUNNING:
+                if not self.pushes:
+                    for local, key, _ in links:
+                        values[local] = data[key]
+                if status is SUCCESS and self.post and not self._conditions_hold(self.post):
+                    status = FAILURE
+                self._end(ctx, False)
+        except TreeError:
+            raise
+        except Exception as e:  # a user hook failed: say which node, keep the cause
+            raise SkillExecutionError(self.path, e) from e
         if self.pushes:
             for local, key, check in links:
                 v = values[local]
