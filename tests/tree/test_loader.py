@@ -352,3 +352,31 @@ def test_threshold_reference_to_undeclared_param() -> None:
           pre: {property: [src, WrenchNorm, ">", "$nope"]}
     """, _world())
     assert e.field == "pre" and "nope" in e.reason and e.line == 4
+
+
+def test_unused_definitions_are_validated_too() -> None:
+    e = _error("""\
+        skills:
+          Spare: {primitive: Counter, params: {n: many}}
+          Needs: {primitive: Contribute}
+        tree: {skill: Counter}
+    """)
+    assert (e.node_path, e.field, e.line) == ("skills/Spare", "params.n", 2)
+
+
+@pytest.mark.parametrize(("obj", "chosen"), [("hole", "Tight"), ("ghost", "Loose")])
+def test_procedure_from_yaml_chooses_by_pre_conditions(obj: str, chosen: str) -> None:
+    tree = _load(f"""\
+        skills:
+          Tight:
+            type: Grip
+            params: {{target: {{type: object, default: {obj}}}}}
+            processor: Sequence
+            pre: {{is_grounded: target}}
+            children: [Counter]
+          Loose: {{type: Grip, primitive: Counter}}
+        tree: {{procedure: Grip}}
+    """)
+    tree.world = _world()
+    tree.tick(0.0)
+    assert tree.node(f"Grip/{chosen}").status is Status.RUNNING

@@ -101,6 +101,7 @@ class _Builder:
         self.by_type: dict[str, list[str]] = {}
         self.key_types: dict[str, tuple[str, str]] = {}
         self.key_specs: dict[str, ParamSpec] = {}
+        self.used: set[str] = set()
 
     def err(self, reason: str, *, line: int = 0, path: str = "", field: str = "") -> None:
         self.errors.append(
@@ -131,7 +132,14 @@ class _Builder:
         if "tree" not in doc:
             self.err("missing 'tree' (the root node)", line=line_of(doc, 1), field="tree")
             return None
-        return self.node(doc["tree"], "", (), frozenset(self.tree_params), _kline(doc, "tree"))
+        root = self.node(doc["tree"], "", (), frozenset(self.tree_params), _kline(doc, "tree"))
+        # definitions the tree never instantiates are still checked, so errors do not wait
+        # until someone uses them; required params cannot be judged there (no call site)
+        for name in self.defs:
+            if name not in self.used:
+                self._skill(name, _as_loc({"skill": name}, _kline(skills, name)),
+                            f"skills/{name}", (), _ANY_KEY, _kline(skills, name))
+        return root
 
     def _collect_def(self, name: str, d: Any, line: int) -> None:
         path = f"skills/{name}"
@@ -226,6 +234,7 @@ class _Builder:
                      path=path, field="skill")
             return None
         d = self.defs.get(label)
+        self.used.add(label)
         if d is None:
             if label in self.registry:
                 return self._primitive(label, _as_loc({}, line), spec, path, keys, line, label)
@@ -460,6 +469,20 @@ class _Builder:
             self.err(str(e), line=line, path=path, field=",".join(argtypes))
             return None
         return Skill(str(spec.get("name") or dname), proc, children=child)
+
+
+class _AnyKey(frozenset[str]):
+    """Stands for "every blackboard key may be provided" when a definition is checked
+    without a call site."""
+
+    def __contains__(self, key: object) -> bool:
+        return True
+
+    def __or__(self, other: Any) -> _AnyKey:
+        return self
+
+
+_ANY_KEY = _AnyKey()
 
 
 def _kline(m: Any, key: Any) -> int:

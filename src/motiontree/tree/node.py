@@ -198,6 +198,8 @@ class Node:
         """Pull params and evaluate the pre-conditions without ticking (used by procedures)."""
         for local, key, _ in self._links:
             self.values[local] = ctx.data[key]
+        for local, _key, v in self._writes:
+            self.values[local] = v  # what activation would publish; the blackboard stays as is
         return self._conditions_hold(self.pre)
 
     def halt(self, ctx: TickContext) -> None:
