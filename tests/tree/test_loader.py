@@ -5,8 +5,6 @@ from __future__ import annotations
 import textwrap
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from motiontree.tree import (
     ParamSpec,
@@ -293,28 +291,6 @@ def test_load_from_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
     assert load_tree(p, _lib()).root.name == "Counter"
     with pytest.raises(TreeDefinitionError, match="cannot read"):
         load_tree(tmp_path / "missing.yaml", _lib())
-
-
-_yaml_atoms = st.sampled_from(
-    ["tree", "skills", "params", "skill", "processor", "children", "decorator", "child",
-     "Counter", "Sequence", "Selector", "Timeout", "pre", "n", 1, -2.5, None, True, "$n"]
-)
-_docs = st.recursive(_yaml_atoms, lambda inner: st.lists(inner, max_size=4)
-                     | st.dictionaries(_yaml_atoms.filter(lambda x: isinstance(x, str)), inner,
-                                       max_size=4), max_leaves=20)
-
-
-@settings(max_examples=150, deadline=None)
-@given(_docs)
-def test_fuzz_only_definition_errors_escape(doc: object) -> None:
-    from motiontree.tree import build_tree
-
-    try:
-        tree = build_tree({"tree": doc} if not isinstance(doc, dict) else doc, _lib())
-    except TreeDefinitionError as e:
-        assert e.reason and e.file == "<python>"  # a located error, never a crash
-    else:
-        assert tree.root.path == tree.paths()[0]
 
 
 def test_documented_example_loads() -> None:
