@@ -356,3 +356,31 @@ def test_procedure_from_yaml_chooses_by_pre_conditions(obj: str, chosen: str) ->
     tree.world = _world()
     tree.tick(0.0)
     assert tree.node(f"Grip/{chosen}").status is Status.RUNNING
+
+
+def test_remap_on_a_compound_reaches_conditions_in_its_subtree() -> None:
+    world = _world()
+    world.add(WorldObject(world.next_id(), "Tool", "src2", {"WrenchNorm": 50.0}))
+    tree = _load("""\
+        params:
+          src: {type: object, default: src}
+          other: {type: object, default: src2}
+        skills:
+          Check:
+            primitive: Counter
+            pre: {property: [src, WrenchNorm, ">", 10.0]}
+          Guard:
+            params: {src: object}
+            processor: Sequence
+            children: [Check]
+        tree:
+          processor: ParallelFf
+          name: Root
+          children:
+            - {decorator: ForceSuccess, child: {skill: Guard, name: Plain}}
+            - {decorator: ForceSuccess, child: {skill: Guard, name: Remapped, remap: {src: other}}}
+    """, world)
+    tree.tick(0.0)
+    assert tree.node("Root/ForceSuccess/Plain/Check").status is Status.FAILURE  # src: 0 N
+    # src -> other inside the remapped subtree: 50 N
+    assert tree.node("Root/ForceSuccess[1]/Remapped/Check").status is Status.RUNNING

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from motiontree.tree import ParamSpec, Procedure, Sequence, Skill, Status, Tree
+from motiontree.tree import ParallelFf, ParamSpec, Procedure, Sequence, Skill, Status, Tree
 
 from .helpers import Counter, F, Flag, R, S, Scripted, ticks
 
@@ -54,3 +54,16 @@ def test_procedure_halt_preempts_chosen_implementation() -> None:
     tree.tick(0.0)
     tree.halt()
     assert ("end", "a", True) in log and tree.status is Status.IDLE
+
+
+def test_compound_remap_applies_to_its_subtree() -> None:
+    inner = Skill("Inner", Sequence(), children=[Counter("c")], remap={"n": "count_inner"},
+                  specs=[ParamSpec("n", "int", 0)])
+    outer = Skill("Outer", ParallelFf(), children=[inner, Counter("d")],
+                  remap={"count_inner": "total"})
+    tree = Tree(outer)
+    tree.tick(0.0)
+    assert tree.node("Outer/Inner/c").blackboard_key("n") == "total"
+    assert tree.node("Outer/Inner").blackboard_key("n") == "total"
+    assert tree.node("Outer/d").blackboard_key("n") == "n"
+    assert (tree.blackboard["total"], tree.blackboard["n"]) == (1, 1)

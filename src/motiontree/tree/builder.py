@@ -344,7 +344,8 @@ class Builder:
         self._finish_params(specs, values, remap, path, line, keys)
         conds = self._conds([d, spec] if d is not spec else [d], specs, values, path, keys)
         children = self._children(d.get("children"), path, stack,
-                                  keys | {remap.get(n, n) for n in specs}, _kline(d, "children"))
+                                  keys | set(specs) | set(remap.values()),
+                                  _kline(d, "children"))
         if children is None or factory is None:
             return None
         if not children:

@@ -85,12 +85,15 @@ class NodeConditionContext:
 
     def value(self, param: str) -> Any:
         values = self._node.values
-        # tree-level params (thresholds) are read from the blackboard when the node lacks them
-        return values[param] if param in values else self._tick.data.get(param)
+        if param in values:
+            return values[param]
+        # tree-level params (thresholds) and enclosing skills' params come from the blackboard,
+        # under the key an enclosing remap gave them
+        return self._tick.data.get(self._node._scope.get(param, param))
 
     def resolve(self, param: str) -> Any:
         values = self._node.values
-        v = values[param] if param in values else self._tick.data.get(param)
+        v = values[param] if param in values else self.value(param)
         if v is None or hasattr(v, "label"):
             return v
         world = self._tick.world

@@ -28,8 +28,8 @@ class Node:
     or build :class:`Skill`/:class:`Procedure` nodes; they do not subclass Node directly."""
 
     __slots__ = (
-        "_cond_ctx", "_links", "_writes", "children", "consts", "hold", "name", "parent", "path",
-        "post", "pre", "remap", "skill_type", "specs", "status", "values",
+        "_cond_ctx", "_links", "_scope", "_writes", "children", "consts", "hold", "name",
+        "parent", "path", "post", "pre", "remap", "skill_type", "specs", "status", "values",
     )
 
     #: primitives push their params after the tick; compound nodes only re-read them
@@ -63,6 +63,8 @@ class Node:
         self.values: dict[str, Any] = {}
         self._links: tuple[Link, ...] = ()
         self._writes: tuple[tuple[str, str, Any], ...] = ()
+        #: blackboard renames inherited from enclosing compound skills' remaps
+        self._scope: dict[str, str] = {}
         self._cond_ctx: NodeConditionContext | None = None
 
     # ----------------------------------------------------------------- introspection

@@ -68,9 +68,20 @@ class Tree:
 
     def _assign_paths(self, node: Node, parent: Node | None, path: str) -> None:
         seen: set[int] = set()
-        stack = [(node, parent, path)]
+        empty: dict[str, str] = {}
+        stack = [(node, parent, path, empty)]
         while stack:
-            n, p, pth = stack.pop()
+            n, p, pth, scope = stack.pop()
+            n._scope = scope
+            if scope:
+                # a compound's remap applies to its whole subtree (SkiROS2 remap semantics)
+                for name in n.specs:
+                    local = n.remap.get(name, name)
+                    if local in scope:
+                        n.remap[name] = scope[local]
+            child_scope = scope
+            if n.remap and n.children:
+                child_scope = {**scope, **n.remap}
             if id(n) in seen or pth in self._nodes:
                 raise TreeDefinitionError(
                     "node used twice in the tree (a node instance may have only one parent)",
@@ -86,7 +97,8 @@ class Tree:
                 k = counts.get(c.name, 0)
                 counts[c.name] = k + 1
                 # duplicate sibling names get an index so every path is unique and stable
-                entries.append((c, n, f"{pth}/{c.name}" if k == 0 else f"{pth}/{c.name}[{k}]"))
+                entries.append((c, n, f"{pth}/{c.name}" if k == 0 else f"{pth}/{c.name}[{k}]",
+                                child_scope))
             stack.extend(reversed(entries))
 
     # ------------------------------------------------------------------ ticking
