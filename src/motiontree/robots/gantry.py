@@ -29,7 +29,7 @@ class GantryGains:
     """Impedance of the gantry's tracking controller (τ = Jᵀ(K e + D ė) + bias)."""
 
     stiffness_n_per_m: float = 4000.0
-    wrist_stiffness_nm_per_rad: float = 150.0
+    wrist_stiffness_nm_per_rad: float = 300.0
     """Deliberately soft: the compliant wrist lets the piston tilt a little in contact."""
     damping_ratio: float = 1.0
     moving_mass_kg: float = 11.0

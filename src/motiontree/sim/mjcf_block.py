@@ -27,7 +27,7 @@ BLOCK_CONTACT_CLASS = "block"
 
 
 def _f(*values: float) -> str:
-    return " ".join(f"{v:.7g}" for v in values)
+    return " ".join(f"{v:.12g}" for v in values)
 
 
 def _ring_box(

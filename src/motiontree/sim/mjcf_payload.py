@@ -67,9 +67,11 @@ def payload_xml(p: PistonSceneParams) -> str:
                      damping="{p.pin_damping_nms:.6g}" frictionloss="{p.pin_frictionloss_nm:.6g}"/>
               <inertial pos="0 0 {rod_com:.6g}" mass="{rod_m:.6g}" diaginertia="{_f(*rod_i)}"/>
               <geom name="rod" class="{PAYLOAD_CONTACT_CLASS}" type="box" mass="0"
+                    friction="{p.contact.rod_friction} 0.005 0.0001"
                     pos="0 0 {-shaft_hz:.6g}"
                     size="{_f(p.rod_half_width_m, be[1] * 0.8, shaft_hz)}" rgba="0.5 0.5 0.55 1"/>
               <geom name="big_end" class="{PAYLOAD_CONTACT_CLASS}" type="box" mass="0"
+                    friction="{p.contact.rod_friction} 0.005 0.0001"
                     pos="0 0 {-L:.6g}" size="{_f(*be)}" rgba="0.5 0.5 0.55 1"/>
               <site name="big_end_bottom" pos="0 0 {-(L + be[2]):.6g}" size="0.003"/>
             </body>

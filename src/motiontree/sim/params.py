@@ -28,12 +28,22 @@ class ContactParams:
     0.1–0.5 mm radial clearance it must not eat up.
     """
 
-    friction: float = 0.12
+    friction: float = 0.08
     solref_timeconst_s: float = 0.002
     solref_dampratio: float = 1.0
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.0005)
     margin_m: float = 0.0
     multiccd: bool = True
+    rod_friction: float = 0.3
+    """Friction of the rod and big end (dry steel on the unoiled deck/crankcase face; the
+    bore and head are oiled for assembly, hence the lower ``friction``). MuJoCo takes the
+    larger coefficient of a pair, so this applies to every rod–block contact. It is what
+    keeps a big end that landed on the deck there under the 80 N push (a wedge), instead of
+    skidding back into the bore."""
+    impratio: float = 10.0
+    """Friction-to-normal impedance ratio (elliptic cones). MuJoCo's default 1 lets a
+    resting, pushed head creep sideways under a small lateral load; 10 makes static
+    friction hold as on the real deck."""
 
 
 @dataclass(frozen=True)

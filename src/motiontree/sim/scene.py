@@ -53,7 +53,7 @@ def scene_xml(params: PistonSceneParams, robot: RobotKind) -> str:
     return f"""<mujoco model="piston_insertion_{robot}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{params.timestep_s}" integrator="implicitfast" cone="elliptic"
-          impratio="1">
+          impratio="{params.contact.impratio}">
     {flags}
   </option>
   <default>

@@ -1,0 +1,118 @@
+"""The generated scene: the bore really has the clearance, the block moves, truth reports."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from motiontree.sim.errors import SceneParameterError
+from motiontree.sim.params import PistonSceneParams
+from motiontree.sim.scene import PistonScene, scene_xml
+
+
+def _place_gantry_head(scene: PistonScene, rel_bore: np.ndarray) -> None:
+    """Put the gantry's head centre at ``rel_bore`` from the true bore opening centre."""
+    m, d = scene.model, scene.data
+    mujoco.mj_resetData(m, d)
+    mujoco.mj_forward(m, d)
+    want = scene.true_target_position() + rel_bore
+    have = d.site_xpos[scene.tool_site].copy()
+    for axis, name in enumerate(("gantry_x", "gantry_y", "gantry_z")):
+        d.qpos[m.jnt_qposadr[m.joint(name).id]] += want[axis] - have[axis]
+    mujoco.mj_forward(m, d)
+
+
+def _head_touches(scene: PistonScene) -> bool:
+    m, d = scene.model, scene.data
+    head = m.geom("head").id
+    return any(
+        head in (int(d.contact[i].geom1), int(d.contact[i].geom2)) and d.contact[i].dist < 0
+        for i in range(d.ncon)
+    )
+
+
+@pytest.fixture(scope="module")
+def scene() -> PistonScene:
+    return PistonScene(robot="gantry")
+
+
+def test_wall_faces_are_tangent_to_the_bore_circle(scene: PistonScene) -> None:
+    m, d = scene.model, scene.data
+    mujoco.mj_forward(m, d)
+    axis = scene.true_target_position()
+    p = scene.params
+    for i in range(p.n_segments):
+        g = m.geom(f"wall{i}").id
+        radial = d.geom_xmat[g].reshape(3, 3)[:, 0]  # box local x is radial
+        inner = float((d.geom_xpos[g] - axis) @ radial) - m.geom_size[g][0]
+        assert inner == pytest.approx(p.bore_radius_m, abs=1e-9)
+
+
+def test_chamfer_face_runs_from_bore_to_opening(scene: PistonScene) -> None:
+    m, d = scene.model, scene.data
+    mujoco.mj_forward(m, d)
+    p = scene.params
+    g = m.geom("chamfer0").id  # at angle 0: radial = world x
+    rot = d.geom_xmat[g].reshape(3, 3)
+    normal = rot[:, 0]  # into the material
+    face_point = d.geom_xpos[g] - normal * m.geom_size[g][0]
+    axis = scene.true_target_position()
+    for r, z in ((p.bore_radius_m, -p.chamfer_height_m), (p.opening_radius_m, 0.0)):
+        point = axis + np.array([r, 0.0, z])
+        assert float((point - face_point) @ normal) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_centred_head_fits_and_the_clearance_is_real(scene: PistonScene) -> None:
+    c = scene.params.radial_clearance_m
+    inside = np.array([0.0, 0.0, -0.03])
+    _place_gantry_head(scene, inside)
+    assert not _head_touches(scene)
+    _place_gantry_head(scene, inside + np.array([0.8 * c, 0.0, 0.0]))
+    assert not _head_touches(scene)
+    _place_gantry_head(scene, inside + np.array([c + 1e-4, 0.0, 0.0]))
+    assert _head_touches(scene)
+
+
+def test_misalignment_moves_only_the_true_target() -> None:
+    s = PistonScene(robot="gantry")
+    nominal = s.nominal_target_position()
+    s.set_misalignment((0.003, -0.002))
+    np.testing.assert_allclose(s.true_target_position(), nominal + np.array([0.003, -0.002, 0.0]))
+    np.testing.assert_allclose(s.nominal_target_position(), nominal)
+    truth = s.truth()
+    np.testing.assert_allclose(truth.block_offset_m, [0.003, -0.002, 0.0])
+    np.testing.assert_allclose(s.data.xpos[s.block_body], nominal + np.array([0.003, -0.002, 0.0]))
+
+
+@pytest.mark.parametrize("bad", [(0.001,), (0.0, float("nan")), (1.0, 2.0, 3.0, 4.0)])
+def test_bad_misalignment_is_rejected(bad: tuple[float, ...]) -> None:
+    with pytest.raises(SceneParameterError) as info:
+        PistonScene(robot="gantry").set_misalignment(bad)
+    assert info.value.field == "offset_m"
+
+
+def test_unknown_robot_is_rejected() -> None:
+    with pytest.raises(SceneParameterError) as info:
+        scene_xml(PistonSceneParams(), "ur5")  # type: ignore[arg-type]
+    assert info.value.field == "robot"
+
+
+def test_truth_at_rest_has_no_contact(scene: PistonScene) -> None:
+    mujoco.mj_resetData(scene.model, scene.data)
+    mujoco.mj_forward(scene.model, scene.data)
+    truth = scene.truth()
+    assert not truth.head_bore_contact and not truth.rod_block_contact
+    assert not truth.inserted
+    assert truth.head_depth_m < 0.0
+    assert truth.max_penetration_m == 0.0
+
+
+def test_raw_step_rate_is_measured(scene: PistonScene) -> None:
+    assert scene.measure_raw_step_rate(steps=200) > 100.0
+
+
+def test_iiwa_scene_builds_with_seven_actuated_joints() -> None:
+    s = PistonScene(robot="iiwa")
+    assert s.model.nu == 7
+    assert s.model.nv == 8  # 7 arm joints + the free wrist pin
