@@ -35,9 +35,9 @@ from pathlib import Path
 from types import TracebackType
 from typing import IO, Any, Final
 
-from mcap.exceptions import McapError
-from mcap.records import Channel, Footer, Message, Metadata
-from mcap.stream_reader import StreamReader
+from mcap.exceptions import EndOfFile, McapError
+from mcap.records import Channel, Chunk, Footer, Message, Metadata
+from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap.well_known import MessageEncoding, SchemaEncoding
 from mcap.writer import CompressionType, Writer
 
@@ -56,6 +56,13 @@ from motiontree.record.trace import TickSample
 
 _LOG = logging.getLogger(__name__)
 
+try:
+    from zstandard import ZstdError
+
+    _ZSTD_ERRORS: tuple[type[Exception], ...] = (ZstdError,)
+except ImportError:  # pragma: no cover - zstandard ships with mcap's zstd support
+    _ZSTD_ERRORS = ()
+
 METADATA_NAME: Final = "motiontree"
 DEFAULT_FLUSH_INTERVAL_S: Final = 0.5
 # Our own chunk policy decides when to cut a chunk (always between samples, so a crash never
@@ -64,8 +71,18 @@ _WRITER_CHUNK_BYTES: Final = 1 << 40
 _SEQUENCE_MOD: Final = 1 << 32  # MCAP's sequence field is uint32
 # Our chunks stay near max_chunk_bytes; a corrupt length field must not allocate gigabytes.
 _READ_RECORD_LIMIT_BYTES: Final = 64 << 20
-# What a cut-off or corrupt tail raises inside the mcap stream reader (lz4 raises RuntimeError).
-_TAIL_ERRORS: Final = (McapError, EOFError, ValueError, OSError, struct.error, RuntimeError)
+# What a cut-off or corrupt file raises inside the mcap stream reader: EndOfFile / struct.error
+# for a cut, CRCValidationError / UnicodeDecodeError (ValueErrors) and zstd / lz4 (RuntimeError)
+# errors for damaged bytes.
+_TAIL_ERRORS: Final[tuple[type[Exception], ...]] = (
+    McapError,
+    EOFError,
+    ValueError,
+    OSError,
+    struct.error,
+    RuntimeError,
+    *_ZSTD_ERRORS,
+)
 
 
 class McapRecorder:
@@ -264,7 +281,9 @@ class Recording:
     ``complete`` is False for a file without its footer (the writer was killed) or cut in the
     middle of a record; ``reason`` then says where reading stopped. ``messages_read`` counts
     the messages recovered, ``partial_samples`` the samples dropped because not all of their
-    topics were recovered.
+    topics were recovered, ``bad_chunks`` the chunks skipped for a failed CRC or
+    decompression, and ``orphan_messages`` messages skipped because the chunk declaring their
+    channel was lost.
     """
 
     path: str
@@ -274,16 +293,23 @@ class Recording:
     messages_read: int = 0
     partial_samples: int = 0
     reason: str = ""
+    bad_chunks: int = 0
+    orphan_messages: int = 0
 
 
 def _records(path: Path) -> Iterator[Any]:
-    """Yield the MCAP records of ``path``; a final ``_Truncated`` marks a cut-off file."""
+    """Yield the MCAP records of ``path``, chunks opened and CRC-checked.
+
+    A chunk that fails its CRC or does not decompress yields a ``_BadChunk`` and reading goes
+    on with the next one (its length field is intact, or the next read fails); a file that
+    ends inside a record, as a killed run leaves it, yields a final ``_Truncated``.
+    """
     try:
         stream = open(path, "rb")  # noqa: SIM115 - closed below
     except OSError as exc:
         raise RecordingFileError(str(path), f"cannot open: {exc.strerror}") from exc
     with stream:
-        reader = StreamReader(stream, record_size_limit=_READ_RECORD_LIMIT_BYTES)
+        reader = StreamReader(stream, emit_chunks=True, record_size_limit=_READ_RECORD_LIMIT_BYTES)
         records = iter(reader.records)
         first = True
         while True:
@@ -292,15 +318,21 @@ def _records(path: Path) -> Iterator[Any]:
             except StopIteration:
                 return
             except _TAIL_ERRORS as exc:
-                # EndOfFile (an McapError) or struct.error is the normal end of a killed run;
-                # a corrupt tail (bad zstd/lz4 frame, bogus length) is reported the same way.
                 if first:
                     raise RecordingFileError(str(path), f"not an MCAP file: {exc}") from exc
-                cut = isinstance(exc, EOFError | struct.error) or type(exc).__name__ == "EndOfFile"
+                cut = isinstance(exc, EndOfFile | EOFError | struct.error)
                 yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
                 return
             first = False
-            yield record
+            if isinstance(record, Chunk):
+                try:
+                    inner = breakup_chunk(record, validate_crc=True)
+                except _TAIL_ERRORS as exc:
+                    yield _BadChunk(f"{type(exc).__name__}: {exc}")
+                    continue
+                yield from inner
+            else:
+                yield record
 
 
 @dataclass(frozen=True, slots=True)
@@ -308,11 +340,19 @@ class _Truncated:
     reason: str
 
 
+@dataclass(frozen=True, slots=True)
+class _BadChunk:
+    reason: str
+
+
 def read_recording(path: str | os.PathLike[str]) -> Recording:
     """Read every complete sample of a recording, also of one cut short by a crash.
 
-    Raises :class:`RecordingFileError` when the file is missing or not MCAP, and
-    :class:`SampleFormatError` (naming file, record and field) for a malformed message.
+    Damaged chunks are skipped and counted rather than fatal: a recording is evidence of
+    what the robot did, and the rest of it is still worth reading. Logs a warning with the
+    counts when anything was lost. Raises :class:`RecordingFileError` when the file is
+    missing or not MCAP, and :class:`SampleFormatError` (naming file, record and field) for a
+    message that passed its chunk's CRC yet is not a valid sample.
     """
     where = Path(path)
     channels: dict[int, str] = {}
@@ -320,8 +360,8 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
     samples: list[TickSample] = []
     group: dict[str, dict[str, Any]] = {}
     group_key: tuple[int, int] | None = None
-    messages = partial = 0
-    complete, reason = False, "file ends without an MCAP footer"
+    messages = partial = bad_chunks = orphans = 0
+    footer, reason = False, "file ends without an MCAP footer"
 
     def close_group() -> None:
         nonlocal partial
@@ -335,6 +375,9 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
     for record in _records(where):
         if isinstance(record, _Truncated):
             reason = record.reason
+        elif isinstance(record, _BadChunk):
+            bad_chunks += 1
+            _LOG.warning("recording %s: skipped a damaged chunk (%s)", where, record.reason)
         elif isinstance(record, Channel):
             channels[record.id] = record.topic
         elif isinstance(record, Metadata) and record.name == METADATA_NAME:
@@ -342,7 +385,8 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
         elif isinstance(record, Message):
             topic = channels.get(record.channel_id)
             if topic is None:
-                raise SampleFormatError(f"{where}@{record.log_time}", "channel_id", "unknown")
+                orphans += 1
+                continue
             messages += 1
             key = (record.sequence, record.log_time)
             if key != group_key:
@@ -350,19 +394,33 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
                 group, group_key = {}, key
             group[topic] = _decode(record.data, f"{where}@{record.log_time}", topic)
         elif isinstance(record, Footer):
-            complete, reason = True, ""
+            footer, reason = True, ""
     close_group()
+    complete = footer and bad_chunks == 0 and orphans == 0 and partial == 0
     if not complete:
+        reason = reason or "damaged chunks were skipped"
         _LOG.warning(
-            "recording %s is incomplete (%s): recovered %d samples (%d messages), dropped %d "
-            "partial samples",
+            "recording %s is incomplete (%s): recovered %d samples (%d messages); dropped %d "
+            "partial samples, %d damaged chunks, %d messages of unknown channels",
             where,
             reason,
             len(samples),
             messages,
             partial,
+            bad_chunks,
+            orphans,
         )
-    return Recording(str(where), samples, metadata, complete, messages, partial, reason)
+    return Recording(
+        path=str(where),
+        samples=samples,
+        metadata=metadata,
+        complete=complete,
+        messages_read=messages,
+        partial_samples=partial,
+        reason=reason,
+        bad_chunks=bad_chunks,
+        orphan_messages=orphans,
+    )
 
 
 def read_samples(path: str | os.PathLike[str]) -> list[TickSample]:
