@@ -67,7 +67,9 @@ def test_c_settled_rod_passes_the_same_misalignment() -> None:
 
 def test_c_retry_after_lift_and_wait_succeeds_where_the_first_descent_failed() -> None:
     result = _run("C", 3.0, rod=0.1, height=0.16, t=12.0)
-    assert result.rod_wedged
+    # the rod hit the block high above the target (so the lift triggered), once
+    assert result.first_rod_contact_height_m is not None
+    assert result.first_rod_contact_height_m > 0.08
     assert result.retries == 1
     assert result.inserted
 

@@ -96,6 +96,7 @@ class SimRobotBase:
         self._ref_twist = np.zeros(6)
         self._cur_quat = np.zeros(4)
         self.command(Reference(position=self._start))
+        self._bind_views()
         self._init_controller()
         self.reset()
 
@@ -123,6 +124,22 @@ class SimRobotBase:
         mujoco.mj_step2(self.model, self.data)
         mujoco.mj_step1(self.model, self.data)
         self.data.time = 0.0
+
+    def _bind_views(self) -> None:
+        """Cache numpy views of the MjData rows read at 1 kHz (MjData never reallocates
+        them), so each period does not pay for re-creating the views."""
+        d, s = self.data, self.scene
+        self._v_state = d.sensordata[self._s_pos : self._s_pos + 13]
+        self._v_ft = d.sensordata[self._s_force : self._s_force + 6]
+        self._v_quat = d.sensordata[self._s_quat : self._s_quat + 4]
+        self._v_ft_xmat = d.site_xmat[self._ft_site]
+        self._v_ft_xpos = d.site_xpos[self._ft_site]
+        self._v_tool_xpos = d.site_xpos[self._tool]
+        self._v_tool_xmat = d.site_xmat[self._tool]
+        self._v_grip_com = d.xipos[s.gripper_body]
+        self._v_piston_com = d.xipos[s.piston_body]
+        self._v_err_pos = self._err[:3]
+        self._v_err_rot = self._err[3:]
 
     def _init_controller(self) -> None:  # pragma: no cover - subclasses
         raise NotImplementedError
@@ -166,7 +183,7 @@ class SimRobotBase:
 
     def state(self) -> RobotState:
         # framepos, framequat, framelinvel, frameangvel are consecutive in sensordata.
-        sd = self.data.sensordata[self._s_pos : self._s_pos + 13].copy()
+        sd = self._v_state.copy()
         quat = sd[3:7]
         if quat[0] < 0.0:  # q and -q are the same rotation; report w >= 0
             np.negative(quat, out=quat)
@@ -191,10 +208,8 @@ class SimRobotBase:
         centre of mass, rod hanging plumb below the pin. Plain float arithmetic: this runs
         at 1 kHz and numpy's per-call overhead would dominate.
         """
-        d = self.data
-        sd = d.sensordata
-        r = d.site_xmat[self._ft_site].tolist()
-        fx, fy, fz, tx, ty, tz = sd[self._s_force : self._s_force + 6].tolist()
+        r = self._v_ft_xmat.tolist()
+        fx, fy, fz, tx, ty, tz = self._v_ft.tolist()
         # rotate site → world (site_xmat is row-major 3x3)
         Fx = r[0] * fx + r[1] * fy + r[2] * fz
         Fy = r[3] * fx + r[4] * fy + r[5] * fz
@@ -202,19 +217,18 @@ class SimRobotBase:
         Tx = r[0] * tx + r[1] * ty + r[2] * tz
         Ty = r[3] * tx + r[4] * ty + r[5] * tz
         Tz = r[6] * tx + r[7] * ty + r[8] * tz
-        psx, psy, psz = d.site_xpos[self._ft_site].tolist()
-        ptx, pty, ptz = d.site_xpos[self._tool].tolist()
+        psx, psy, psz = self._v_ft_xpos.tolist()
+        ptx, pty, ptz = self._v_tool_xpos.tolist()
         lx, ly, lz = psx - ptx, psy - pty, psz - ptz
         # torque of the parent's force about the tool point: T_site + lever × F
         Tx += ly * Fz - lz * Fy
         Ty += lz * Fx - lx * Fz
         Tz += lx * Fy - ly * Fx
         # weight torque about the tool point, (c × (0, 0, −m g)) = (−c_y m g, c_x m g, 0)
-        s = self.scene
-        igx, igy, _ = d.xipos[s.gripper_body].tolist()
-        ipx, ipy, _ = d.xipos[s.piston_body].tolist()
+        igx, igy, _ = self._v_grip_com.tolist()
+        ipx, ipy, _ = self._v_piston_com.tolist()
         mg, mp, mr = self._m_grip, self._m_piston, self._m_rod
-        tm = d.site_xmat[self._tool].tolist()
+        tm = self._v_tool_xmat.tolist()
         pin = self._pin_below_tool_m
         cgx = (igx * mg + ipx * mp) / (mg + mp) - ptx
         cgy = (igy * mg + ipy * mp) / (mg + mp) - pty
@@ -240,11 +254,10 @@ class SimRobotBase:
         ``mju_subQuat`` gives the rotation taking q to q_ref in q's frame; rotating it by q
         expresses it in the world frame (both shortest-path).
         """
-        d = self.data
-        np.subtract(self._ref_pos, d.site_xpos[self._tool], out=self._err[:3])
-        q = d.sensordata[self._s_quat : self._s_quat + 4]
+        np.subtract(self._ref_pos, self._v_tool_xpos, out=self._v_err_pos)
+        q = self._v_quat
         mujoco.mju_subQuat(self._rotvec, self._ref_quat, q)
-        mujoco.mju_rotVecQuat(self._err[3:], self._rotvec, q)
+        mujoco.mju_rotVecQuat(self._v_err_rot, self._rotvec, q)
 
 
 def critical_damping(stiffness: float, mass: float, ratio: float = 1.0) -> float:

@@ -48,7 +48,7 @@ def _vec(name: str, value: ArrayLike, n: int) -> Vec:
     return arr
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RobotState:
     """What a real robot reports, once per control period.
 
@@ -79,7 +79,7 @@ class RobotState:
         return float(np.linalg.norm(self.wrench[:3]))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Reference:
     """The pose and twist a backend tracks (from the MG at 1 kHz), world frame.
 

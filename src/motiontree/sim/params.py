@@ -198,3 +198,15 @@ class PistonSceneParams:
     def substeps(self) -> int:
         """Physics steps per control period."""
         return round(self.control_dt_s / self.timestep_s)
+
+
+GANTRY_TIMESTEP_S = 0.001
+"""The gantry's default physics step: one step per control period keeps it >= 30x real
+time for sweeps; the iiwa keeps the finer 0.5 ms default for contact fidelity."""
+
+
+def default_params(robot: str) -> PistonSceneParams:
+    """The default scene parameters for ``robot`` ("iiwa" or "gantry")."""
+    if robot == "gantry":
+        return PistonSceneParams(timestep_s=GANTRY_TIMESTEP_S)
+    return PistonSceneParams()

@@ -24,7 +24,7 @@ from motiontree.sim.errors import ModelBuildError, SceneParameterError
 from motiontree.sim.mjcf_block import BLOCK_CONTACT_CLASS, _f, block_body_xml
 from motiontree.sim.mjcf_payload import PAYLOAD_CONTACT_CLASS, payload_xml
 from motiontree.sim.mjcf_robots import gantry_xml, iiwa_xml
-from motiontree.sim.params import PistonSceneParams
+from motiontree.sim.params import PistonSceneParams, default_params
 from motiontree.sim.truth import Truth
 
 RobotKind = Literal["iiwa", "gantry"]
@@ -106,7 +106,7 @@ class PistonScene:
     """
 
     def __init__(self, params: PistonSceneParams | None = None, robot: RobotKind = "iiwa") -> None:
-        self.params = params if params is not None else PistonSceneParams()
+        self.params = params if params is not None else default_params(robot)
         self.robot_kind: RobotKind = robot
         self.xml = scene_xml(self.params, robot)
         try:
@@ -123,6 +123,11 @@ class PistonScene:
         self.big_end_site = m.site("big_end_bottom").id
         self.pin_qpos = int(m.jnt_qposadr[m.joint("pin").id])
         self.pin_dof = int(m.jnt_dofadr[m.joint("pin").id])
+        if not (
+            self.piston_body == self.gripper_body + 1 and self.rod_body == self.gripper_body + 2
+        ):
+            raise ModelBuildError("payload bodies must be gripper, piston, rod in this order")
+        self._v_ext = self.data.cfrc_ext[self.gripper_body : self.gripper_body + 3]
         self._nominal = np.array(self.params.deck_center_m, dtype=float)
         self._offset = np.zeros(3)
         self._yaw = 0.0
@@ -165,13 +170,11 @@ class PistonScene:
         ``cfrc_ext`` holds each body's external (contact) wrench; it is filled because the
         scene has a force sensor (MuJoCo then runs ``mj_rnePostConstraint``).
         """
-        ext = self.data.cfrc_ext
-        fh = ext[self.piston_body, 3:]
-        fr = ext[self.rod_body, 3:]
-        fg = ext[self.gripper_body, 3:]
-        h = math.sqrt(fh[0] * fh[0] + fh[1] * fh[1] + fh[2] * fh[2])
-        r = math.sqrt(fr[0] * fr[0] + fr[1] * fr[1] + fr[2] * fr[2])
-        g = math.sqrt(fg[0] * fg[0] + fg[1] * fg[1] + fg[2] * fg[2])
+        # gripper, piston, rod are consecutive bodies (depth-first order): one tolist().
+        (_, _, _, gx, gy, gz), (_, _, _, hx, hy, hz), (_, _, _, rx, ry, rz) = self._v_ext.tolist()
+        h = hx * hx + hy * hy + hz * hz
+        r = rx * rx + ry * ry + rz * rz
+        g = gx * gx + gy * gy + gz * gz
         if h > self._max_head:
             self._max_head = h
         if r > self._max_rod:
@@ -222,9 +225,9 @@ class PistonScene:
             head_force_n=float(np.linalg.norm(ext[self.piston_body, 3:])),
             rod_force_n=float(np.linalg.norm(ext[self.rod_body, 3:])),
             gripper_force_n=float(np.linalg.norm(ext[self.gripper_body, 3:])),
-            max_head_force_n=self._max_head,
-            max_rod_force_n=self._max_rod,
-            max_contact_force_n=self._max_any,
+            max_head_force_n=math.sqrt(self._max_head),  # maxima are kept squared
+            max_rod_force_n=math.sqrt(self._max_rod),
+            max_contact_force_n=math.sqrt(self._max_any),
             max_penetration_m=depth,
             head_bore_contact=head_bore,
             rod_block_contact=rod_block,

@@ -1,0 +1,116 @@
+"""Speed of the simulated robots: real-time factor and loop cost against raw ``mj_step``.
+
+For each robot and each phase (free motion; head pressed on the deck), it runs the 1 kHz
+loop a controller runs — build a :class:`Reference` (a stand-in for the MG: a 5 cm circle
+at 0.5 Hz), ``command``, ``step``, ``state`` — and compares the physics steps per second
+of that loop with raw ``mj_step`` calls replaying the same trajectory.
+
+Targets (issue 4): iiwa loop >= 10x real time, gantry >= 30x, ratio >= 0.5. The MG step
+adds ~10 µs per period on top of what is measured here.
+
+Run: ``.venv/bin/python benchmarks/sim.py``; the last line is ``iiwa_rtf=<float>``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import mujoco
+import numpy as np
+
+from motiontree.robots.interface import Reference
+from motiontree.sim.piston_sim import PistonSim
+from motiontree.sim.scene import RobotKind
+
+STEPS = 4000
+
+
+def _loop(
+    sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int, ctrl_log: np.ndarray
+) -> float:
+    """Wall seconds for ``steps`` control periods of the full state/command/step loop; the
+    joint torques applied in each period go to ``ctrl_log`` for the raw replay."""
+    robot = sim.robot
+    data = sim.scene.data
+    dt = robot.control_dt_s
+    w = 2.0 * math.pi * 0.5
+    t0 = time.perf_counter()
+    for k in range(steps):
+        robot.state()
+        t = k * dt
+        c, s = math.cos(w * t), math.sin(w * t)
+        ref = Reference(
+            position=centre + np.array([radius_m * (c - 1.0), radius_m * s, 0.0]),
+            linear_velocity=np.array([-radius_m * w * s, radius_m * w * c, 0.0]),
+        )
+        robot.command(ref)
+        robot.step(1)
+        ctrl_log[k] = data.ctrl
+    return time.perf_counter() - t0
+
+
+def _replay(sim: PistonSim, start: mujoco.MjData, ctrl_log: np.ndarray) -> float:
+    """Raw ``mj_step``/s along the very same trajectory: the loop's torques replayed on a
+    copy of its initial state with plain ``mj_step`` calls (MuJoCo is deterministic)."""
+    m = sim.scene.model
+    d = start
+    sub = sim.physics_steps_per_control_step
+    step = mujoco.mj_step
+    t0 = time.perf_counter()
+    for ctrl in ctrl_log:
+        d.ctrl[:] = ctrl
+        for _ in range(sub):
+            step(m, d)
+    return len(ctrl_log) * sub / (time.perf_counter() - t0)
+
+
+def measure(kind: RobotKind, phase: str) -> dict[str, float]:
+    if phase == "free":
+        sim = PistonSim(kind)
+        centre = sim.robot.state().position
+        radius = 0.05
+    else:  # head pressed on the deck beside the bore (3 mm misalignment), ~80 N
+        sim = PistonSim(kind, misalignment_m=(0.003, 0.0))
+        half = sim.scene.params.head_height_m / 2
+        start = sim.target_estimate() + np.array([0.0, 0.0, half + 0.001])
+        sim.reset(start_position=start)
+        centre = start - np.array([0.0, 0.0, 0.021])
+        sim.robot.command(Reference(position=centre))
+        sim.robot.step(300)
+        radius = 0.0
+    start = mujoco.MjData(sim.scene.model)
+    mujoco.mj_copyData(start, sim.scene.model, sim.scene.data)
+    ctrl_log = np.zeros((STEPS, sim.scene.model.nu))
+    wall = _loop(sim, centre, radius, STEPS, ctrl_log)
+    raw = _replay(sim, start, ctrl_log)
+    sub = sim.physics_steps_per_control_step
+    loop_rate = STEPS * sub / wall
+    return {
+        "rtf": STEPS * sim.robot.control_dt_s / wall,
+        "us_per_control_step": wall / STEPS * 1e6,
+        "raw_step_per_s": raw,
+        "ratio": loop_rate / raw,
+        "contacts": float(sim.scene.data.ncon),
+    }
+
+
+def main() -> None:
+    results: dict[tuple[str, str], dict[str, float]] = {}
+    for kind in ("iiwa", "gantry"):
+        for phase in ("free", "contact"):
+            r = measure(kind, phase)  # type: ignore[arg-type]
+            results[(kind, phase)] = r
+            print(
+                f"{kind:6s} {phase:7s}: rtf {r['rtf']:6.1f}x  "
+                f"{r['us_per_control_step']:6.1f} us/control step  "
+                f"raw mj_step {r['raw_step_per_s']:8.0f}/s  "
+                f"raw_step_ratio {r['ratio']:.2f}  (contacts {r['contacts']:.0f})"
+            )
+    print(f"gantry_rtf={results[('gantry', 'free')]['rtf']:.1f}")
+    print(f"iiwa_raw_step_ratio={results[('iiwa', 'free')]['ratio']:.2f}")
+    print(f"iiwa_rtf={results[('iiwa', 'free')]['rtf']:.1f}")
+
+
+if __name__ == "__main__":
+    main()
