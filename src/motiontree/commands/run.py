@@ -1,0 +1,74 @@
+"""``motiontree run piston``: one insertion trial in MuJoCo (experiment A, B or C).
+
+With ``--json`` the last line printed is one JSON object: success, time_s, max_force_n,
+skills, sim_time_s, wall_time_s, real_time_factor, raw_step_ratio, and more.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from motiontree.tasks.piston.errors import PistonTaskError
+from motiontree.tree import TreeDefinitionError
+
+TASKS = ("piston",)
+
+
+def add_trial_arguments(p: argparse.ArgumentParser) -> None:
+    """The trial options shared by ``run`` and ``demo``."""
+    p.add_argument("--experiment", choices=("A", "B", "C"), default="C",
+                   help="A = Branch 1, B = Branches 1+2, C = Branches 1+2+3 (default C)")
+    p.add_argument("--misalignment-mm", type=float, default=3.0,
+                   help="error of the cylinder estimate, mm (default 3)")
+    p.add_argument("--direction-deg", type=float, default=None,
+                   help="direction of the misalignment (default: drawn from the seed)")
+    p.add_argument("--seed", type=int, default=1, help="seed of every random choice")
+    p.add_argument("--robot", choices=("iiwa", "gantry"), default="iiwa")
+    p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated seconds")
+    p.add_argument("--tick-hz", type=float, default=20.0, help="eBT tick rate (<= 1000)")
+
+
+def spec_from_args(args: argparse.Namespace) -> Any:
+    from motiontree.tasks.piston.experiment import TrialSpec
+
+    return TrialSpec(experiment=args.experiment, misalignment_mm=args.misalignment_mm,
+                     direction_deg=args.direction_deg, seed=args.seed, robot=args.robot,
+                     time_limit_s=args.time_limit_s, tick_hz=args.tick_hz)
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser("run", help="run one task trial in simulation",
+                              description=__doc__)
+    p.add_argument("task", choices=TASKS, help="the task (piston)")
+    add_trial_arguments(p)
+    p.add_argument("--plot", metavar="FILE.png", help="write a Fig. 8-style plot")
+    p.add_argument("--record", metavar="FILE.mcap", help="write an MCAP recording")
+    p.add_argument("--json", action="store_true", help="print the result as JSON last")
+    p.set_defaults(func=handler)
+
+
+def handler(args: argparse.Namespace) -> int:
+    from motiontree.tasks.piston.session import run_with_outputs
+
+    try:
+        spec = spec_from_args(args)
+        spec.validate()
+        result, _ = run_with_outputs(spec, record_path=args.record, plot_path=args.plot)
+    except (PistonTaskError, TreeDefinitionError) as e:
+        print(f"motiontree run: {e}", file=sys.stderr)
+        return 2
+    s = result.summary()
+    verdict = "SUCCESS" if result.success else "FAILURE"
+    t = f"{result.time_s:.2f} s" if result.time_s is not None else "-"
+    print(f"experiment {spec.experiment} on {spec.robot}, misalignment "
+          f"{spec.misalignment_mm:g} mm, seed {spec.seed}: {verdict} (time {t}, max force "
+          f"{result.max_force_n:.0f} N, skills {', '.join(result.skills)})")
+    print(f"sim {result.sim_time_s:.2f} s in {result.wall_time_s:.2f} s wall: "
+          f"{result.real_time_factor:.1f}x real time, raw_step_ratio "
+          f"{result.raw_step_ratio:.2f}")
+    if args.json:
+        print(json.dumps(s))
+    return 0 if result.success else 1

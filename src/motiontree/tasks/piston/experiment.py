@@ -1,0 +1,266 @@
+"""One insertion trial in MuJoCo: the Insert tree at 20 Hz, the MG and robot at 1 kHz.
+
+The harness (this module) is the only place that touches ground truth: it places the
+block at the true pose (nominal + misalignment), gives the controller the NOMINAL pose as
+its target estimate, and judges success from the simulator (head >= 20 mm below the true
+deck within the time limit). Everything random (misalignment direction when not given,
+start pose) comes from one seeded generator: the same :class:`TrialSpec` gives the same
+:class:`TrialResult`.
+
+Example::
+
+    result = run_trial(TrialSpec(experiment="C", misalignment_mm=3.0, direction_deg=45.0,
+                                 seed=1, robot="gantry"))
+    result.success, result.time_s, result.skills
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from motiontree.motion import Platform
+from motiontree.tasks.piston.controller import ControllerSide
+from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.tasks.piston.tree import SKILL_NAMES, check_experiment, load_insert_tree
+from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
+from motiontree.tree import Tree, TreeEvent
+from motiontree.tree.status import RUNNING
+
+ROBOTS = ("iiwa", "gantry")
+SUCCESS_DEPTH_M = 0.020
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """What to run. ``direction_deg`` None draws the direction from ``seed``.
+
+    The start pose is random (seeded): the tool starts ``start_height_m`` (a range) above
+    the estimated deck, offset horizontally by up to ``start_radius_m`` from it, so the
+    Align motion differs per trial and so does the rod swing it excites.
+    """
+
+    experiment: str = "C"
+    misalignment_mm: float = 0.0
+    direction_deg: float | None = None
+    seed: int = 0
+    robot: str = "iiwa"
+    time_limit_s: float = 60.0
+    tick_hz: float = 20.0
+    start_radius_m: float = 0.05
+    start_height_m: tuple[float, float] = (0.20, 0.24)
+    tree_params: Mapping[str, Any] = field(default_factory=dict)
+    torque_feedback: bool = False
+
+    def validate(self) -> None:
+        check_experiment(self.experiment)
+        if self.robot not in ROBOTS:
+            raise ExperimentSpecError("robot", f"must be one of {ROBOTS}; got {self.robot!r}")
+        checks = [
+            ("misalignment_mm", 0.0 <= self.misalignment_mm <= 20.0, "must be in [0, 20] mm"),
+            ("time_limit_s", 0.0 < self.time_limit_s <= 600.0, "must be in (0, 600] s"),
+            ("tick_hz", 0.0 < self.tick_hz <= 1000.0, "must be in (0, 1000] Hz"),
+            ("start_radius_m", 0.0 <= self.start_radius_m <= 0.2, "must be in [0, 0.2] m"),
+            (
+                "start_height_m",
+                0.17 <= self.start_height_m[0] <= self.start_height_m[1] <= 0.4,
+                "needs 0.17 <= low <= high <= 0.4 m (the rod must start clear of the deck)",
+            ),
+        ]
+        if self.direction_deg is not None and not math.isfinite(self.direction_deg):
+            checks.append(("direction_deg", False, "must be finite"))
+        for name, ok, reason in checks:
+            if not ok:
+                raise ExperimentSpecError(name, reason)
+
+
+@dataclass
+class TrialResult:
+    """What happened. ``skills`` lists the Fig. 6 skills activated, in order of first
+    activation; ``activations`` counts activations per skill."""
+
+    spec: dict[str, Any]
+    success: bool
+    time_s: float | None
+    """Simulated time to success (None on failure)."""
+    max_force_n: float
+    """Largest sensed force norm (what the F/T sensor saw), N."""
+    max_contact_force_n: float
+    """Largest true contact force on the payload (ground truth), N."""
+    skills: list[str]
+    activations: dict[str, int]
+    sim_time_s: float
+    wall_time_s: float
+    real_time_factor: float
+    raw_step_ratio: float
+    loop_steps_per_s: float
+    raw_steps_per_s: float
+    misalignment_m: tuple[float, float]
+    final_head_depth_m: float
+    rod_block_contact: bool
+    """The rod or big end touched the block at some tick."""
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON object ``motiontree run --json`` prints."""
+        d = asdict(self)
+        for k in (
+            "time_s",
+            "max_force_n",
+            "max_contact_force_n",
+            "sim_time_s",
+            "wall_time_s",
+            "real_time_factor",
+            "raw_step_ratio",
+            "loop_steps_per_s",
+            "raw_steps_per_s",
+            "final_head_depth_m",
+        ):
+            if d[k] is not None:
+                d[k] = round(float(d[k]), 4)
+        d["misalignment_m"] = [round(v, 6) for v in self.misalignment_m]
+        return d
+
+
+def misalignment_vector(magnitude_m: float, direction_rad: float) -> tuple[float, float]:
+    return (magnitude_m * math.cos(direction_rad), magnitude_m * math.sin(direction_rad))
+
+
+SampleSink = Callable[[Any], None]
+
+
+class Trial:
+    """A built trial: scene, robot, controller, world model, tree. :meth:`run` runs it."""
+
+    def __init__(self, spec: TrialSpec, *, scene_params: Any = None) -> None:
+        spec.validate()
+        from motiontree.robots.gantry import GantrySim
+        from motiontree.robots.iiwa import IiwaSim
+        from motiontree.sim.scene import PistonScene
+
+        self.spec = spec
+        rng = np.random.default_rng(spec.seed)
+        direction = (
+            math.radians(spec.direction_deg)
+            if spec.direction_deg is not None
+            else float(rng.uniform(0.0, 2.0 * math.pi))
+        )
+        self.misalignment_m = misalignment_vector(spec.misalignment_mm * 1e-3, direction)
+        radius = spec.start_radius_m * math.sqrt(float(rng.uniform()))
+        phi = float(rng.uniform(0.0, 2.0 * math.pi))
+        height = float(rng.uniform(*spec.start_height_m))
+        self.scene = PistonScene(scene_params, robot=spec.robot)  # type: ignore[arg-type]
+        self.scene.set_misalignment(self.misalignment_m)
+        # the controller's belief: the nominal (CAD / calibration) pose of the cylinder
+        self.target_estimate = tuple(float(v) for v in self.scene.nominal_target_position())
+        tx, ty, tz = self.target_estimate
+        start = np.array([tx + radius * math.cos(phi), ty + radius * math.sin(phi), tz + height])
+        cls = IiwaSim if spec.robot == "iiwa" else GantrySim
+        self.robot = cls(self.scene, start_position=start)
+        self.robot.reset(start)
+        self.geometry = InsertGeometry.from_scene(self.scene.params)
+        self.task_world = TaskWorld(self.geometry, self.target_estimate)
+        self.controller = ControllerSide(
+            self.robot, Platform(), torque_feedback=spec.torque_feedback
+        )
+        params = {"sink": self.controller, **dict(spec.tree_params)}
+        self.tree: Tree = load_insert_tree(
+            spec.experiment, world=self.task_world.world, params=params
+        )
+        self.activations: dict[str, int] = {}
+        self.tree.add_listener(self._on_event)
+
+    def _on_event(self, ev: TreeEvent) -> None:
+        if ev.kind == "activate":
+            name = ev.path.rsplit("/", 1)[-1]
+            if name in SKILL_NAMES:
+                self.activations[name] = self.activations.get(name, 0) + 1
+
+    def active_skills(self) -> tuple[str, ...]:
+        return tuple(
+            n.name for n in self.tree.nodes() if n.status is RUNNING and n.name in SKILL_NAMES
+        )
+
+    def run(
+        self,
+        *,
+        on_sample: SampleSink | None = None,
+        measure_raw_steps: int = 1000,
+        settle_after_success_s: float = 0.5,
+    ) -> TrialResult:
+        """Tick until success (+ ``settle_after_success_s``) or the time limit."""
+        from motiontree.tasks.piston.samples import make_sample
+
+        spec, robot, ctrl, tw = self.spec, self.robot, self.controller, self.task_world
+        steps_per_tick = max(1, round(1.0 / (spec.tick_hz * robot.control_dt_s)))
+        order: list[str] = []
+        success_t: float | None = None
+        rod_contact = False
+        # mj_step rate of this very scene at the start state (free motion, no contacts):
+        # the denominator of raw_step_ratio, measured before the loop so it is not skewed
+        # by the costlier in-bore contacts of the end state
+        raw = self.scene.measure_raw_step_rate(measure_raw_steps) if measure_raw_steps else 0.0
+        wall0 = time.perf_counter()
+        t = 0.0
+        while True:
+            s = robot.state()
+            t = float(s.time_s)
+            tw.sync(
+                position=s.position.tolist(),
+                quaternion=s.quaternion.tolist(),
+                force_norm_n=s.force_norm_n,
+            )
+            self.tree.tick(t)
+            for name in self.activations:
+                if name not in order:
+                    order.append(name)
+            truth = self.scene.truth()
+            rod_contact = rod_contact or truth.rod_block_contact
+            if success_t is None and truth.head_depth_m >= SUCCESS_DEPTH_M:
+                success_t = t
+            if on_sample is not None:
+                on_sample(make_sample(self, s, truth))
+            if t >= spec.time_limit_s - 1e-9:
+                break
+            if success_t is not None and t - success_t >= settle_after_success_s:
+                break
+            ctrl.run(steps_per_tick)
+        wall = time.perf_counter() - wall0
+        substeps = self.scene.params.substeps
+        loop_rate = ctrl.steps * substeps / wall if wall > 0 else 0.0
+        final = self.scene.truth()
+        return TrialResult(
+            spec={**asdict(spec), "tree_params": {k: v for k, v in spec.tree_params.items()}},
+            success=success_t is not None,
+            time_s=success_t,
+            max_force_n=ctrl.max_force_n,
+            max_contact_force_n=final.max_contact_force_n,
+            skills=order,
+            activations=dict(self.activations),
+            sim_time_s=t,
+            wall_time_s=wall,
+            real_time_factor=t / wall if wall > 0 else 0.0,
+            raw_step_ratio=loop_rate / raw if raw > 0 else 0.0,
+            loop_steps_per_s=loop_rate,
+            raw_steps_per_s=raw,
+            misalignment_m=self.misalignment_m,
+            final_head_depth_m=final.head_depth_m,
+            rod_block_contact=rod_contact,
+        )
+
+
+def run_trial(
+    spec: TrialSpec,
+    *,
+    on_sample: SampleSink | None = None,
+    measure_raw_steps: int = 1000,
+    scene_params: Any = None,
+) -> TrialResult:
+    """Build and run one trial (see module docstring)."""
+    return Trial(spec, scene_params=scene_params).run(
+        on_sample=on_sample, measure_raw_steps=measure_raw_steps
+    )
