@@ -65,3 +65,11 @@ def test_state_force_norm_is_the_norm_of_the_force_part(w: list[float]) -> None:
     )
     assert s.force_norm_n == pytest.approx(math.hypot(*w[:3]))
     np.testing.assert_array_equal(s.torque, w[3:])
+
+
+def test_default_orientation_and_twist_are_shared_read_only() -> None:
+    ref = Reference(position=np.zeros(3))
+    with pytest.raises(ValueError):
+        ref.quaternion[0] = 0.0
+    with pytest.raises(ValueError):
+        ref.linear_velocity[0] = 1.0

@@ -35,6 +35,10 @@ from motiontree.sim.scene import PistonScene, RobotKind
 
 IIWA_SEED_POSTURE_RAD = (0.0, 0.38, 0.0, 1.13, 0.0, 1.62, 0.0)
 """Elbow-up posture with the flange pointing down near the block; the IK starts here."""
+_IK_FALLBACK_SEEDS_RAD = (
+    (0.0, 0.1, 0.0, 1.9, 0.0, 1.1, 0.0),  # close to the base, elbow folded
+    (0.0, 0.7, 0.0, 0.9, 0.0, 1.5, 0.0),  # far reach
+)
 
 
 @dataclass(frozen=True)
@@ -108,12 +112,25 @@ class IiwaSim(SimRobotBase):
     ) -> Vec:
         """Joint angles putting the tool at ``position`` (upright unless ``quaternion``).
 
-        Damped least squares from :data:`IIWA_SEED_POSTURE_RAD`, within the joint limits;
-        raises :class:`IkError` if the pose is out of reach.
+        Damped least squares from :data:`IIWA_SEED_POSTURE_RAD` (then two fallback seeds),
+        within the joint limits; raises :class:`IkError` if the pose is out of reach.
         """
+        for seed in (IIWA_SEED_POSTURE_RAD, *_IK_FALLBACK_SEEDS_RAD):
+            q = self._ik_from(seed, position, quaternion, iterations)
+            if q is not None:
+                return q
+        raise IkError(f"IiwaSim: no IK solution for tool position {list(position)}")
+
+    def _ik_from(
+        self,
+        seed: tuple[float, ...],
+        position: Vec,
+        quaternion: Vec | None,
+        iterations: int,
+    ) -> Vec | None:
         m = self.model
         d = mujoco.MjData(m)
-        d.qpos[self._arm_q] = IIWA_SEED_POSTURE_RAD
+        d.qpos[self._arm_q] = seed
         target_q = np.array([1.0, 0.0, 0.0, 0.0] if quaternion is None else quaternion, float)
         target_p = np.asarray(position, dtype=float)
         jac = np.zeros((6, m.nv))
@@ -140,7 +157,7 @@ class IiwaSim(SimRobotBase):
             dq = ja.T @ np.linalg.solve(ja @ ja.T + 1e-4 * np.eye(6), err)
             q = np.clip(d.qpos[self._arm_q] + dq, -lim, lim)
             d.qpos[self._arm_q] = q
-        raise IkError(f"IiwaSim: no IK solution for tool position {target_p.tolist()}")
+        return None
 
     # --- 1 kHz control --------------------------------------------------------------------
     def _refresh_dynamics(self) -> None:

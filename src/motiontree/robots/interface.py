@@ -79,6 +79,16 @@ class RobotState:
         return float(np.linalg.norm(self.wrench[:3]))
 
 
+def _frozen(values: list[float]) -> Vec:
+    arr = np.array(values, dtype=float)
+    arr.flags.writeable = False
+    return arr
+
+
+_UPRIGHT = _frozen([1.0, 0.0, 0.0, 0.0])
+_ZERO3 = _frozen([0.0, 0.0, 0.0])
+
+
 @dataclass(frozen=True, slots=True)
 class Reference:
     """The pose and twist a backend tracks (from the MG at 1 kHz), world frame.
@@ -87,12 +97,26 @@ class Reference:
     """
 
     position: Vec
-    quaternion: Vec = field(default_factory=lambda: np.array([1.0, 0.0, 0.0, 0.0]))
-    linear_velocity: Vec = field(default_factory=lambda: np.zeros(3))
-    angular_velocity: Vec = field(default_factory=lambda: np.zeros(3))
+    quaternion: Vec = field(default_factory=lambda: _UPRIGHT)
+    linear_velocity: Vec = field(default_factory=lambda: _ZERO3)
+    angular_velocity: Vec = field(default_factory=lambda: _ZERO3)
 
     def __post_init__(self) -> None:
+        # The defaults are shared read-only arrays, so they need neither a copy nor a check
+        # (a Reference is built at 1 kHz; every numpy call saved counts).
         object.__setattr__(self, "position", _vec("position", self.position, 3))
+        if self.quaternion is not _UPRIGHT:
+            self._set_quaternion()
+        if self.linear_velocity is not _ZERO3:
+            object.__setattr__(
+                self, "linear_velocity", _vec("linear_velocity", self.linear_velocity, 3)
+            )
+        if self.angular_velocity is not _ZERO3:
+            object.__setattr__(
+                self, "angular_velocity", _vec("angular_velocity", self.angular_velocity, 3)
+            )
+
+    def _set_quaternion(self) -> None:
         q = _vec("quaternion", self.quaternion, 4)
         w, x, y, z = q.tolist()
         norm = math.sqrt(w * w + x * x + y * y + z * z)
@@ -101,12 +125,6 @@ class Reference:
         if abs(norm - 1.0) > 1e-12:
             q /= norm
         object.__setattr__(self, "quaternion", q)
-        object.__setattr__(
-            self, "linear_velocity", _vec("linear_velocity", self.linear_velocity, 3)
-        )
-        object.__setattr__(
-            self, "angular_velocity", _vec("angular_velocity", self.angular_velocity, 3)
-        )
 
 
 @runtime_checkable

@@ -67,7 +67,7 @@ class PistonSceneParams:
     """Control period of the joint-torque controllers (1 kHz, as the KUKA FRI)."""
 
     # --- motor block ----------------------------------------------------------------------
-    deck_center_m: tuple[float, float, float] = (0.55, 0.0, 0.25)
+    deck_center_m: tuple[float, float, float] = (0.5, 0.0, 0.25)
     """Nominal bore opening centre on the deck top, world frame."""
     head_radius_m: float = 0.040
     """Piston head radius (the paper's engine: ~80 mm bore)."""
