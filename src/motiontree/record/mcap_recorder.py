@@ -68,6 +68,7 @@ DEFAULT_FLUSH_INTERVAL_S: Final = 0.5
 # Our own chunk policy decides when to cut a chunk (always between samples, so a crash never
 # leaves half a sample); the mcap writer's size trigger is set out of the way.
 _WRITER_CHUNK_BYTES: Final = 1 << 40
+_MAGIC: Final = b"\x89MCAP0\r\n"  # the MCAP spec's file magic
 _SEQUENCE_MOD: Final = 1 << 32  # MCAP's sequence field is uint32
 # Our chunks stay near max_chunk_bytes; a corrupt length field must not allocate gigabytes.
 _READ_RECORD_LIMIT_BYTES: Final = 64 << 20
@@ -161,6 +162,10 @@ class McapRecorder:
             self._channels[topic] = self._writer.register_channel(
                 topic, MessageEncoding.JSON, schema_id, CHANNEL_METADATA.get(topic, {})
             )
+        # Magic, header and metadata go to disk now: a run killed before its first chunk still
+        # leaves a valid (empty) MCAP rather than a zero-byte file.
+        self._stream.flush()
+        self._fsync(self._stream.fileno())
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         if background_flush:
@@ -309,21 +314,20 @@ def _records(path: Path) -> Iterator[Any]:
     except OSError as exc:
         raise RecordingFileError(str(path), f"cannot open: {exc.strerror}") from exc
     with stream:
+        if stream.read(len(_MAGIC)) != _MAGIC:
+            raise RecordingFileError(str(path), "not an MCAP file (bad or missing magic)")
+        stream.seek(0)
         reader = StreamReader(stream, emit_chunks=True, record_size_limit=_READ_RECORD_LIMIT_BYTES)
         records = iter(reader.records)
-        first = True
         while True:
             try:
                 record = next(records)
             except StopIteration:
                 return
             except _TAIL_ERRORS as exc:
-                if first:
-                    raise RecordingFileError(str(path), f"not an MCAP file: {exc}") from exc
                 cut = isinstance(exc, EndOfFile | EOFError | struct.error)
                 yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
                 return
-            first = False
             if isinstance(record, Chunk):
                 try:
                     inner = breakup_chunk(record, validate_crc=True)

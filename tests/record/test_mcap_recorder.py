@@ -1,0 +1,349 @@
+"""McapRecorder and its readers: round trip, Foxglove-readable layout, crash safety."""
+
+from __future__ import annotations
+
+import logging
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from mcap.reader import make_reader
+
+from motiontree.record.errors import RecordingError, RecordingFileError, SampleFormatError
+from motiontree.record.mcap_recorder import McapRecorder, read_recording, read_samples, status_at
+from motiontree.record.schemas import TOPIC_STATUS, TOPIC_TRUTH, TOPICS
+from motiontree.record.trace import TickSample
+
+from ._synthetic import experiment_b
+
+
+class FakeClock:
+    """A wall clock the test advances by hand."""
+
+    def __init__(self) -> None:
+        self.now_s = 0.0
+
+    def __call__(self) -> float:
+        return self.now_s
+
+
+def _recorder(path: Path, clock: FakeClock, **kwargs: object) -> tuple[McapRecorder, list[int]]:
+    fsyncs: list[int] = []
+
+    def fsync(fd: int) -> None:
+        fsyncs.append(fd)
+        os.fsync(fd)
+
+    rec = McapRecorder(
+        path,
+        wall_clock=clock,
+        background_flush=False,
+        fsync=fsync,
+        **kwargs,  # type: ignore[arg-type]
+    )
+    return rec, fsyncs
+
+
+def _snapshot(path: Path, out: Path) -> Path:
+    """What a SIGKILL at this instant would leave on disk: the bytes flushed so far."""
+    shutil.copyfile(path, out)
+    return out
+
+
+def test_round_trip_and_metadata(tmp_path: Path) -> None:
+    samples = experiment_b(80)
+    path = tmp_path / "run.mcap"
+    with McapRecorder(path, metadata={"task": "piston", "seed": "3"}) as rec:
+        for s in samples:
+            rec.write(s)
+    assert rec.closed and rec.samples_written == 80
+    recording = read_recording(path)
+    assert recording.complete and recording.reason == ""
+    assert recording.metadata == {"task": "piston", "seed": "3"}
+    assert recording.messages_read == 80 * (len(TOPICS) + 1)  # + the Foxglove pose topic
+    back = recording.samples
+    assert [s.t_s for s in back] == [s.t_s for s in samples]
+    assert [s.active for s in back] == [s.active for s in samples]
+    assert [s.wrench for s in back] == [s.wrench for s in samples]
+    assert back[42].truth["error_to_true_target"] == list(samples[42].truth["error_to_true_target"])
+    assert back[42].blackboard == samples[42].blackboard
+
+
+def test_finished_file_is_indexed_json_with_jsonschema(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    with McapRecorder(path) as rec:
+        for s in experiment_b(10):
+            rec.write(s)
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert summary is not None and summary.statistics is not None
+        assert summary.statistics.message_count == 10 * 5
+        assert len(summary.chunk_indexes) >= 1
+        channels = {c.topic: c for c in summary.channels.values()}
+        assert set(TOPICS) <= set(channels)
+        assert all(c.message_encoding == "json" for c in channels.values())
+        assert all(s.encoding == "jsonschema" for s in summary.schemas.values())
+        assert channels[TOPIC_TRUTH].metadata["ground_truth"] == "true"
+        times = [m.log_time for _, ch, m in reader.iter_messages(topics=[TOPIC_STATUS])]
+    assert times == [round(k * 0.05 * 1e9) for k in range(10)]  # log_time = sim time in ns
+
+
+def test_flushes_by_wall_clock_age_and_fsyncs(tmp_path: Path) -> None:
+    clock = FakeClock()
+    rec, fsyncs = _recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
+    for k in range(10):  # 10 samples in 0.45 s of wall time: not yet due
+        clock.now_s = k * 0.05
+        rec.write(TickSample(t_s=k * 0.05))
+    assert rec.flush_count == 0 and len(fsyncs) == 1  # only the header's fsync
+    assert read_samples(_snapshot(rec.path, tmp_path / "s0.mcap")) == []
+    clock.now_s = 0.5  # the oldest pending sample (written at 0.0) is now 0.5 s old
+    rec.write(TickSample(t_s=0.5))
+    assert rec.flush_count == 1 and len(fsyncs) == 2
+    assert len(read_samples(_snapshot(rec.path, tmp_path / "s1.mcap"))) == 11
+    rec.close()
+
+
+def test_a_stalled_writer_still_gets_flushed(tmp_path: Path) -> None:
+    # The tree stalls after one tick: nothing calls write(), the flush thread's poll must.
+    clock = FakeClock()
+    rec, _ = _recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
+    rec.write(TickSample(t_s=0.0))
+    clock.now_s = 0.49
+    assert not rec.flush_if_due()
+    clock.now_s = 0.5
+    assert rec.flush_if_due()
+    assert not rec.flush_if_due()  # nothing pending any more
+    assert len(read_samples(_snapshot(rec.path, tmp_path / "s.mcap"))) == 1
+    rec.close()
+
+
+def test_size_trigger_cuts_chunks_between_samples(tmp_path: Path) -> None:
+    clock = FakeClock()
+    rec, _ = _recorder(tmp_path / "a.mcap", clock, max_chunk_bytes=4000)
+    for s in experiment_b(40):
+        rec.write(s)
+    assert rec.flush_count >= 5
+    snap = read_recording(_snapshot(rec.path, tmp_path / "s.mcap"))
+    assert snap.partial_samples == 0 and 0 < len(snap.samples) <= 40
+    rec.close()
+
+
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    gaps_s=st.lists(st.floats(0.0, 0.4), min_size=1, max_size=60),
+    kill_after=st.integers(0, 60),
+    interval_s=st.sampled_from([0.2, 0.5, 1.0]),
+)
+def test_kill_at_any_moment_loses_only_samples_younger_than_the_interval(
+    tmp_path: Path, gaps_s: list[float], kill_after: int, interval_s: float
+) -> None:
+    clock = FakeClock()
+    path = tmp_path / "p.mcap"
+    rec, _ = _recorder(path, clock, flush_interval_s=interval_s)
+    written_at: list[float] = []
+    for k, gap in enumerate(gaps_s[:kill_after]):
+        clock.now_s += gap
+        rec.flush_if_due()  # what the background thread does while the writer is idle
+        rec.write(TickSample(t_s=k * 0.05))
+        written_at.append(clock.now_s)
+    rec.flush_if_due()
+    recovered = read_recording(_snapshot(path, tmp_path / "killed.mcap"))
+    assert not recovered.complete
+    must_survive = sum(1 for w in written_at if clock.now_s - w >= interval_s)
+    assert len(recovered.samples) >= must_survive
+    # What survives is exactly the first samples written, in order.
+    assert [s.t_s for s in recovered.samples] == [k * 0.05 for k in range(len(recovered.samples))]
+    rec.close()
+
+
+def test_keyboard_interrupt_finishes_the_file(tmp_path: Path) -> None:
+    path = tmp_path / "ctrl_c.mcap"
+    with pytest.raises(KeyboardInterrupt), McapRecorder(path) as rec:
+        for k, s in enumerate(experiment_b(30)):
+            rec.write(s)
+            if k == 19:
+                raise KeyboardInterrupt
+    recording = read_recording(path)
+    assert recording.complete
+    assert len(recording.samples) == 20
+
+
+def test_bad_samples_and_closed_recorder(tmp_path: Path) -> None:
+    path = tmp_path / "a.mcap"
+    rec = McapRecorder(path, background_flush=False)
+    rec.write(TickSample(t_s=0.0))
+    for bad in (float("nan"), float("inf"), -0.1):
+        with pytest.raises(SampleFormatError, match="t_s"):
+            rec.write(TickSample(t_s=bad))
+    with pytest.raises(SampleFormatError, match="/motion/config"):
+        rec.write(TickSample(t_s=0.1, blackboard={"x": object()}))
+    with pytest.raises(SampleFormatError, match="TickSample"):
+        rec.write({"t_s": 0.0})  # type: ignore[arg-type]
+    rec.close()
+    rec.close()  # idempotent
+    with pytest.raises(RecordingFileError, match="after close"):
+        rec.write(TickSample(t_s=1.0))
+    # Rejected samples left no partial record behind.
+    recording = read_recording(path)
+    assert recording.complete and len(recording.samples) == 1
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"flush_interval_s": 0.0}, "flush_interval_s"),
+        ({"flush_interval_s": 1.5}, "flush_interval_s"),
+        ({"max_chunk_bytes": 0}, "max_chunk_bytes"),
+        ({"compression": "gzip"}, "compression"),
+        ({"metadata": {"seed": 3}}, "metadata['seed']"),
+    ],
+)
+def test_bad_recorder_arguments(tmp_path: Path, kwargs: dict[str, object], field: str) -> None:
+    with pytest.raises(SampleFormatError) as info:
+        McapRecorder(tmp_path / "a.mcap", **kwargs)  # type: ignore[arg-type]
+    assert info.value.field == field
+
+
+def test_unwritable_path_is_a_recording_file_error(tmp_path: Path) -> None:
+    with pytest.raises(RecordingFileError, match="cannot create"):
+        McapRecorder(tmp_path / "missing_dir" / "a.mcap")
+
+
+@pytest.mark.parametrize("compression", ["zstd", "lz4", "none"])
+def test_compressions_round_trip(tmp_path: Path, compression: str) -> None:
+    path = tmp_path / f"{compression}.mcap"
+    with McapRecorder(path, compression=compression) as rec:
+        for s in experiment_b(5):
+            rec.write(s)
+    assert len(read_samples(path)) == 5
+
+
+def test_every_truncation_reads_a_prefix(tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
+    path = tmp_path / "full.mcap"
+    clock = FakeClock()
+    samples = experiment_b(60)
+    rec, _ = _recorder(path, clock, flush_interval_s=0.2)
+    for s in samples:
+        clock.now_s += 0.05  # a chunk every 4 samples
+        rec.write(s)
+    rec.close()
+    data = path.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    counts = []
+    with caplog.at_level(logging.ERROR):  # the incomplete-file warnings are expected here
+        for end in range(len(b"\x89MCAP0\r\n"), len(data), max(1, len(data) // 150)):
+            cut.write_bytes(data[:end])
+            recording = read_recording(cut)
+            assert not recording.complete
+            counts.append(len(recording.samples))
+            assert [s.t_s for s in recording.samples] == [s.t_s for s in samples[: counts[-1]]]
+    assert counts == sorted(counts) and counts[-1] == 60 and counts[0] == 0
+
+
+def test_damaged_chunk_is_skipped_and_counted(tmp_path: Path) -> None:
+    path = tmp_path / "full.mcap"
+    clock = FakeClock()
+    rec, _ = _recorder(path, clock, flush_interval_s=0.2, compression="none")
+    for s in experiment_b(40):
+        clock.now_s += 0.05
+        rec.write(s)
+    rec.close()
+    data = bytearray(path.read_bytes())
+    # Flip a byte inside a later chunk's payload (a t_s digit of a middle sample).
+    where = data.index(b'"t_s":1.0')
+    data[where + 6] ^= 0x01
+    path.write_bytes(bytes(data))
+    recording = read_recording(path)
+    assert recording.bad_chunks == 1 and not recording.complete
+    assert 30 <= len(recording.samples) < 40
+
+
+def test_missing_and_non_mcap_files(tmp_path: Path) -> None:
+    with pytest.raises(RecordingFileError, match="cannot open"):
+        read_samples(tmp_path / "nope.mcap")
+    junk = tmp_path / "junk.mcap"
+    junk.write_bytes(b"this is not an mcap file at all")
+    with pytest.raises(RecordingFileError, match="not an MCAP file"):
+        read_samples(junk)
+    empty = tmp_path / "empty.mcap"
+    empty.write_bytes(b"")
+    with pytest.raises(RecordingFileError, match="not an MCAP file"):
+        read_samples(empty)
+
+
+def test_a_run_killed_before_its_first_chunk_leaves_a_valid_empty_file(tmp_path: Path) -> None:
+    rec, fsyncs = _recorder(tmp_path / "a.mcap", FakeClock(), metadata={"task": "piston"})
+    assert len(fsyncs) == 1  # the header was made durable at once
+    recording = read_recording(_snapshot(rec.path, tmp_path / "killed.mcap"))
+    assert recording.samples == [] and not recording.complete
+    assert recording.metadata == {"task": "piston"}
+    rec.close()
+
+
+def test_status_at_picks_the_last_tick_at_or_before(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    samples = experiment_b(160)
+    with McapRecorder(path) as rec:
+        for s in samples:
+            rec.write(s)
+    assert status_at(path, 1.0) == dict(samples[20].statuses)  # exactly on tick 20
+    assert status_at(path, 1.02) == dict(samples[20].statuses)  # between ticks 20 and 21
+    assert status_at(path, 5.5)["root/Shake"] == "RUNNING"
+    assert status_at(path, 100.0) == dict(samples[-1].statuses)
+    with pytest.raises(RecordingError, match="before the first tick"):
+        status_at(path, -1.0)
+    with pytest.raises(SampleFormatError):
+        status_at(path, float("nan"))
+
+
+def test_status_at_on_empty_and_truncated_recordings(tmp_path: Path) -> None:
+    clock = FakeClock()
+    path = tmp_path / "run.mcap"
+    rec, _ = _recorder(path, clock)
+    with pytest.raises(RecordingError, match="no /tree/status"):
+        status_at(_snapshot(path, tmp_path / "empty.mcap"), 0.0)
+    for s in experiment_b(30):
+        clock.now_s += 0.1
+        rec.write(s)
+    killed = _snapshot(path, tmp_path / "killed.mcap")
+    assert status_at(killed, 0.5) == {"root": "RUNNING", "root/Align": "RUNNING"}
+    rec.close()
+
+
+def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) -> None:
+    path = tmp_path / "killed.mcap"
+    child = subprocess.Popen(
+        [sys.executable, str(Path(__file__).with_name("_crash_writer.py")), str(path), "1.2"],
+        stdout=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
+    )
+    try:
+        assert child.stdout is not None
+        assert child.stdout.readline().strip() == "steady"
+        killed_at = time.monotonic()
+        child.send_signal(signal.SIGKILL)
+        assert child.wait(timeout=10) == -signal.SIGKILL
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.wait()
+    recording = read_recording(path)
+    assert not recording.complete
+    assert recording.metadata == {"test": "sigkill"}
+    walls = [s.blackboard["wall_s"] for s in recording.samples]
+    assert walls, "nothing survived the kill"
+    # Every sample written more than 1 s before the kill is on disk, in order.
+    assert walls[-1] >= killed_at - 1.0
+    assert walls == sorted(walls)
+    assert [s.t_s for s in recording.samples] == [k * 0.001 for k in range(len(walls))]
