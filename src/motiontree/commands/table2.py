@@ -1,0 +1,68 @@
+"""``motiontree table2``: the paper's Table II from physics (experiments A, B, C x 3 bins).
+
+Runs ``--trials`` seeded trials per cell in a process pool with a progress bar, prints the
+table, writes JSON and Markdown (``--out``, default ``out/table2``); with ``--json`` the last
+line printed is ``{"A": {"0-1": rate, "1-2": rate, "2-5": rate}, "B": {...}, "C": {...}}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from motiontree.tasks.piston.errors import PistonTaskError
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser("table2", help="reproduce Table II (success rates) in simulation",
+                              description=__doc__)
+    p.add_argument("--trials", type=int, default=20, help="trials per cell (default 20)")
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--robot", choices=("iiwa", "gantry"), default="gantry")
+    p.add_argument("--seed", type=int, default=0, help="seed of the whole grid")
+    p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated s per trial")
+    p.add_argument("--out", default="out/table2", help="directory for table2.json / .md")
+    p.add_argument("--json", action="store_true", help="print the rates as JSON last")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=handler)
+
+
+def _bar(quiet: bool) -> Any:
+    if quiet:
+        return None
+    from tqdm import tqdm
+
+    def wrap(it: Iterable[Any], total: int) -> Iterable[Any]:
+        return tqdm(it, total=total, desc="table2", unit="trial", file=sys.stderr)
+
+    return wrap
+
+
+def handler(args: argparse.Namespace) -> int:
+    from motiontree.tasks.piston.table2 import run_table2
+
+    try:
+        table = run_table2(trials=args.trials, workers=args.workers, robot=args.robot,
+                           seed=args.seed, time_limit_s=args.time_limit_s,
+                           progress=_bar(args.no_progress))
+    except PistonTaskError as e:
+        print(f"motiontree table2: {e}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    md = (f"Table II on the {table.robot}, {args.trials} trials per cell, seed {args.seed}, "
+          f"{table.wall_time_s:.0f} s wall with {args.workers} workers\n\n{table.markdown()}\n")
+    (out / "table2.md").write_text(md, encoding="utf-8")
+    (out / "table2.json").write_text(json.dumps(
+        {"robot": table.robot, "trials_per_cell": args.trials, "seed": args.seed,
+         "wall_time_s": table.wall_time_s, "rates": table.rates,
+         "counts": table.counts, "trials": table.trials}, indent=1), encoding="utf-8")
+    print(md)
+    print(f"wrote {out / 'table2.md'} and {out / 'table2.json'}")
+    if args.json:
+        print(json.dumps(table.rates))
+    return 0

@@ -1,0 +1,127 @@
+"""Table II of the paper: success rate per experiment (A, B, C) and misalignment bin.
+
+Every cell runs ``trials`` seeded trials. Trial ``i`` of a bin has the same misalignment
+(magnitude uniform in the bin, direction uniform) and the same start pose in A, B and C, so
+the three experiments are compared on identical situations; only the tree differs. The
+grid runs in a process pool (each trial builds its own MuJoCo model).
+
+Example::
+
+    table = run_table2(trials=20, workers=2, robot="gantry", seed=0)
+    table.rates["C"]["2-5"]
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.tasks.piston.experiment import TrialSpec, run_trial
+from motiontree.tasks.piston.tree import EXPERIMENTS
+
+BINS_MM: tuple[tuple[str, float, float], ...] = (("0-1", 0.0, 1.0), ("1-2", 1.0, 2.0),
+                                                 ("2-5", 2.0, 5.0))
+PAPER_TABLE2 = {"A": {"0-1": True, "1-2": False, "2-5": False},
+                "B": {"0-1": True, "1-2": True, "2-5": False},
+                "C": {"0-1": True, "1-2": True, "2-5": True}}
+"""The paper's Table II (✓ = True)."""
+
+
+def trial_specs(
+    *, trials: int, robot: str = "gantry", seed: int = 0, time_limit_s: float = 60.0,
+    experiments: Sequence[str] = EXPERIMENTS,
+) -> list[TrialSpec]:
+    """The grid's trial specs, experiment-major, in a fixed order."""
+    if trials < 1:
+        raise ExperimentSpecError("trials", f"must be >= 1, got {trials}")
+    specs: list[TrialSpec] = []
+    for exp in experiments:
+        for b, (_, lo, hi) in enumerate(BINS_MM):
+            for i in range(trials):
+                # one generator per (bin, trial): the same situation for A, B and C
+                rng = np.random.default_rng([seed, b, i])
+                magnitude = float(rng.uniform(lo, hi))
+                direction = float(rng.uniform(0.0, 360.0))
+                start_seed = int(rng.integers(0, 2**31 - 1))
+                specs.append(TrialSpec(experiment=exp, misalignment_mm=magnitude,
+                                       direction_deg=direction, seed=start_seed, robot=robot,
+                                       time_limit_s=time_limit_s))
+    return specs
+
+
+def bin_of(misalignment_mm: float) -> str:
+    for name, lo, hi in BINS_MM:
+        if lo <= misalignment_mm < hi or (hi == BINS_MM[-1][2] and misalignment_mm == hi):
+            return name
+    raise ExperimentSpecError("misalignment_mm", f"{misalignment_mm} mm is in no bin")
+
+
+@dataclass
+class Table2:
+    """Measured rates and the per-trial summaries they come from."""
+
+    rates: dict[str, dict[str, float]]
+    counts: dict[str, dict[str, tuple[int, int]]]
+    trials: list[dict[str, Any]] = field(default_factory=list)
+    wall_time_s: float = 0.0
+    robot: str = "gantry"
+
+    def mark(self, exp: str, bin_name: str) -> str:
+        """✓ (>= 90 %), ✗ (<= 20 %) or ~ (in between), the issue's thresholds."""
+        r = self.rates[exp][bin_name]
+        return "✓" if r >= 0.9 else "✗" if r <= 0.2 else "~"
+
+    def markdown(self) -> str:
+        head = "| Experiment | " + " | ".join(f"{b} mm" for b, _, _ in BINS_MM) + " |"
+        rows = [head, "|---|" + "---|" * len(BINS_MM)]
+        for exp in self.rates:
+            cells = []
+            for b, _, _ in BINS_MM:
+                ok, n = self.counts[exp][b]
+                paper = "✓" if PAPER_TABLE2[exp][b] else "✗"
+                cells.append(f"{self.mark(exp, b)} {ok}/{n} ({100.0 * ok / n:.0f} %; paper "
+                             f"{paper})")
+            rows.append(f"| {exp} | " + " | ".join(cells) + " |")
+        return "\n".join(rows)
+
+
+def _run_summary(spec: TrialSpec) -> dict[str, Any]:
+    return run_trial(spec, measure_raw_steps=0).summary()
+
+
+def run_table2(
+    *, trials: int = 20, workers: int = 2, robot: str = "gantry", seed: int = 0,
+    time_limit_s: float = 60.0, progress: Callable[[Iterable[Any], int], Iterable[Any]]
+    | None = None,
+) -> Table2:
+    """Run the 3 x 3 grid. ``progress(iterable, total)`` wraps the results (a tqdm bar)."""
+    import time
+
+    if workers < 1:
+        raise ExperimentSpecError("workers", f"must be >= 1, got {workers}")
+    specs = trial_specs(trials=trials, robot=robot, seed=seed, time_limit_s=time_limit_s)
+    t0 = time.perf_counter()
+    results: list[dict[str, Any]]
+    if workers == 1:
+        it: Iterable[Any] = map(_run_summary, specs)
+        results = list(progress(it, len(specs)) if progress else it)
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            it = pool.map(_run_summary, specs, chunksize=1)
+            results = list(progress(it, len(specs)) if progress else it)
+    wall = time.perf_counter() - t0
+    counts: dict[str, dict[str, tuple[int, int]]] = {}
+    for spec, res in zip(specs, results, strict=True):
+        cell = counts.setdefault(spec.experiment, {b: (0, 0) for b, _, _ in BINS_MM})
+        b = bin_of(spec.misalignment_mm)
+        ok, n = cell[b]
+        cell[b] = (ok + int(bool(res["success"])), n + 1)
+    rates = {e: {b: (ok / n if n else math.nan) for b, (ok, n) in c.items()}
+             for e, c in counts.items()}
+    return Table2(rates=rates, counts=counts, trials=results, wall_time_s=wall, robot=robot)
