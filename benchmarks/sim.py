@@ -97,9 +97,10 @@ def measure(kind: RobotKind, phase: str) -> dict[str, float]:
 
 def main() -> None:
     results: dict[tuple[str, str], dict[str, float]] = {}
-    for kind in ("iiwa", "gantry"):
+    kinds: tuple[RobotKind, ...] = ("iiwa", "gantry")
+    for kind in kinds:
         for phase in ("free", "contact"):
-            r = measure(kind, phase)  # type: ignore[arg-type]
+            r = measure(kind, phase)
             results[(kind, phase)] = r
             print(
                 f"{kind:6s} {phase:7s}: rtf {r['rtf']:6.1f}x  "
