@@ -144,20 +144,32 @@ CHANNEL_METADATA: Final[dict[str, dict[str, str]]] = {
 
 
 def encode_json(message: Mapping[str, Any], source: str, topic: str) -> bytes:
-    """Serialize one message as compact JSON; NumPy arrays and scalars become lists / numbers.
+    """Serialize one message as compact, standard JSON (non-finite floats tagged as strings).
 
-    Raises :class:`SampleFormatError` naming ``source`` and ``topic`` when a value is not JSON-able.
+    NumPy arrays and scalars become lists / numbers. Raises :class:`SampleFormatError` naming
+    ``source`` and ``topic`` when a value is not JSON-able.
     """
     try:
-        return json.dumps(
-            finite_or_tag(message), allow_nan=False, separators=(",", ":"), default=_to_plain
-        ).encode("utf-8")
-    except (TypeError, ValueError) as exc:
+        try:
+            text = _dumps(message)
+        except ValueError:
+            # A NaN or inf somewhere (a faulty sensor): tag them. Only then do we pay for the
+            # recursive walk; the common case stays in the C encoder.
+            text = _dumps(finite_or_tag(message))
+    except (TypeError, ValueError, RecursionError) as exc:
         raise SampleFormatError(source, topic, f"not JSON-able: {exc}") from exc
+    return text.encode("utf-8")
+
+
+def _dumps(message: Any) -> str:
+    return json.dumps(message, allow_nan=False, separators=(",", ":"), default=_to_plain)
 
 
 def _to_plain(value: Any) -> Any:
-    # NumPy arrays / scalars reach us from the MG and the simulator; both offer tolist().
+    # Mappings that are not dicts (MappingProxyType ...) and NumPy arrays / scalars reach us
+    # from the tree, the MG and the simulator.
+    if isinstance(value, Mapping):
+        return {str(k): v for k, v in value.items()}
     tolist = getattr(value, "tolist", None)
     if callable(tolist):
         return finite_or_tag(tolist())
@@ -180,7 +192,7 @@ def _untag(value: Any) -> Any:
 
 
 def _xyz_msg(v: tuple[float, ...]) -> dict[str, Any]:
-    return {"x": finite_or_tag(v[0]), "y": finite_or_tag(v[1]), "z": finite_or_tag(v[2])}
+    return {"x": v[0], "y": v[1], "z": v[2]}
 
 
 def _xyz_list(msg: Any, source: str, name: str) -> list[Any]:
@@ -190,9 +202,13 @@ def _xyz_list(msg: Any, source: str, name: str) -> list[Any]:
 
 
 def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
-    """Split a sample into one JSON-able message per topic in :data:`TOPICS` (+ tool pose)."""
+    """Split a sample into one message per topic in :data:`TOPICS` (+ tool pose).
+
+    The free-form mappings are passed through as they are; :func:`encode_json` makes them
+    JSON.
+    """
     w, x, y, z = sample.quaternion
-    orientation = {k: finite_or_tag(v) for k, v in zip("xyzw", (x, y, z, w), strict=True)}
+    orientation = {"x": x, "y": y, "z": z, "w": w}
     position = _xyz_msg(sample.position)
     t_s = sample.t_s
     sec = int(t_s)
@@ -204,9 +220,9 @@ def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
         },
         TOPIC_CONFIG: {
             "t_s": t_s,
-            "motion_config": finite_or_tag(sample.motion_config),
+            "motion_config": sample.motion_config,
             "conflicts": list(sample.conflicts),
-            "blackboard": finite_or_tag(sample.blackboard),
+            "blackboard": sample.blackboard,
         },
         TOPIC_STATE: {
             "t_s": t_s,
@@ -215,7 +231,7 @@ def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
             "reference_position": _xyz_msg(sample.reference_position),
             "target_estimate": _xyz_msg(sample.target_estimate),
         },
-        TOPIC_TRUTH: {"t_s": t_s, "ground_truth": True, "truth": finite_or_tag(sample.truth)},
+        TOPIC_TRUTH: {"t_s": t_s, "ground_truth": True, "truth": sample.truth},
         TOPIC_TOOL_POSE: {
             "timestamp": {"sec": sec, "nsec": round((t_s - sec) * 1e9)},
             "frame_id": "world",
