@@ -14,28 +14,23 @@ Run: ``.venv/bin/python benchmarks/sim.py``; the last line is ``iiwa_rtf=<float>
 from __future__ import annotations
 
 import math
-import time
 
-import mujoco
 import numpy as np
 
 from motiontree.robots.interface import Reference
 from motiontree.sim.piston_sim import PistonSim
+from motiontree.sim.profiling import RawStepProbe
 from motiontree.sim.scene import RobotKind
 
 STEPS = 4000
 
 
-def _loop(
-    sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int, ctrl_log: np.ndarray
-) -> float:
-    """Wall seconds for ``steps`` control periods of the full state/command/step loop; the
-    joint torques applied in each period go to ``ctrl_log`` for the raw replay."""
+def _loop(sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int) -> float | None:
+    """Run the full state/command/step loop for ``steps`` periods; return raw_step_ratio."""
     robot = sim.robot
-    data = sim.scene.data
     dt = robot.control_dt_s
     w = 2.0 * math.pi * 0.5
-    t0 = time.perf_counter()
+    probe = RawStepProbe(sim, window_steps=steps)
     for k in range(steps):
         robot.state()
         t = k * dt
@@ -46,23 +41,13 @@ def _loop(
         )
         robot.command(ref)
         robot.step(1)
-        ctrl_log[k] = data.ctrl
-    return time.perf_counter() - t0
+        probe.log()
+    global _LAST_PROBE
+    _LAST_PROBE = probe
+    return probe.ratio()
 
 
-def _replay(sim: PistonSim, start: mujoco.MjData, ctrl_log: np.ndarray) -> float:
-    """Raw ``mj_step``/s along the very same trajectory: the loop's torques replayed on a
-    copy of its initial state with plain ``mj_step`` calls (MuJoCo is deterministic)."""
-    m = sim.scene.model
-    d = start
-    sub = sim.physics_steps_per_control_step
-    step = mujoco.mj_step
-    t0 = time.perf_counter()
-    for ctrl in ctrl_log:
-        d.ctrl[:] = ctrl
-        for _ in range(sub):
-            step(m, d)
-    return len(ctrl_log) * sub / (time.perf_counter() - t0)
+_LAST_PROBE: RawStepProbe | None = None
 
 
 def measure(kind: RobotKind, phase: str) -> dict[str, float]:
@@ -79,18 +64,15 @@ def measure(kind: RobotKind, phase: str) -> dict[str, float]:
         sim.robot.command(Reference(position=centre))
         sim.robot.step(300)
         radius = 0.0
-    start = mujoco.MjData(sim.scene.model)
-    mujoco.mj_copyData(start, sim.scene.model, sim.scene.data)
-    ctrl_log = np.zeros((STEPS, sim.scene.model.nu))
-    wall = _loop(sim, centre, radius, STEPS, ctrl_log)
-    raw = _replay(sim, start, ctrl_log)
+    ratio = _loop(sim, centre, radius, STEPS)
+    assert _LAST_PROBE is not None and ratio is not None
+    wall = float(_LAST_PROBE.loop_wall_s or 0.0)
     sub = sim.physics_steps_per_control_step
-    loop_rate = STEPS * sub / wall
     return {
         "rtf": STEPS * sim.robot.control_dt_s / wall,
         "us_per_control_step": wall / STEPS * 1e6,
-        "raw_step_per_s": raw,
-        "ratio": loop_rate / raw,
+        "raw_step_per_s": STEPS * sub / wall / ratio,
+        "ratio": ratio,
         "contacts": float(sim.scene.data.ncon),
     }
 
