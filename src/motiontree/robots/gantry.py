@@ -69,6 +69,10 @@ class GantrySim(SimRobotBase):
             ]
         )
         self._tau = np.zeros(m.nv)
+        d = self.data
+        self._jac_p, self._jac_r, self._jac_t = self._jac[:3], self._jac[3:], self._jac.T
+        self._v_qvel, self._v_bias, self._v_ctrl = d.qvel, d.qfrc_bias, d.ctrl
+        self._tau6 = self._tau[:6]
         if not np.array_equal(self._dofs, np.arange(6)):
             raise SimulationError("GantrySim: slides and wrist must be the first 6 dofs")
         self._lo = m.actuator_ctrlrange[:, 0].copy()
@@ -84,19 +88,18 @@ class GantrySim(SimRobotBase):
             d.qpos[m.jnt_qposadr[m.joint(name).id]] = offset[axis]
 
     def _apply_control(self) -> None:
-        m, d = self.model, self.data
-        jac = self._jac
-        mujoco.mj_jacSite(m, d, jac[:3], jac[3:], self._tool)
+        # Hot path (1 kHz): cached MjData views, in-place numpy ops only.
+        mujoco.mj_jacSite(self.model, self.data, self._jac_p, self._jac_r, self._tool)
         self._pose_error()
         f = self._f
-        np.dot(jac, d.qvel, out=self._twist)
+        np.dot(self._jac, self._v_qvel, out=self._twist)
         np.subtract(self._ref_twist, self._twist, out=f)
         f *= self._d
         np.multiply(self._k, self._err, out=self._kerr)
         f += self._kerr
         tau = self._tau
-        np.dot(jac.T, f, out=tau)
-        tau += d.qfrc_bias
-        ctrl = d.ctrl
-        np.minimum(tau[:6], self._hi, out=ctrl)
+        np.dot(self._jac_t, f, out=tau)
+        tau += self._v_bias
+        ctrl = self._v_ctrl
+        np.minimum(self._tau6, self._hi, out=ctrl)
         np.maximum(ctrl, self._lo, out=ctrl)

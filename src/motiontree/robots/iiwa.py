@@ -99,6 +99,11 @@ class IiwaSim(SimRobotBase):
         self._lo = m.actuator_ctrlrange[:, 0].copy()
         self._hi = m.actuator_ctrlrange[:, 1].copy()
         self._two_zeta = 2.0 * g.damping_ratio
+        d = self.data
+        self._jac_p, self._jac_r, self._jac_t = self._jac[:3], self._jac[3:], self._jac.T
+        self._v_qvel, self._v_bias, self._v_ctrl = d.qvel, d.qfrc_bias, d.ctrl
+        self._v_qpos7, self._v_qvel7 = d.qpos[:7], d.qvel[:7]
+        self._tau7 = self._tau[:7]
 
     # --- start posture ------------------------------------------------------------------
     def _place(self, position: Vec) -> None:
@@ -178,33 +183,32 @@ class IiwaSim(SimRobotBase):
         self._null_t[:] = nt[:7, :7]
 
     def _apply_control(self) -> None:
-        m, d = self.model, self.data
-        jac = self._jac
-        mujoco.mj_jacSite(m, d, jac[:3], jac[3:], self._tool)
+        # Hot path (1 kHz): cached MjData views, in-place numpy ops only.
+        mujoco.mj_jacSite(self.model, self.data, self._jac_p, self._jac_r, self._tool)
         self._countdown -= 1
         if self._countdown <= 0:
             self._refresh_dynamics()
             self._countdown = self._refresh
         self._pose_error()
         f = self._f
-        np.dot(jac, d.qvel, out=self._twist)
+        np.dot(self._jac, self._v_qvel, out=self._twist)
         np.subtract(self._ref_twist, self._twist, out=f)
         f *= self._dvec
         np.multiply(self._k, self._err, out=self._kerr)
         f += self._kerr
         tau = self._tau
-        np.dot(jac.T, f, out=tau)
-        tau += d.qfrc_bias
+        np.dot(self._jac_t, f, out=tau)
+        tau += self._v_bias
         # Null-space posture task τ₀ = K_q (q_home − q) − D_q q̇ on the 7 arm joints (the
         # model's first 7 dofs; the wrist pin comes after them).
         tau0 = self._tau0
-        np.subtract(self._q_home, d.qpos[:7], out=tau0)
+        np.subtract(self._q_home, self._v_qpos7, out=tau0)
         tau0 *= self._kq
-        np.multiply(d.qvel[:7], self._dq, out=self._dqv)
+        np.multiply(self._v_qvel7, self._dq, out=self._dqv)
         tau0 -= self._dqv
         np.dot(self._null_t, tau0, out=self._tau_null)
-        arm_tau = tau[:7]
+        arm_tau = self._tau7
         arm_tau += self._tau_null
-        ctrl = d.ctrl
+        ctrl = self._v_ctrl
         np.minimum(arm_tau, self._hi, out=ctrl)
         np.maximum(ctrl, self._lo, out=ctrl)
