@@ -20,6 +20,7 @@ from motiontree.analysis.protocol import (
     contribution_of,
     is_motion_primitive,
     tick_statuses_of,
+    writes_params_of,
 )
 from motiontree.analysis.report import format_table, key_parameters, to_json
 
@@ -38,4 +39,5 @@ __all__ = [
     "key_parameters",
     "tick_statuses_of",
     "to_json",
+    "writes_params_of",
 ]

@@ -24,7 +24,7 @@ from typing import Any
 from motiontree.analysis.constraints import consistent, join
 from motiontree.analysis.errors import AnalysisError
 from motiontree.analysis.literals import TRUE, Conj, Dnf, Grounder, negate_dnf
-from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of
+from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of, writes_params_of
 from motiontree.tree import Node, Status, Tree
 from motiontree.tree import decorators as d
 from motiontree.tree import processors as p
@@ -67,6 +67,7 @@ class Enumerator:
         self._fresh: dict[str, list[Outcome]] = {}
         self._cont: dict[str, list[Outcome]] = {}
         self._dnf: dict[tuple[str, str, bool], Dnf] = {}
+        self._chosen: dict[str, set[str]] = {}
 
     # ------------------------------------------------------------------ results
     def root_outcomes(self) -> list[Outcome]:
@@ -205,7 +206,9 @@ class Enumerator:
         # exactly one child was RUNNING at the end of the last tick: child j
         for j, c in enumerate(kids):
             cj = self.cont(c)
-            if not cj:
+            # child j can only have been left RUNNING if the tick reached it: every child
+            # before it answered go_on (SUCCESS for sequences, FAILURE for selectors)
+            if not cj or not all(self.can(k, go_on) for k in kids[:j]):
                 continue
             before = [] if memory else [self.fresh(k) for k in kids[:j]]
             lists = [*before, cj, *(self.fresh(k) for k in kids[j + 1 :])]
@@ -310,8 +313,12 @@ class Enumerator:
     def _procedure(self, node: Node, fresh: bool) -> list[Outcome]:
         impls = node.children
         if not fresh:
-            return _dedupe(o for impl in impls for o in self.cont(impl))
+            # only an implementation that can be chosen at activation can be running
+            self.fresh(node)
+            chosen = self._chosen.get(node.path, set())
+            return _dedupe(o for impl in impls if impl.path in chosen for o in self.cont(impl))
         out: list[Outcome] = []
+        chosen_paths = self._chosen.setdefault(node.path, set())
         # the first implementation whose pre-conditions hold is chosen (in order)
         prefix: list[Conj] = [EMPTY_CONJ]
         for impl in impls:
@@ -320,6 +327,7 @@ class Enumerator:
                     j = join(pre_conj, g)
                     if j is None:
                         continue
+                    chosen_paths.add(impl.path)
                     out.extend(
                         (s, a, jj, st)
                         for s, a, c, st in self.fresh(impl)
@@ -351,10 +359,12 @@ def _grounder(tree: Tree) -> Grounder:
     pushed: set[str] = set()
     published: dict[str, set[Any]] = {}
     for node in tree.nodes():
+        writes = writes_params_of(node) if node.pushes else None
         for param in node.specs:
             key = node.blackboard_key(param)
             if node.pushes and param not in node.consts:
-                pushed.add(key)
+                if writes is None or param in writes:
+                    pushed.add(key)
             elif not node.pushes and param in node.consts:
                 published.setdefault(key, set()).add(_freeze(node.consts[param]))
     data = dict(tree.blackboard.data)

@@ -19,6 +19,7 @@ object is unbound or the property missing, exactly like the world package's cond
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from itertools import product
@@ -38,6 +39,15 @@ from motiontree.world.conditions import (
 #: more conjunctions than this in one condition's normal form -> keep it as one opaque atom
 MAX_DNF_TERMS = 256
 
+#: the comparison each operator name means (for tests and explanations)
+OPS_EVAL = {
+    ">": operator.gt,
+    "<": operator.lt,
+    ">=": operator.ge,
+    "<=": operator.le,
+    "==": operator.eq,
+    "!=": operator.ne,
+}
 FLIP = {">": "<=", "<=": ">", "<": ">=", ">=": "<", "==": "!=", "!=": "=="}
 MIRROR = {">": "<", "<": ">", ">=": "<=", "<=": ">=", "==": "==", "!=": "!="}
 

@@ -11,10 +11,14 @@ in exactly the ticks in which its execution function answers RUNNING or SUCCESS.
 
 Optionally any primitive may declare ``tick_statuses``, the statuses its ``on_tick`` can
 answer (a class attribute, a frozenset of :class:`~motiontree.tree.status.Status`).
-Undeclared means "any of the three", which is always sound but prunes less::
+Undeclared means "any of the three", which is always sound but prunes less. Likewise
+``writes_params``, the params its hooks may assign (and so push to the blackboard);
+undeclared means every param bound to the blackboard, so conditions elsewhere that read
+those keys are not reasoned about together::
 
     class ConfigMotion(Primitive):
         tick_statuses = frozenset({Status.RUNNING})     # never finishes by itself
+        writes_params = frozenset({"contributions"})     # reads everything else
 
         def motion_contribution(self, params):
             return MotionContribution(self.path, params["fields"])
@@ -57,7 +61,8 @@ def contribution_of(node: Node, *, file: str = "<python>") -> MotionContribution
         return None
     hook = node.motion_contribution  # type: ignore[attr-defined]
     try:
-        result = hook(node.effective_params())
+        # the values of the last bind (literals and blackboard defaults); literals if unbound
+        result = hook({**node.consts, **node.effective_params()})
     except Exception as e:  # the primitive's own validation (MotionConfigError, ...)
         raise AnalysisError(
             str(getattr(e, "reason", e)),
@@ -85,5 +90,21 @@ def tick_statuses_of(node: Node) -> frozenset[Status]:
             f"tick_statuses must be a non-empty set of SUCCESS/FAILURE/RUNNING, got {declared!r}",
             node_path=node.path,
             field="tick_statuses",
+        )
+    return out
+
+
+def writes_params_of(node: Node) -> frozenset[str] | None:
+    """The params a primitive declares it may assign (``None``: undeclared, i.e. all)."""
+    declared = getattr(type(node), "writes_params", None)
+    if declared is None:
+        return None
+    out = frozenset(declared)
+    unknown = out - set(node.specs)
+    if unknown:
+        raise AnalysisError(
+            f"writes_params names undeclared param(s) {sorted(unknown)}",
+            node_path=node.path,
+            field="writes_params",
         )
     return out

@@ -1,0 +1,164 @@
+"""check_tree on the local Insert-shaped tree and on the piston library's insert.yaml."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from motiontree.analysis.check import base_config_of, check_tree
+from motiontree.analysis.errors import AnalysisError
+from motiontree.motion import MotionConfig, Platform
+from motiontree.tree import Registry, Status, load_tree, load_tree_text
+
+from .prims import INSERT_YAML, Ctrl, Motion, registry
+
+PISTON_TREE = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+
+
+def labels(report: Any) -> dict[str, Any]:
+    return report.by_label()
+
+
+def test_local_insert_tree_is_safe_with_its_combinations() -> None:
+    report = check_tree(load_tree_text(INSERT_YAML, registry()))
+    got = labels(report)
+    assert report.unsafe == 0
+    for name in ("Push", "Push+Shake", "Align+Retreat", "Done", "Align"):
+        assert got[name].verdict != "unsafe", name
+    # Push frees k_3 under a constant force: the MG's drift warning, attributed to Push
+    push = got["Push"]
+    assert push.verdict == "warning"
+    assert [f.issue.code for f in push.findings] == ["drift"]
+    assert push.findings[0].skills == ("Insert/Config/Branch1/Push",)
+    # the superposed config is the one the MG would get
+    cfg = got["Push+Shake"].superposition.config
+    assert cfg.k[2] == 0.0 and cfg.c_F[2] == -80.0
+    assert len(cfg.force_excitation) == 2
+
+
+def test_under_damped_copy_is_unsafe_naming_skill_axis_and_bound() -> None:
+    text = INSERT_YAML.replace("{k_3: 0.0, c_F3: -80.0}", "{k_3: 20000.0, c_F3: -80.0}")
+    report = check_tree(load_tree_text(text, registry()))
+    assert report.unsafe > 0
+    bad = labels(report)["Push"]
+    assert bad.verdict == "unsafe"
+    (finding,) = [f for f in bad.findings if f.issue.severity == "error"]
+    assert finding.issue.code == "underdamped"
+    assert finding.issue.axis == 3
+    assert finding.issue.bound == pytest.approx(750.0**2 / 40.0)  # b²/4m at the defaults
+    assert finding.skills == ("Insert/Config/Branch1/Push",)
+    # every combination containing Push is unsafe, the others are not
+    for c in report.combinations:
+        assert (c.verdict == "unsafe") == ("Push" in c.names), c.label()
+
+
+def test_platform_changes_the_verdict() -> None:
+    tree = load_tree_text(INSERT_YAML, registry())
+    light = check_tree(tree, platform=Platform(mass_kg=1.0))
+    # with m = 1 kg F_max = 15 N: the 80 N push can never be delivered
+    assert light.by_label()["Push"].verdict == "unsafe"
+    assert "constant_beyond_limit" in {f.issue.code for f in light.by_label()["Push"].findings}
+
+
+def test_malformed_contribution_is_an_analysis_error_naming_node_and_field() -> None:
+    text = INSERT_YAML.replace("{k_3: 0.0, c_F3: -80.0}", "{k_3: 0.0, c_F9: -80.0}")
+    tree = load_tree_text(text, registry(), file="bad.yaml")
+    with pytest.raises(AnalysisError) as e:
+        check_tree(tree)
+    assert e.value.node_path == "Insert/Config/Branch1/Push"
+    assert e.value.field == "c_F9"
+    assert e.value.file == "bad.yaml"
+
+
+class BaseCtrl(Ctrl):
+    """A controller that declares the base config (the ``motion_base`` hook)."""
+
+    def motion_base(self, params: Mapping[str, Any]) -> Mapping[str, Any]:
+        return {"v_max": 0.1}
+
+
+def test_motion_base_hook_sets_the_base_config() -> None:
+    lib = Registry()
+    lib.register(Motion)
+    lib.register(BaseCtrl, name="Ctrl")
+    from .prims import Wait
+
+    lib.register(Wait)
+    tree = load_tree_text(INSERT_YAML, lib)
+    base = base_config_of(tree, MotionConfig(), file="x")
+    assert base.v_max == 0.1
+    assert check_tree(tree).base.v_max == 0.1
+
+
+# --------------------------------------------------------------- the piston library's tree
+def _piston_registry(declared: bool) -> Registry:
+    from motiontree.tasks.piston.primitives import ConfigMotion, MotionCtrl, Wait
+
+    if not declared:
+        from motiontree.tasks.piston.primitives import piston_registry
+
+        return piston_registry()
+    # the same primitives with the optional declarations of motiontree.analysis.protocol
+    cm = type(
+        "ConfigMotion",
+        (ConfigMotion,),
+        {
+            "tick_statuses": frozenset({Status.RUNNING}),
+            "writes_params": frozenset({"contributions"}),
+        },
+    )
+    mc = type(
+        "MotionCtrl",
+        (MotionCtrl,),
+        {
+            "tick_statuses": frozenset({Status.RUNNING}),
+            "writes_params": frozenset({"contributions"}),
+        },
+    )
+    wt = type(
+        "Wait",
+        (Wait,),
+        {
+            "tick_statuses": frozenset({Status.RUNNING, Status.SUCCESS}),
+            "writes_params": frozenset(),
+        },
+    )
+    lib = Registry()
+    for cls in (cm, mc, wt):
+        lib.register(cls)
+    return lib
+
+
+@pytest.mark.skipif(not PISTON_TREE.exists(), reason="piston library not present")
+@pytest.mark.parametrize("declared", [False, True])
+def test_piston_insert_tree_real_combinations_and_safe(declared: bool) -> None:
+    report = check_tree(load_tree(PISTON_TREE, _piston_registry(declared)))
+    got = labels(report)
+    assert report.unsafe == 0
+    assert report.elapsed_s <= 1.0
+    for name in ("Push", "Push+Shake", "Align+Lift", "Align", "Done", "Push+Lift"):
+        assert name in got, (name, sorted(got))
+    assert not any(len({"Done", "Push", "Align"} & set(c.names)) > 1 for c in report.combinations)
+    both = got["Push+Shake+Lift"]
+    # |dz| < 4 cm and |dz| > 8 cm never hold in one tick; that needs the declarations
+    # telling the analyser that no primitive rewrites 'target' or the thresholds
+    assert both.simultaneous is (not declared)
+
+
+@pytest.mark.skipif(not PISTON_TREE.exists(), reason="piston library not present")
+def test_piston_copy_with_under_damped_lift_is_unsafe(tmp_path: Path) -> None:
+    text = PISTON_TREE.read_text().replace("k_3: 6000.0", "k_3: 16000.0")
+    path = tmp_path / "insert_underdamped.yaml"
+    path.write_text(text)
+    report = check_tree(load_tree(path, _piston_registry(False)))
+    assert report.unsafe > 0
+    for c in report.combinations:
+        errors = [f for f in c.findings if f.issue.severity == "error"]
+        assert bool(errors) == ("Lift" in c.names), c.label()
+        for f in errors:
+            assert f.issue.code == "underdamped" and f.issue.axis == 3
+            assert f.skills == ("Insert/Config/Branch3/CheckCollision/Lift",)
+            assert f.issue.bound == pytest.approx(14062.5)

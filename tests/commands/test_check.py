@@ -1,0 +1,77 @@
+"""`motiontree check`: table, --json last line, exit statuses 0 / 1 / 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from analysis.prims import INSERT_YAML
+from motiontree.cli import main
+
+LIB = ["--library", "analysis.prims:registry"]
+
+
+def write(tmp_path: Path, text: str, name: str = "insert.yaml") -> str:
+    p = tmp_path / name
+    p.write_text(text)
+    return str(p)
+
+
+def test_safe_tree_prints_the_table_and_exits_0(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["check", write(tmp_path, INSERT_YAML), *LIB]) == 0
+    out = capsys.readouterr().out
+    assert "Push+Shake" in out and "0 unsafe" in out
+
+
+def test_json_last_line_is_one_object_with_combinations_and_unsafe(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = INSERT_YAML.replace("{k_3: 0.0, c_F3: -80.0}", "{k_3: 20000.0, c_F3: -80.0}")
+    assert main(["check", write(tmp_path, text), "--json", *LIB]) == 1
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    obj = json.loads(last)
+    assert obj["unsafe"] == sum(c["verdict"] == "unsafe" for c in obj["combinations"]) > 0
+    push = next(c for c in obj["combinations"] if c["names"] == ["Push"])
+    (issue,) = [i for i in push["issues"] if i["severity"] == "error"]
+    assert (issue["code"], issue["axis"], issue["skills"]) == (
+        "underdamped",
+        3,
+        ["Insert/Config/Branch1/Push"],
+    )
+
+
+def test_invalid_file_exits_2_with_the_loader_errors(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = INSERT_YAML.replace("children: [Done, Push, Align]", "children: [Done, Pussh, Align]")
+    assert main(["check", write(tmp_path, text), *LIB]) == 2
+    err = capsys.readouterr().err
+    assert "Pussh" in err and "insert.yaml:" in err
+    assert main(["check", str(tmp_path / "missing.yaml"), *LIB]) == 2
+    assert main(["check", write(tmp_path, INSERT_YAML), "--library", "nope.nope"]) == 2
+    assert main(["check", write(tmp_path, INSERT_YAML), "--mass-kg", "-1", *LIB]) == 2
+
+
+def test_malformed_motion_fields_exit_2_naming_node_and_field(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = INSERT_YAML.replace("{k_3: 0.0, c_F3: -80.0}", "{k_3: 0.0, c_F9: -80.0}")
+    assert main(["check", write(tmp_path, text), "--json", *LIB]) == 2
+    captured = capsys.readouterr()
+    assert json.loads(captured.out.strip().splitlines()[-1])["error"]
+    assert "Insert/Config/Branch1/Push" in captured.err and "c_F9" in captured.err
+
+
+PISTON = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+
+
+@pytest.mark.skipif(not PISTON.exists(), reason="piston library not present")
+def test_piston_tree_with_the_default_library(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(PISTON), "--json"]) == 0
+    obj = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    names = {"+".join(c["names"]) for c in obj["combinations"]}
+    assert {"Push", "Push+Shake", "Align+Lift"} <= names
