@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -150,7 +151,12 @@ def test_piston_insert_tree_real_combinations_and_safe(declared: bool) -> None:
 
 @pytest.mark.skipif(not PISTON_TREE.exists(), reason="piston library not present")
 def test_piston_copy_with_under_damped_lift_is_unsafe(tmp_path: Path) -> None:
-    text = PISTON_TREE.read_text().replace("k_3: 6000.0", "k_3: 16000.0")
+    # the Lift line (the one with x_off) gets an under-damped vertical stiffness
+    lines = PISTON_TREE.read_text().splitlines()
+    (i,) = [i for i, ln in enumerate(lines) if "x_off" in ln and "fields" in ln]
+    lines[i] = re.sub(r"k_3: [0-9.]+", "k_3: 16000.0", lines[i])
+    assert "16000" in lines[i]
+    text = "\n".join(lines)
     path = tmp_path / "insert_underdamped.yaml"
     path.write_text(text)
     report = check_tree(load_tree(path, _piston_registry(False)))
