@@ -16,14 +16,21 @@ from motiontree.sim.harness import (
     shake_radius_m,
     summarize,
 )
+from motiontree.sim.scene import RobotKind
 
 
 def _run(
-    mode: str, mis_mm: float, *, rod: float = 0.0, height: float = 0.03, t: float = 3.0
+    mode: str,
+    mis_mm: float,
+    *,
+    rod: float = 0.0,
+    height: float = 0.03,
+    t: float = 3.0,
+    robot: RobotKind = "gantry",
 ) -> ScriptResult:
     script = ScriptParams(shake=mode in "BC", check_collision=mode == "C", time_limit_s=t)
     return ScriptedInsertion(
-        robot="gantry",
+        robot=robot,
         script=script,
         misalignment_m=(mis_mm * 1e-3, 0.0),
         start_offset_m=(0.0, 0.0, height),
@@ -88,3 +95,10 @@ def test_shake_radius_formula() -> None:
     )
     # resonance without damping is unbounded
     assert shake_radius_m(10.0, 1.0, 1.0, 1e-12, stiffness_n_per_m=(2 * 3.14159265) ** 2) > 1e3
+
+
+def test_the_iiwa_shows_the_same_cases() -> None:
+    assert _run("A", 0.8, robot="iiwa", t=1.0).inserted
+    wedged = _run("B", 3.0, rod=0.1, height=0.16, t=1.5, robot="iiwa")
+    assert wedged.rod_wedged and not wedged.inserted
+    assert -wedged.final.head_center_depth_m > 0.08
