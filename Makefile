@@ -26,8 +26,9 @@ demo: $(STAMP)
 	$(BIN)/motiontree demo --out out/demo
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/tick.py
-	$(BIN)/python benchmarks/mg.py
+	for b in tick mg sim check piston faults; do \
+	  test ! -f benchmarks/$$b.py || $(BIN)/python benchmarks/$$b.py || exit 1; \
+	done
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache
