@@ -1,0 +1,322 @@
+"""Supervisor: the controller-side guards between the motion generator and the robot.
+
+Each control period :meth:`Supervisor.step` reads the robot state, checks it (finite pose
+and wrench, fresh timestamp, force and torque limits), checks the e-stop flag and the tree
+(its reported errors, its liveness, its heartbeat deadline), then either steps the MG on
+the tree's latest config or — after the first fault — commands the safe hold. Plugging it
+into a 1 kHz loop::
+
+    sup = Supervisor(robot, limits=SafetyLimits(force_limit_n=120.0))
+    tree.blackboard.set("sink", sup.link)       # MotionCtrl publishes here
+    guard = TreeGuard(tree, sup.link)
+    for n in range(steps):
+        if n % 50 == 0:
+            guard.tick(sup.now())                # 20 Hz tree (or a TreeRunner thread)
+        sup.step()                               # checks + MG + robot.command
+        robot.step(1)
+    print(sup.outcome, sup.events)
+
+The safe hold (docs/safety.md): the MG is put in hold (zero reference twist, excitation
+off); the robot keeps its impedance and tracks a reference that slides from where the MG
+left it to the last *trusted* measured pose, ``p(t) = p_a + (p_mg − p_a)·exp(−t/τ)``. A
+pressing force therefore decays exponentially to ~0 and the robot comes to rest where it
+was when the fault was detected.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Callable, Mapping
+
+import numpy as np
+
+from motiontree.motion import Fault, MGOutput, MotionConfig, MotionGenerator, Platform
+from motiontree.robots.interface import Reference, Robot, RobotState
+from motiontree.safety.events import (
+    ESTOP,
+    FORCE_LIMIT,
+    MG_FAULT,
+    NON_FINITE_POSE,
+    NON_FINITE_WRENCH,
+    OK,
+    SENSOR_ERROR,
+    STALE_SENSOR,
+    TREE_DIED,
+    TREE_STALL,
+    Outcome,
+    SafetyEvent,
+)
+from motiontree.safety.limits import SafetyLimits
+from motiontree.safety.link import TreeLink
+
+log = logging.getLogger("motiontree.safety")
+
+Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
+
+
+_ZERO3: Vec3 = (0.0, 0.0, 0.0)
+
+
+def _reference(p: Vec3, q: Quat, v: Vec3, w: Vec3) -> Reference:
+    # Reference validates and copies into arrays itself; asarray only satisfies the types
+    return Reference(np.asarray(p), np.asarray(q), np.asarray(v), np.asarray(w))
+
+
+def _finite(values: list[float]) -> bool:
+    # one isfinite on the plain sum: NaN/inf anywhere, or an absurd magnitude whose sum
+    # overflows, makes it non-finite (the MG screens its wrench the same way)
+    return math.isfinite(sum(values))
+
+
+class Supervisor:
+    """MG + robot with every guard of docs/safety.md; the loop calls :meth:`step` at 1 kHz.
+
+    ``clock`` is the controller clock (s); by default it counts control periods
+    (``n·control_dt_s``), which is what a simulation wants and what a hard real-time loop
+    is. ``watch_tree`` enables the heartbeat deadline (disable it for loops without a tree
+    that set configs with :meth:`set_config`). ``torque_feedback`` feeds the sensed torque
+    to the MG's rotational dynamics as well as the force.
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        platform: Platform | None = None,
+        limits: SafetyLimits | None = None,
+        *,
+        mg: MotionGenerator | None = None,
+        clock: Callable[[], float] | None = None,
+        watch_tree: bool = True,
+        torque_feedback: bool = True,
+    ) -> None:
+        self.robot = robot
+        self.limits = limits if limits is not None else SafetyLimits()
+        self.dt_s = float(robot.control_dt_s)
+        self.mg = mg if mg is not None else MotionGenerator(platform or Platform(), self.dt_s)
+        self.watch_tree = watch_tree
+        self.torque_feedback = torque_feedback
+        self._clock = clock
+        self._steps = 0
+        self.link = TreeLink(self.now)
+        self.events: list[SafetyEvent] = []
+        self.last_output: MGOutput | None = None
+        self.last_state: RobotState | None = None
+        self.max_force_n = 0.0
+        self._estop: str | None = None
+        self.reset()
+
+    # --- clock and state ------------------------------------------------------------------
+    def now(self) -> float:
+        """Controller time (s): the injected clock, or control periods × dt."""
+        clock = self._clock
+        return clock() if clock is not None else self._steps * self.dt_s
+
+    def reset(self) -> None:
+        """Start at rest at the robot's current pose, holding it, with no fault latched.
+
+        The event log is kept; the outcome is ``ok`` again and the tree gets a fresh
+        deadline. Raises the robot's own error if its state cannot be read.
+        """
+        s = self.robot.state()
+        p = s.position.tolist()
+        q = s.quaternion.tolist()
+        if not _finite(p + q):
+            raise ValueError("Supervisor.reset: the robot reports a non-finite pose")
+        self.mg.reset(p, q, t_s=self.now())
+        self.base_config = MotionConfig(x_g=(p[0], p[1], p[2]), q_g=(q[0], q[1], q[2], q[3]))
+        self._config: MotionConfig | None = None
+        self.link.reset()
+        self.outcome: Outcome = OK
+        self.fault_t_s: float | None = None
+        self._kinds_logged: set[str] = set()
+        self._trusted_p: Vec3 = (p[0], p[1], p[2])
+        self._trusted_q: Quat = (q[0], q[1], q[2], q[3])
+        self._wrench: list[float] = [0.0] * 6
+        self._last_sample_t = float(s.time_s)
+        self._last_fresh_s = self.now()
+        self._over_force = 0
+        self._over_torque = 0
+        self._anchor: Vec3 = self._trusted_p
+        self._from: Vec3 = self._trusted_p
+        self._hold_q: Quat = self._trusted_q
+
+    @property
+    def stopped(self) -> bool:
+        return self.outcome.stopped
+
+    # --- inputs from outside ----------------------------------------------------------------
+    def estop(self, cause: str = "emergency stop requested (API)") -> None:
+        """Request an emergency stop; safe from any thread or a signal handler (one
+        attribute write). Acted on at the next control period."""
+        self._estop = cause
+
+    def set_config(self, config: MotionConfig) -> None:
+        """Use ``config`` (instead of the tree's) from the next period on; for tree-less loops."""
+        self._config = config
+
+    # --- the control period -------------------------------------------------------------------
+    def step(self) -> Reference:
+        """One control period: read and check the state, step the MG or hold, command the
+        robot. Returns the reference commanded. Never raises for a bad sensor sample."""
+        self._steps += 1
+        now = self.now()
+        try:
+            s: RobotState | None = self.robot.state()
+        except Exception as e:  # a driver error is a missing sample
+            s = None
+            if not self.stopped:
+                self._fault(
+                    now,
+                    SENSOR_ERROR,
+                    f"reading the robot state raised {type(e).__name__}: {e}",
+                    {"error": type(e).__name__},
+                )
+        self.last_state = s
+        if not self.stopped:
+            self._check(now, s)
+        if self.stopped:
+            if self._estop is not None and ESTOP not in self._kinds_logged:
+                self._fault(now, ESTOP, self._estop, {})  # logged even during a hold
+            ref = self._hold_reference(now)
+        else:
+            cfg = self.link.config if self._config is None else self._config
+            out = self.mg.step(cfg or self.base_config, self._wrench)
+            self.last_output = out
+            if out.fault is not None:  # the MG's own screen (unsafe config, bad wrench)
+                self._fault(
+                    now,
+                    MG_FAULT,
+                    f"motion generator: {out.fault.code}: {out.fault.reason}",
+                    {"code": out.fault.code},
+                )
+                ref = self._hold_reference(now)
+            else:
+                ref = _reference(out.position, out.quaternion, out.velocity, out.angular_velocity)
+        self.robot.command(ref)
+        return ref
+
+    def run(self, n_steps: int) -> None:
+        """``n_steps`` × (:meth:`step`, ``robot.step(1)``): for loops without a tree."""
+        for _ in range(n_steps):
+            self.step()
+            self.robot.step(1)
+
+    # --- checks ------------------------------------------------------------------------------
+    def _check(self, now: float, s: RobotState | None) -> None:
+        if self._estop is not None:
+            self._fault(now, ESTOP, self._estop, {})
+            return
+        if self.watch_tree and self._check_tree(now):
+            return
+        if s is None:
+            return
+        lim = self.limits
+        if not s.time_s > self._last_sample_t:  # also catches a NaN timestamp
+            age = now - self._last_fresh_s
+            if age > lim.stale_after_s:
+                self._fault(
+                    now,
+                    STALE_SENSOR,
+                    f"no fresh robot state for {age * 1e3:.1f} ms "
+                    f"(limit {lim.stale_after_s * 1e3:.1f} ms)",
+                    {"age_s": age, "limit_s": lim.stale_after_s, "sample_time_s": float(s.time_s)},
+                )
+            return  # keep running on the last good sample until the deadline
+        p, q = s.position.tolist(), s.quaternion.tolist()
+        v = s.linear_velocity.tolist() + s.angular_velocity.tolist()
+        if not _finite(p + q + v):
+            self._fault(
+                now,
+                NON_FINITE_POSE,
+                f"non-finite pose/twist: position {p}, quaternion {q}",
+                {"position": p, "quaternion": q},
+            )
+            return
+        w = s.wrench.tolist()
+        if not _finite(w):
+            what = "NaN" if any(x != x for x in w) else "inf"
+            self._fault(
+                now,
+                NON_FINITE_WRENCH,
+                f"{what} in the sensed wrench {w}",
+                {"wrench": w, "value": what},
+            )
+            return
+        self._last_sample_t = float(s.time_s)
+        self._last_fresh_s = now
+        self._trusted_p = (p[0], p[1], p[2])
+        self._trusted_q = (q[0], q[1], q[2], q[3])
+        f = math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+        t = math.sqrt(w[3] * w[3] + w[4] * w[4] + w[5] * w[5])
+        if f > self.max_force_n:
+            self.max_force_n = f
+        self._over_force = self._over_force + 1 if f > lim.force_limit_n else 0
+        self._over_torque = self._over_torque + 1 if t > lim.torque_limit_nm else 0
+        if self._over_force >= lim.force_limit_samples:
+            self._fault(
+                now,
+                FORCE_LIMIT,
+                f"|F| = {f:.1f} N > limit {lim.force_limit_n:g} N for {self._over_force} periods",
+                {"force_n": f, "limit_n": lim.force_limit_n},
+            )
+            return
+        if self._over_torque >= lim.force_limit_samples:
+            self._fault(
+                now,
+                FORCE_LIMIT,
+                f"|T| = {t:.2f} N m > limit "
+                f"{lim.torque_limit_nm:g} N m for {self._over_torque} periods",
+                {"torque_nm": t, "limit_nm": lim.torque_limit_nm},
+            )
+            return
+        if not self.torque_feedback:
+            w[3] = w[4] = w[5] = 0.0
+        self._wrench = w
+
+    def _check_tree(self, now: float) -> bool:
+        link = self.link
+        if link.problem is not None:
+            kind, cause, detail = link.problem
+            self._fault(now, kind, cause, detail)
+            return True
+        if not link.alive():
+            self._fault(now, TREE_DIED, "the tree's thread or process is gone", {})
+            return True
+        age = link.heartbeat_age_s(now)
+        if age > self.limits.tree_deadline_s:
+            self._fault(
+                now,
+                TREE_STALL,
+                f"no tree heartbeat for {age * 1e3:.0f} ms (deadline "
+                f"{self.limits.tree_deadline_s * 1e3:.0f} ms); MG ran on the last "
+                "config until now",
+                {"age_s": age, "deadline_s": self.limits.tree_deadline_s},
+            )
+            return True
+        return False
+
+    # --- fault and hold ------------------------------------------------------------------------
+    def _fault(self, now: float, kind: str, cause: str, detail: Mapping[str, object]) -> None:
+        self._kinds_logged.add(kind)
+        event = SafetyEvent(now, kind, cause, dict(detail))
+        self.events.append(event)
+        log.error("safety stop: %s", event)
+        if self.stopped:
+            return
+        self.outcome = Outcome(kind)
+        self.fault_t_s = now
+        self.mg.hold(Fault(kind, cause, self.mg.t_s))
+        # hold: slide from the MG's reference to the last trusted measured pose
+        self._from = self.mg.position
+        self._anchor = self._trusted_p
+        self._hold_q = self.mg.quaternion
+
+    def _hold_reference(self, now: float) -> Reference:
+        t0 = self.fault_t_s if self.fault_t_s is not None else now
+        a = math.exp(-max(0.0, now - t0) / self.limits.relief_time_constant_s)
+        fx, fy, fz = self._from
+        ax, ay, az = self._anchor
+        p = (ax + (fx - ax) * a, ay + (fy - ay) * a, az + (fz - az) * a)
+        return _reference(p, self._hold_q, _ZERO3, _ZERO3)
