@@ -178,6 +178,34 @@ def test_keyboard_interrupt_finishes_the_file(tmp_path: Path) -> None:
     assert len(recording.samples) == 20
 
 
+def test_ctrl_c_during_a_flush_lands_after_it(tmp_path: Path) -> None:
+    # SIGINT arrives while the recorder is inside its flush; it must not cut the flush short.
+    completed: list[int] = []
+
+    def interrupted_fsync(fd: int) -> None:
+        if len(completed) == 1:  # the first flush after the header's fsync at open
+            os.kill(os.getpid(), signal.SIGINT)
+        os.fsync(fd)
+        completed.append(fd)
+
+    clock = FakeClock()
+    path = tmp_path / "a.mcap"
+    with (
+        pytest.raises(KeyboardInterrupt),
+        McapRecorder(
+            path, wall_clock=clock, background_flush=False, fsync=interrupted_fsync
+        ) as rec,
+    ):
+        for k in range(10):
+            clock.now_s = k * 0.3
+            rec.write(TickSample(t_s=k * 0.05))
+    # The interrupted fsync ran to its end, Ctrl-C unwound after it, close() fsync-ed again.
+    assert len(completed) == 3
+    recording = read_recording(path)
+    assert recording.complete
+    assert len(recording.samples) == 3  # the flush came at the third sample's write
+
+
 def test_bad_samples_and_closed_recorder(tmp_path: Path) -> None:
     path = tmp_path / "a.mcap"
     rec = McapRecorder(path, background_flush=False)
@@ -212,6 +240,25 @@ def test_bad_recorder_arguments(tmp_path: Path, kwargs: dict[str, object], field
     with pytest.raises(SampleFormatError) as info:
         McapRecorder(tmp_path / "a.mcap", **kwargs)  # type: ignore[arg-type]
     assert info.value.field == field
+
+
+def test_disk_full_is_a_recording_file_error_naming_the_file(tmp_path: Path) -> None:
+    calls: list[int] = []
+
+    def full_disk(fd: int) -> None:
+        calls.append(fd)
+        if len(calls) > 1:  # the header went through; the disk filled up later
+            raise OSError(28, "No space left on device")
+
+    path = tmp_path / "a.mcap"
+    rec = McapRecorder(path, background_flush=False, fsync=full_disk)
+    rec.write(TickSample(t_s=0.0))
+    with pytest.raises(RecordingFileError, match=r"flush failed.*No space") as info:
+        rec.flush()
+    assert info.value.path == str(path)
+    with pytest.raises(RecordingFileError, match="finishing failed"):
+        rec.close()
+    assert rec.closed
 
 
 def test_unwritable_path_is_a_recording_file_error(tmp_path: Path) -> None:

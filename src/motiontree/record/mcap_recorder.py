@@ -26,13 +26,15 @@ import json
 import logging
 import math
 import os
+import signal
 import struct
 import threading
 import time
 from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import TracebackType
+from types import FrameType, TracebackType
 from typing import IO, Any, Final
 
 from mcap.exceptions import EndOfFile, McapError
@@ -141,6 +143,7 @@ class McapRecorder:
         self._lock = threading.Lock()
         self._closed = False
         self._samples = 0
+        self._pending: list[tuple[int, int, list[tuple[int, bytes]]]] = []
         self._pending_bytes = 0
         self._oldest_pending_wall_s: float | None = None
         self.flush_count = 0
@@ -204,13 +207,11 @@ class McapRecorder:
         with self._lock:
             if self._closed:
                 raise RecordingFileError(str(self.path), "write() after close()")
-            sequence = self._samples % _SEQUENCE_MOD
-            for channel_id, data in payloads:
-                self._writer.add_message(
-                    channel_id, log_time_ns, data, publish_time=log_time_ns, sequence=sequence
-                )
-                self._pending_bytes += len(data)
+            # One list.append of a finished tuple: Ctrl-C lands before or after it, never
+            # half-way; the mcap writer only sees the data at flush time, signals deferred.
+            self._pending.append((log_time_ns, self._samples % _SEQUENCE_MOD, payloads))
             self._samples += 1
+            self._pending_bytes += sum(len(data) for _, data in payloads)
             if self._oldest_pending_wall_s is None:
                 self._oldest_pending_wall_s = self._clock()
             self._flush_if_due_locked()
@@ -231,14 +232,17 @@ class McapRecorder:
         self._stop.set()
         if self._thread is not None and self._thread is not threading.current_thread():
             self._thread.join()
-        with self._lock:
+        with self._lock, _signals_deferred():
             if self._closed:
                 return
             self._closed = True
             try:
+                self._hand_pending_to_writer()
                 self._writer.finish()
                 self._stream.flush()
                 self._fsync(self._stream.fileno())
+            except OSError as exc:
+                raise RecordingFileError(str(self.path), f"finishing failed: {exc}") from exc
             finally:
                 self._stream.close()
 
@@ -262,9 +266,22 @@ class McapRecorder:
             return True
         return False
 
+    def _hand_pending_to_writer(self) -> None:
+        for log_time_ns, sequence, payloads in self._pending:
+            for channel_id, data in payloads:
+                self._writer.add_message(
+                    channel_id, log_time_ns, data, publish_time=log_time_ns, sequence=sequence
+                )
+        self._pending.clear()
+
     def _flush_locked(self) -> None:
-        self._writer.flush()  # ends the chunk and flushes Python's buffer to the OS
-        self._fsync(self._stream.fileno())  # ... and the OS's to the disk
+        with _signals_deferred():
+            self._hand_pending_to_writer()
+            try:
+                self._writer.flush()  # ends the chunk and flushes Python's buffer to the OS
+                self._fsync(self._stream.fileno())  # ... and the OS's to the disk
+            except OSError as exc:  # disk full, device gone: say which recording
+                raise RecordingFileError(str(self.path), f"flush failed: {exc}") from exc
         self._pending_bytes = 0
         self._oldest_pending_wall_s = None
         self.flush_count += 1
@@ -274,9 +291,41 @@ class McapRecorder:
         while not self._stop.wait(period_s):
             try:
                 self.flush_if_due()
-            except (OSError, ValueError) as exc:  # disk full, closed underneath us
+            except (OSError, ValueError) as exc:  # RecordingFileError is an OSError
                 _LOG.error("recording %s: background flush failed: %s", self.path, exc)
                 return
+
+
+# Ctrl-C and SIGTERM (see signals.py) raise in the main thread at the next bytecode, which may
+# be in the middle of the mcap writer emitting a record. While the writer works we hold them
+# and re-raise them right after, so the footer that the unwinding `with` block writes follows
+# consistent data. (Blocking with pthread_sigmask is not enough: a process-directed signal is
+# then delivered to another thread, e.g. a BLAS worker, and Python still raises in ours.)
+_DEFERRED_SIGNALS: Final = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextmanager
+def _signals_deferred() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield  # Python runs signal handlers in the main thread only
+        return
+    held: list[int] = []
+
+    def hold(signum: int, frame: FrameType | None) -> None:
+        held.append(signum)
+
+    previous = {}
+    for sig in _DEFERRED_SIGNALS:
+        handler = signal.getsignal(sig)
+        if handler is not None:  # None: installed outside Python, leave it alone
+            previous[sig] = signal.signal(sig, hold)
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        for signum in held:
+            signal.raise_signal(signum)  # now through the restored handler
 
 
 @dataclass(frozen=True, slots=True)
