@@ -140,6 +140,7 @@ class Trial:
         spec.validate()
         from motiontree.robots.gantry import GantrySim
         from motiontree.robots.iiwa import IiwaSim
+        from motiontree.sim.params import default_params
         from motiontree.sim.scene import PistonScene
 
         self.spec = spec
@@ -153,6 +154,8 @@ class Trial:
         radius = spec.start_radius_m * math.sqrt(float(rng.uniform()))
         phi = float(rng.uniform(0.0, 2.0 * math.pi))
         height = float(rng.uniform(*spec.start_height_m))
+        if scene_params is None:
+            scene_params = default_params(spec.robot)
         self.scene = PistonScene(scene_params, robot=spec.robot)  # type: ignore[arg-type]
         self.scene.set_misalignment(self.misalignment_m)
         # the controller's belief: the nominal (CAD / calibration) pose of the cylinder

@@ -48,12 +48,12 @@ skills:
       - {property: [src, WrenchNorm, ">", $force_threshold_n]}
       - {abs_distance: [piston, target, z, "<", $shake_below_m]}
   Lift:
-    # x_off lifts the attractor 20 cm over the task frame; k_3 restores a vertical spring
-    # (Push and Align free it) stiff enough that the 80 N push still running in Branch 1
-    # only costs 80/6000 = 1.3 cm of the lift. Overlapping k_3 is a reported conflict that
-    # CheckCollision wins as the rightmost writer (§III-C).
+    # x_off lifts the attractor 20 cm over the task frame. Push keeps running in Branch 1
+    # (pre-conditions are not re-checked), so Lift restores the vertical spring that Push
+    # and Align free (k_3: a reported conflict CheckCollision wins as the rightmost writer,
+    # §III-C) and cancels the push (c_F3 is additive: -80 + 80 = 0) while it runs.
     primitive: ConfigMotion
-    params: {fields: {x_off: [0.0, 0.0, 0.2], k_3: 6000.0}}
+    params: {fields: {x_off: [0.0, 0.0, 0.2], k_3: 900.0, c_F3: 80.0}}
   CheckCollision:
     processor: ParallelFs
     children:
