@@ -2,7 +2,9 @@
 
 Each sample carries the wall time (CLOCK_MONOTONIC, shared by all processes on Linux) at which
 it was handed to the recorder, so the parent can check which samples had to survive.
-Prints ``recording`` once the first flush has happened, then ``steady`` after ``warmup_s``.
+Prints ``steady`` after ``warmup_s`` of writing. With ``stall_s`` > 0 it then stops writing
+(a stalled tree: only the recorder's background thread can flush) and prints
+``stalled <samples written>`` ``stall_s`` later.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from motiontree.record.mcap_recorder import McapRecorder
 from motiontree.record.trace import TickSample
 
 
-def main(path: str, warmup_s: float) -> None:
+def main(path: str, warmup_s: float, stall_s: float) -> None:
     # A huge size trigger leaves only the wall-clock policy to make data durable.
     recorder = McapRecorder(path, metadata={"test": "sigkill"}, max_chunk_bytes=1 << 30)
     start = time.monotonic()
@@ -28,7 +30,11 @@ def main(path: str, warmup_s: float) -> None:
         if not announced and now - start >= warmup_s:
             print("steady", flush=True)
             announced = True
+            if stall_s > 0.0:
+                time.sleep(stall_s)  # the tree hangs; the process lives on
+                print(f"stalled {recorder.samples_written}", flush=True)
+                time.sleep(60.0)  # until killed
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], float(sys.argv[2]))
+    main(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]) if len(sys.argv) > 3 else 0.0)

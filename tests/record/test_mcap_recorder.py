@@ -367,17 +367,21 @@ def test_status_at_on_empty_and_truncated_recordings(tmp_path: Path) -> None:
     rec.close()
 
 
-def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) -> None:
-    path = tmp_path / "killed.mcap"
+def _run_and_kill(path: Path, *args: str, wait_for: str) -> tuple[float, str]:
+    """Start the crash writer, wait for a line starting with ``wait_for``, SIGKILL it.
+
+    Returns the kill time and the line."""
     child = subprocess.Popen(
-        [sys.executable, str(Path(__file__).with_name("_crash_writer.py")), str(path), "1.2"],
+        [sys.executable, str(Path(__file__).with_name("_crash_writer.py")), str(path), *args],
         stdout=subprocess.PIPE,
         text=True,
         env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
     )
     try:
         assert child.stdout is not None
-        assert child.stdout.readline().strip() == "steady"
+        for line in child.stdout:
+            if line.startswith(wait_for):
+                break
         killed_at = time.monotonic()
         child.send_signal(signal.SIGKILL)
         assert child.wait(timeout=10) == -signal.SIGKILL
@@ -385,12 +389,31 @@ def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) ->
         if child.poll() is None:
             child.kill()
             child.wait()
+    return killed_at, line.strip()
+
+
+def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) -> None:
+    path = tmp_path / "killed.mcap"
+    killed_at, _ = _run_and_kill(path, "1.2", wait_for="steady")
     recording = read_recording(path)
     assert not recording.complete
     assert recording.metadata == {"test": "sigkill"}
     walls = [s.blackboard["wall_s"] for s in recording.samples]
     assert walls, "nothing survived the kill"
-    # Every sample written more than 1 s before the kill is on disk, in order.
+    # The writer wrote every ms up to the kill: the last sample on disk is < 1 s old, so
+    # every sample written more than 1 s before the kill is there, in order.
     assert walls[-1] >= killed_at - 1.0
     assert walls == sorted(walls)
     assert [s.t_s for s in recording.samples] == [k * 0.001 for k in range(len(walls))]
+
+
+def test_real_sigkill_after_a_stall_keeps_everything(tmp_path: Path) -> None:
+    # The tree stalls 0.7 s (> flush interval + thread period) before the kill: the
+    # background thread alone must have made every sample durable.
+    path = tmp_path / "stalled.mcap"
+    _, line = _run_and_kill(path, "0.1", "0.7", wait_for="stalled")
+    written = int(line.split()[1])
+    recording = read_recording(path)
+    assert written > 0
+    assert len(recording.samples) == written
+    assert recording.partial_samples == 0

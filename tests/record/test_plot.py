@@ -84,6 +84,22 @@ def test_bands_appear_where_skills_were_active() -> None:
     assert len({tuple(float(v) for v in c) for c in colours.values()}) == 4  # one colour per skill
 
 
+def test_skill_onsets_are_marked_in_the_data_axes() -> None:
+    fig = build_fig8(experiment_b())
+    for ax in fig.axes[:2]:
+        onsets = {
+            str(ln.get_gid()): float(np.asarray(ln.get_xdata())[0])
+            for ln in ax.get_lines()
+            if ln.get_gid() is not None
+        }
+        # Align starts with the run: no line at the left edge.
+        assert onsets == {
+            "Push": pytest.approx(3.0),
+            "Shake": pytest.approx(5.0),
+            "Done": pytest.approx(7.5),
+        }
+
+
 def test_series_are_error_in_mm_and_force_norm() -> None:
     samples = experiment_b()
     fig = build_fig8(samples)

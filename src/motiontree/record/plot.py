@@ -139,7 +139,7 @@ def build_fig8(
         ax_skill.set_xlim(t_s[0], _end_of(spans, t_s))
         for ax in (ax_err, ax_force):
             ax.grid(True)
-            _shade(ax, spans)
+            _mark_onsets(ax, spans, float(t_s[0]))
         _tick_axis(ax_err, t_s)
         if title:
             fig.suptitle(title)
@@ -213,29 +213,45 @@ def _draw_bands(ax: Axes, spans: Mapping[str, list[tuple[float, float]]]) -> Non
     ax.set_axisbelow(True)
 
 
-def _shade(ax: Axes, spans: Mapping[str, list[tuple[float, float]]]) -> None:
-    # Faint vertical bands in the data axes mark when each skill started, as the paper's text
-    # does ("Shake ... 220 timesteps onwards"); overlaps stay readable at this alpha.
+def _mark_onsets(ax: Axes, spans: Mapping[str, list[tuple[float, float]]], t0_s: float) -> None:
+    # A dotted line where each skill starts ties the data to the bands below, as the paper's
+    # text does ("Shake ... 220 timesteps onwards"). Lines, not shading: skills nest and
+    # superpose (Insert contains Push, Shake runs on top of Push), and stacked shades of
+    # always-active parents would wash the whole plot.
     colours = skill_colours(list(spans))
     for skill, skill_spans in spans.items():
-        for start, end in skill_spans:
-            ax.axvspan(start, end, color=colours[skill], alpha=0.07, linewidth=0)
+        for start, _ in skill_spans:
+            if start > t0_s:
+                ax.axvline(start, color=colours[skill], linestyle=":", linewidth=0.9, gid=skill)
 
 
 def _tick_axis(ax: Axes, t_s: np.ndarray) -> None:
     if len(t_s) < 2 or not np.all(np.diff(t_s) > 0):
         return  # the tick index is not a function of time; leave the axis off
     # Ticks need not be evenly spaced in time (the paper's message rate fluctuated), so map
-    # by interpolation, extended one period past each end so the mapping stays invertible.
+    # by interpolation inside the run and extrapolate at the median period outside it (the
+    # tick locator asks for values past the ends; clamping would pile labels on the edge).
     dt = float(np.median(np.diff(t_s)))
-    times = np.concatenate(([t_s[0] - dt], t_s, [t_s[-1] + dt]))
-    ticks = np.arange(-1.0, len(t_s) + 1.0)
+    ticks = np.arange(len(t_s), dtype=float)
+    t_first, t_last, k_last = float(t_s[0]), float(t_s[-1]), float(len(t_s) - 1)
 
     def to_ticks(t: Any) -> Any:
-        return np.interp(t, times, ticks)
+        t = np.asarray(t, dtype=float)
+        inside = np.interp(t, t_s, ticks)
+        return np.where(
+            t < t_first,
+            (t - t_first) / dt,
+            np.where(t > t_last, k_last + (t - t_last) / dt, inside),
+        )
 
     def to_time(k: Any) -> Any:
-        return np.interp(k, ticks, times)
+        k = np.asarray(k, dtype=float)
+        inside = np.interp(k, ticks, t_s)
+        return np.where(
+            k < 0.0,
+            t_first + k * dt,
+            np.where(k > k_last, t_last + (k - k_last) * dt, inside),
+        )
 
     top = ax.secondary_xaxis("top", functions=(to_ticks, to_time))
     top.set_xlabel("tree ticks")
