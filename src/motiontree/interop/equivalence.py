@@ -25,16 +25,33 @@ def signature(tree: Tree) -> list[tuple[Any, ...]]:
     out = []
     for n in tree.nodes():
         proc = getattr(n, "processor", None)
-        impl = (type(n).__name__ if n.kind == "primitive"
-                else (proc.name, _plain(proc.args())) if proc is not None else n.kind)
-        out.append((
-            n.path, n.kind, impl, n.skill_type, _plain(n.consts),
-            tuple(sorted((p, n.blackboard_key(p)) for p in n.specs if p not in n.consts)),
-            tuple(sorted((s.name, s.type, _plain(s.default), s.required, s.object_class)
-                         for s in n.specs.values())),
-            tuple(tuple(_plain(c.to_spec()) for c in getattr(n, f)) for f in
-                  ("pre", "post", "hold")),
-        ))
+        impl = (
+            type(n).__name__
+            if n.kind == "primitive"
+            else (proc.name, _plain(proc.args()))
+            if proc is not None
+            else n.kind
+        )
+        out.append(
+            (
+                n.path,
+                n.kind,
+                impl,
+                n.skill_type,
+                _plain(n.consts),
+                tuple(sorted((p, n.blackboard_key(p)) for p in n.specs if p not in n.consts)),
+                tuple(
+                    sorted(
+                        (s.name, s.type, _plain(s.default), s.required, s.object_class)
+                        for s in n.specs.values()
+                    )
+                ),
+                tuple(
+                    tuple(_plain(c.to_spec()) for c in getattr(n, f))
+                    for f in ("pre", "post", "hold")
+                ),
+            )
+        )
     return out
 
 

@@ -1,0 +1,97 @@
+"""Export to BT.CPP v4 XML: format, control mapping, ports, TreeNodesModel."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from defusedxml import ElementTree
+
+from analysis.prims import INSERT_YAML, Motion, registry
+from motiontree.interop import export_btcpp
+from motiontree.tree import (
+    ForceSuccess,
+    ParallelFf,
+    ParallelFfStar,
+    ParallelFs,
+    Repeat,
+    Retry,
+    Selector,
+    SelectorStar,
+    Sequence,
+    SerialStar,
+    Skill,
+    Timeout,
+    Tree,
+    load_tree_text,
+)
+from motiontree.tree.processors import Processor
+
+
+def parse(xml: str) -> ElementTree.Element:
+    return ElementTree.fromstring(xml.encode())
+
+
+def test_root_behavior_tree_and_model() -> None:
+    root = parse(export_btcpp(load_tree_text(INSERT_YAML, registry()), registry=registry()))
+    assert root.tag == "root" and root.get("BTCPP_format") == "4"
+    assert root.get("main_tree_to_execute") == "Insert"
+    (bt,) = root.findall("BehaviorTree")
+    assert bt.get("ID") == "Insert"
+    model = root.find("TreeNodesModel")
+    assert model is not None
+    ids = {el.get("ID") for el in model}
+    assert {"Motion", "Wait", "Ctrl", "ParallelFf"} <= ids
+    motion = next(el for el in model if el.get("ID") == "Motion")
+    assert {p.get("name") for p in motion.findall("input_port")} == {"fields", "contributions"}
+
+
+def test_ports_literals_and_blackboard_entries() -> None:
+    bt = parse(export_btcpp(load_tree_text(INSERT_YAML, registry()))).find("BehaviorTree")
+    assert bt is not None
+    push = next(el for el in bt.iter("Motion") if el.get("name") == "Push")
+    assert push.get("fields") == 'json:{"k_3":0.0,"c_F3":-80.0}'
+    assert push.get("contributions") == "{contributions}"
+    assert "allen" in (push.get("_mt_pre") or "")
+    wait = next(bt.iter("Wait"))
+    assert wait.get("duration_s") == "5.0"
+
+
+@pytest.mark.parametrize(
+    ("proc", "tag", "attrs"),
+    [
+        (Sequence(), "ReactiveSequence", {}),
+        (SerialStar(), "Sequence", {}),
+        (Selector(), "ReactiveFallback", {}),
+        (SelectorStar(), "Fallback", {}),
+        (ParallelFs(), "Parallel", {"success_count": "1", "failure_count": "1"}),
+        (ParallelFfStar(), "Parallel", {"success_count": "-1", "failure_count": "1"}),
+        (ParallelFf(), "ParallelFf", {}),
+        (Retry(3), "RetryUntilSuccessful", {"num_attempts": "3"}),
+        (Repeat(2), "Repeat", {"num_cycles": "2"}),
+        (Timeout(1.5), "Timeout", {"msec": "1500"}),
+        (ForceSuccess(), "ForceSuccess", {}),
+    ],
+)
+def test_processor_mapping(proc: Processor, tag: str, attrs: dict[str, str]) -> None:
+    leaf = Motion("A", params={"fields": {"k_1": 1.0}})
+    root = parse(export_btcpp(Tree(Skill("Root", proc, children=[leaf]))))
+    el = root.find("BehaviorTree/*")
+    assert el is not None and el.tag == tag and el.get("name") == "Root"
+    for k, v in attrs.items():
+        assert el.get(k) == v
+
+
+def test_piston_tree_exports(tmp_path: Path) -> None:
+    path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+    if not path.exists():
+        pytest.skip("piston library not present")
+    from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.tree import load_tree
+
+    reg = piston_registry()
+    root = parse(export_btcpp(load_tree(path, reg), registry=reg))
+    names = [el.get("name") for el in root.iter() if el.get("name")]
+    assert {"Insert", "Branch1", "Push", "Shake", "CheckCollision", "Lift", "MotionCtrl"} <= set(
+        names
+    )
