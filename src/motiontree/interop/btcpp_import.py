@@ -292,10 +292,11 @@ class _Importer:
             return n if v < 0 else v
 
         s, f = count("success_count", -1), count("failure_count", 1)
-        if f == 1 and s == n:
+        every = el.attrs.get("success_count", "-1").strip() == "-1"
+        if f == 1 and (every or (s == n and s != 1)):
             return ParallelFfStar()  # BT.CPP does not re-tick children that finished
         if f == 1 and s == 1:
-            return ParallelFs()
+            return ParallelFs()  # with one child both mean the same; keep what was written
         raise self.err(
             el,
             f"Parallel with success_count={s}, failure_count={f} (of {n} "
