@@ -1,10 +1,8 @@
-"""McapRecorder and its readers: round trip, Foxglove-readable layout, crash safety."""
+"""McapRecorder: round trip, Foxglove-readable layout, flush policy, crash safety."""
 
 from __future__ import annotations
 
-import logging
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -16,45 +14,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from mcap.reader import make_reader
 
-from motiontree.record.errors import RecordingError, RecordingFileError, SampleFormatError
-from motiontree.record.mcap_recorder import McapRecorder, read_recording, read_samples, status_at
+from motiontree.record.errors import RecordingFileError, SampleFormatError
+from motiontree.record.mcap_recorder import McapRecorder, read_recording, read_samples
 from motiontree.record.schemas import TOPIC_STATUS, TOPIC_TRUTH, TOPICS
 from motiontree.record.trace import TickSample
 
+from ._helpers import FakeClock, make_recorder, snapshot
 from ._synthetic import experiment_b
-
-
-class FakeClock:
-    """A wall clock the test advances by hand."""
-
-    def __init__(self) -> None:
-        self.now_s = 0.0
-
-    def __call__(self) -> float:
-        return self.now_s
-
-
-def _recorder(path: Path, clock: FakeClock, **kwargs: object) -> tuple[McapRecorder, list[int]]:
-    fsyncs: list[int] = []
-
-    def fsync(fd: int) -> None:
-        fsyncs.append(fd)
-        os.fsync(fd)
-
-    rec = McapRecorder(
-        path,
-        wall_clock=clock,
-        background_flush=False,
-        fsync=fsync,
-        **kwargs,  # type: ignore[arg-type]
-    )
-    return rec, fsyncs
-
-
-def _snapshot(path: Path, out: Path) -> Path:
-    """What a SIGKILL at this instant would leave on disk: the bytes flushed so far."""
-    shutil.copyfile(path, out)
-    return out
 
 
 def test_round_trip_and_metadata(tmp_path: Path) -> None:
@@ -98,40 +64,40 @@ def test_finished_file_is_indexed_json_with_jsonschema(tmp_path: Path) -> None:
 
 def test_flushes_by_wall_clock_age_and_fsyncs(tmp_path: Path) -> None:
     clock = FakeClock()
-    rec, fsyncs = _recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
+    rec, fsyncs = make_recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
     for k in range(10):  # 10 samples in 0.45 s of wall time: not yet due
         clock.now_s = k * 0.05
         rec.write(TickSample(t_s=k * 0.05))
     assert rec.flush_count == 0 and len(fsyncs) == 1  # only the header's fsync
-    assert read_samples(_snapshot(rec.path, tmp_path / "s0.mcap")) == []
+    assert read_samples(snapshot(rec.path, tmp_path / "s0.mcap")) == []
     clock.now_s = 0.5  # the oldest pending sample (written at 0.0) is now 0.5 s old
     rec.write(TickSample(t_s=0.5))
     assert rec.flush_count == 1 and len(fsyncs) == 2
-    assert len(read_samples(_snapshot(rec.path, tmp_path / "s1.mcap"))) == 11
+    assert len(read_samples(snapshot(rec.path, tmp_path / "s1.mcap"))) == 11
     rec.close()
 
 
 def test_a_stalled_writer_still_gets_flushed(tmp_path: Path) -> None:
     # The tree stalls after one tick: nothing calls write(), the flush thread's poll must.
     clock = FakeClock()
-    rec, _ = _recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
+    rec, _ = make_recorder(tmp_path / "a.mcap", clock, flush_interval_s=0.5)
     rec.write(TickSample(t_s=0.0))
     clock.now_s = 0.49
     assert not rec.flush_if_due()
     clock.now_s = 0.5
     assert rec.flush_if_due()
     assert not rec.flush_if_due()  # nothing pending any more
-    assert len(read_samples(_snapshot(rec.path, tmp_path / "s.mcap"))) == 1
+    assert len(read_samples(snapshot(rec.path, tmp_path / "s.mcap"))) == 1
     rec.close()
 
 
 def test_size_trigger_cuts_chunks_between_samples(tmp_path: Path) -> None:
     clock = FakeClock()
-    rec, _ = _recorder(tmp_path / "a.mcap", clock, max_chunk_bytes=4000)
+    rec, _ = make_recorder(tmp_path / "a.mcap", clock, max_chunk_bytes=4000)
     for s in experiment_b(40):
         rec.write(s)
     assert rec.flush_count >= 5
-    snap = read_recording(_snapshot(rec.path, tmp_path / "s.mcap"))
+    snap = read_recording(snapshot(rec.path, tmp_path / "s.mcap"))
     assert snap.partial_samples == 0 and 0 < len(snap.samples) <= 40
     rec.close()
 
@@ -149,7 +115,7 @@ def test_kill_at_any_moment_loses_only_samples_younger_than_the_interval(
 ) -> None:
     clock = FakeClock()
     path = tmp_path / "p.mcap"
-    rec, _ = _recorder(path, clock, flush_interval_s=interval_s)
+    rec, _ = make_recorder(path, clock, flush_interval_s=interval_s)
     written_at: list[float] = []
     for k, gap in enumerate(gaps_s[:kill_after]):
         clock.now_s += gap
@@ -157,7 +123,7 @@ def test_kill_at_any_moment_loses_only_samples_younger_than_the_interval(
         rec.write(TickSample(t_s=k * 0.05))
         written_at.append(clock.now_s)
     rec.flush_if_due()
-    recovered = read_recording(_snapshot(path, tmp_path / "killed.mcap"))
+    recovered = read_recording(snapshot(path, tmp_path / "killed.mcap"))
     assert not recovered.complete
     must_survive = sum(1 for w in written_at if clock.now_s - w >= interval_s)
     assert len(recovered.samples) >= must_survive
@@ -206,7 +172,7 @@ def test_ctrl_c_during_a_flush_lands_after_it(tmp_path: Path) -> None:
     assert len(recording.samples) == 3  # the flush came at the third sample's write
 
 
-def test_bad_samples_and_closed_recorder(tmp_path: Path) -> None:
+def test_bad_samples_and_closedmake_recorder(tmp_path: Path) -> None:
     path = tmp_path / "a.mcap"
     rec = McapRecorder(path, background_flush=False)
     rec.write(TickSample(t_s=0.0))
@@ -273,98 +239,6 @@ def test_compressions_round_trip(tmp_path: Path, compression: str) -> None:
         for s in experiment_b(5):
             rec.write(s)
     assert len(read_samples(path)) == 5
-
-
-def test_every_truncation_reads_a_prefix(tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
-    path = tmp_path / "full.mcap"
-    clock = FakeClock()
-    samples = experiment_b(60)
-    rec, _ = _recorder(path, clock, flush_interval_s=0.2)
-    for s in samples:
-        clock.now_s += 0.05  # a chunk every 4 samples
-        rec.write(s)
-    rec.close()
-    data = path.read_bytes()
-    cut = tmp_path / "cut.mcap"
-    counts = []
-    with caplog.at_level(logging.ERROR):  # the incomplete-file warnings are expected here
-        for end in range(len(b"\x89MCAP0\r\n"), len(data), max(1, len(data) // 150)):
-            cut.write_bytes(data[:end])
-            recording = read_recording(cut)
-            assert not recording.complete
-            counts.append(len(recording.samples))
-            assert [s.t_s for s in recording.samples] == [s.t_s for s in samples[: counts[-1]]]
-    assert counts == sorted(counts) and counts[-1] == 60 and counts[0] == 0
-
-
-def test_damaged_chunk_is_skipped_and_counted(tmp_path: Path) -> None:
-    path = tmp_path / "full.mcap"
-    clock = FakeClock()
-    rec, _ = _recorder(path, clock, flush_interval_s=0.2, compression="none")
-    for s in experiment_b(40):
-        clock.now_s += 0.05
-        rec.write(s)
-    rec.close()
-    data = bytearray(path.read_bytes())
-    # Flip a byte inside a later chunk's payload (a t_s digit of a middle sample).
-    where = data.index(b'"t_s":1.0')
-    data[where + 6] ^= 0x01
-    path.write_bytes(bytes(data))
-    recording = read_recording(path)
-    assert recording.bad_chunks == 1 and not recording.complete
-    assert 30 <= len(recording.samples) < 40
-
-
-def test_missing_and_non_mcap_files(tmp_path: Path) -> None:
-    with pytest.raises(RecordingFileError, match="cannot open"):
-        read_samples(tmp_path / "nope.mcap")
-    junk = tmp_path / "junk.mcap"
-    junk.write_bytes(b"this is not an mcap file at all")
-    with pytest.raises(RecordingFileError, match="not an MCAP file"):
-        read_samples(junk)
-    empty = tmp_path / "empty.mcap"
-    empty.write_bytes(b"")
-    with pytest.raises(RecordingFileError, match="not an MCAP file"):
-        read_samples(empty)
-
-
-def test_a_run_killed_before_its_first_chunk_leaves_a_valid_empty_file(tmp_path: Path) -> None:
-    rec, fsyncs = _recorder(tmp_path / "a.mcap", FakeClock(), metadata={"task": "piston"})
-    assert len(fsyncs) == 1  # the header was made durable at once
-    recording = read_recording(_snapshot(rec.path, tmp_path / "killed.mcap"))
-    assert recording.samples == [] and not recording.complete
-    assert recording.metadata == {"task": "piston"}
-    rec.close()
-
-
-def test_status_at_picks_the_last_tick_at_or_before(tmp_path: Path) -> None:
-    path = tmp_path / "run.mcap"
-    samples = experiment_b(160)
-    with McapRecorder(path) as rec:
-        for s in samples:
-            rec.write(s)
-    assert status_at(path, 1.0) == dict(samples[20].statuses)  # exactly on tick 20
-    assert status_at(path, 1.02) == dict(samples[20].statuses)  # between ticks 20 and 21
-    assert status_at(path, 5.5)["root/Shake"] == "RUNNING"
-    assert status_at(path, 100.0) == dict(samples[-1].statuses)
-    with pytest.raises(RecordingError, match="before the first tick"):
-        status_at(path, -1.0)
-    with pytest.raises(SampleFormatError):
-        status_at(path, float("nan"))
-
-
-def test_status_at_on_empty_and_truncated_recordings(tmp_path: Path) -> None:
-    clock = FakeClock()
-    path = tmp_path / "run.mcap"
-    rec, _ = _recorder(path, clock)
-    with pytest.raises(RecordingError, match="no /tree/status"):
-        status_at(_snapshot(path, tmp_path / "empty.mcap"), 0.0)
-    for s in experiment_b(30):
-        clock.now_s += 0.1
-        rec.write(s)
-    killed = _snapshot(path, tmp_path / "killed.mcap")
-    assert status_at(killed, 0.5) == {"root": "RUNNING", "root/Align": "RUNNING"}
-    rec.close()
 
 
 def _run_and_kill(path: Path, *args: str, wait_for: str) -> tuple[float, str]:

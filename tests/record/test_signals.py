@@ -11,7 +11,7 @@ import pytest
 
 from motiontree.record.errors import RecordingError
 from motiontree.record.mcap_recorder import McapRecorder, read_recording
-from motiontree.record.signals import TerminationRequested, terminate_gracefully
+from motiontree.record.signals import TerminationRequested, signals_held, terminate_gracefully
 from motiontree.record.trace import TickSample
 
 
@@ -61,3 +61,13 @@ def test_refuses_to_run_outside_the_main_thread() -> None:
     worker.start()
     worker.join()
     assert len(errors) == 1 and "main thread" in str(errors[0])
+
+
+def test_signals_held_delivers_sigint_after_the_block() -> None:
+    reached_end_of_block = False
+    with pytest.raises(KeyboardInterrupt), signals_held():
+        os.kill(os.getpid(), signal.SIGINT)
+        # Without the hold, KeyboardInterrupt would be raised right here.
+        reached_end_of_block = True
+    assert reached_end_of_block
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

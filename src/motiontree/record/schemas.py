@@ -25,6 +25,8 @@ TOPIC_CONFIG: Final = "/motion/config"
 TOPIC_STATE: Final = "/robot/state"
 TOPIC_TRUTH: Final = "/truth"
 TOPIC_TOOL_POSE: Final = "/robot/tool_pose"
+# Name of the file-level metadata record holding the recorder's ``metadata=`` mapping.
+METADATA_NAME: Final = "motiontree"
 # The topics one sample is split into, in the order they are written.
 TOPICS: Final = (TOPIC_STATUS, TOPIC_CONFIG, TOPIC_STATE, TOPIC_TRUTH)
 

@@ -20,6 +20,7 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import FrameType
+from typing import Final
 
 from motiontree.record.errors import RecordingError
 
@@ -54,3 +55,40 @@ def terminate_gracefully(
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
+
+
+# Ctrl-C and SIGTERM raise in the main thread at the next bytecode, which may
+# be in the middle of the mcap writer emitting a record. While the writer works we hold them
+# and re-raise them right after, so the footer that the unwinding `with` block writes follows
+# consistent data. (Blocking with pthread_sigmask is not enough: a process-directed signal is
+# then delivered to another thread, e.g. a BLAS worker, and Python still raises in ours.)
+_DEFERRED_SIGNALS: Final = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextmanager
+def signals_held() -> Iterator[None]:
+    """Within the block, SIGINT and SIGTERM are held and re-raised when it ends.
+
+    For short critical sections such as the recorder handing a chunk to the mcap writer.
+    Outside the main thread it does nothing, as no Python signal handler runs there.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield  # Python runs signal handlers in the main thread only
+        return
+    held: list[int] = []
+
+    def hold(signum: int, frame: FrameType | None) -> None:
+        held.append(signum)
+
+    previous = {}
+    for sig in _DEFERRED_SIGNALS:
+        handler = signal.getsignal(sig)
+        if handler is not None:  # None: installed outside Python, leave it alone
+            previous[sig] = signal.signal(sig, hold)
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        for signum in held:
+            signal.raise_signal(signum)  # now through the restored handler

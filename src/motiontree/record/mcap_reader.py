@@ -1,0 +1,257 @@
+"""Reading motiontree MCAP recordings back, including files cut short by a crash.
+
+:func:`read_recording` uses the mcap *stream* reader, so it needs neither footer nor index:
+a file left by a SIGKILL-ed run reads up to its last complete chunk. Damaged chunks (failed
+CRC, bad compression) are skipped and counted, not fatal. :func:`status_at` gives the tree's
+node statuses at a moment of the run, for the renderer.
+
+Example::
+
+    recording = read_recording("run.mcap")
+    if not recording.complete:
+        print(f"recovered {len(recording.samples)} samples: {recording.reason}")
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import os
+import struct
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Final
+
+from mcap.exceptions import EndOfFile, McapError
+from mcap.records import Channel, Chunk, Footer, Message, Metadata
+from mcap.stream_reader import StreamReader, breakup_chunk
+
+from motiontree.record.errors import RecordingError, RecordingFileError, SampleFormatError
+from motiontree.record.schemas import METADATA_NAME, TOPIC_STATUS, TOPICS, messages_to_sample
+from motiontree.record.trace import TickSample
+
+_LOG = logging.getLogger(__name__)
+
+try:
+    from zstandard import ZstdError
+
+    _ZSTD_ERRORS: tuple[type[Exception], ...] = (ZstdError,)
+except ImportError:  # pragma: no cover - zstandard ships with mcap's zstd support
+    _ZSTD_ERRORS = ()
+
+MCAP_MAGIC: Final = b"\x89MCAP0\r\n"  # the MCAP spec's file magic
+# Our chunks stay near max_chunk_bytes; a corrupt length field must not allocate gigabytes.
+_READ_RECORD_LIMIT_BYTES: Final = 64 << 20
+# What a cut-off or corrupt file raises inside the mcap stream reader: EndOfFile / struct.error
+# for a cut, CRCValidationError / UnicodeDecodeError (ValueErrors) and zstd / lz4 (RuntimeError)
+# errors for damaged bytes.
+_TAIL_ERRORS: Final[tuple[type[Exception], ...]] = (
+    McapError,
+    EOFError,
+    ValueError,
+    OSError,
+    struct.error,
+    RuntimeError,
+    *_ZSTD_ERRORS,
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Recording:
+    """What :func:`read_recording` recovered from a file.
+
+    ``complete`` is False for a file without its footer (the writer was killed) or cut in the
+    middle of a record; ``reason`` then says where reading stopped. ``messages_read`` counts
+    the messages recovered, ``partial_samples`` the samples dropped because not all of their
+    topics were recovered, ``bad_chunks`` the chunks skipped for a failed CRC or
+    decompression, and ``orphan_messages`` messages skipped because the chunk declaring their
+    channel was lost.
+    """
+
+    path: str
+    samples: list[TickSample]
+    metadata: dict[str, str] = field(default_factory=dict)
+    complete: bool = True
+    messages_read: int = 0
+    partial_samples: int = 0
+    reason: str = ""
+    bad_chunks: int = 0
+    orphan_messages: int = 0
+
+
+def _records(path: Path) -> Iterator[Any]:
+    """Yield the MCAP records of ``path``, chunks opened and CRC-checked.
+
+    A chunk that fails its CRC or does not decompress yields a ``_BadChunk`` and reading goes
+    on with the next one (its length field is intact, or the next read fails); a file that
+    ends inside a record, as a killed run leaves it, yields a final ``_Truncated``.
+    """
+    try:
+        stream = open(path, "rb")  # noqa: SIM115 - closed below
+    except OSError as exc:
+        raise RecordingFileError(str(path), f"cannot open: {exc.strerror}") from exc
+    with stream:
+        if stream.read(len(MCAP_MAGIC)) != MCAP_MAGIC:
+            raise RecordingFileError(str(path), "not an MCAP file (bad or missing magic)")
+        stream.seek(0)
+        reader = StreamReader(stream, emit_chunks=True, record_size_limit=_READ_RECORD_LIMIT_BYTES)
+        records = iter(reader.records)
+        while True:
+            try:
+                record = next(records)
+            except StopIteration:
+                return
+            except _TAIL_ERRORS as exc:
+                cut = isinstance(exc, EndOfFile | EOFError | struct.error)
+                yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
+                return
+            if isinstance(record, Chunk):
+                try:
+                    inner = breakup_chunk(record, validate_crc=True)
+                except _TAIL_ERRORS as exc:
+                    yield _BadChunk(f"{type(exc).__name__}: {exc}")
+                    continue
+                yield from inner
+            else:
+                yield record
+
+
+@dataclass(frozen=True, slots=True)
+class _Truncated:
+    reason: str
+
+
+@dataclass(frozen=True, slots=True)
+class _BadChunk:
+    reason: str
+
+
+def read_recording(path: str | os.PathLike[str]) -> Recording:
+    """Read every complete sample of a recording, also of one cut short by a crash.
+
+    Damaged chunks are skipped and counted rather than fatal: a recording is evidence of
+    what the robot did, and the rest of it is still worth reading. Logs a warning with the
+    counts when anything was lost. Raises :class:`RecordingFileError` when the file is
+    missing or not MCAP, and :class:`SampleFormatError` (naming file, record and field) for a
+    message that passed its chunk's CRC yet is not a valid sample.
+    """
+    where = Path(path)
+    channels: dict[int, str] = {}
+    metadata: dict[str, str] = {}
+    samples: list[TickSample] = []
+    group: dict[str, dict[str, Any]] = {}
+    group_key: tuple[int, int] | None = None
+    messages = partial = bad_chunks = orphans = 0
+    footer, reason = False, "file ends without an MCAP footer"
+
+    def close_group() -> None:
+        nonlocal partial
+        if group_key is None:
+            return
+        if all(t in group for t in TOPICS):
+            samples.append(messages_to_sample(group, f"{where}#{len(samples) + partial}"))
+        else:
+            partial += 1
+
+    for record in _records(where):
+        if isinstance(record, _Truncated):
+            reason = record.reason
+        elif isinstance(record, _BadChunk):
+            bad_chunks += 1
+            _LOG.warning("recording %s: skipped a damaged chunk (%s)", where, record.reason)
+        elif isinstance(record, Channel):
+            channels[record.id] = record.topic
+        elif isinstance(record, Metadata) and record.name == METADATA_NAME:
+            metadata.update(record.metadata)
+        elif isinstance(record, Message):
+            topic = channels.get(record.channel_id)
+            if topic is None:
+                orphans += 1
+                continue
+            messages += 1
+            key = (record.sequence, record.log_time)
+            if key != group_key:
+                close_group()
+                group, group_key = {}, key
+            group[topic] = _decode(record.data, f"{where}@{record.log_time}", topic)
+        elif isinstance(record, Footer):
+            footer, reason = True, ""
+    close_group()
+    complete = footer and bad_chunks == 0 and orphans == 0 and partial == 0
+    if not complete:
+        reason = reason or "damaged chunks were skipped"
+        _LOG.warning(
+            "recording %s is incomplete (%s): recovered %d samples (%d messages); dropped %d "
+            "partial samples, %d damaged chunks, %d messages of unknown channels",
+            where,
+            reason,
+            len(samples),
+            messages,
+            partial,
+            bad_chunks,
+            orphans,
+        )
+    return Recording(
+        path=str(where),
+        samples=samples,
+        metadata=metadata,
+        complete=complete,
+        messages_read=messages,
+        partial_samples=partial,
+        reason=reason,
+        bad_chunks=bad_chunks,
+        orphan_messages=orphans,
+    )
+
+
+def read_samples(path: str | os.PathLike[str]) -> list[TickSample]:
+    """Return the samples of a recording in file order; see :func:`read_recording`."""
+    return read_recording(path).samples
+
+
+def status_at(path: str | os.PathLike[str], t_s: float) -> dict[str, str]:
+    """Node statuses of the last tick at or before simulation time ``t_s`` (for the renderer).
+
+    Raises :class:`RecordingError` when ``t_s`` lies before the first tick or the recording
+    has no tick at all.
+    """
+    where = Path(path)
+    if not math.isfinite(t_s):
+        raise SampleFormatError(str(where), "t_s", f"must be finite, got {t_s}")
+    limit_ns = round(t_s * 1e9)
+    status_channels: set[int] = set()
+    best: tuple[int, dict[str, str]] | None = None
+    first_ns: int | None = None
+    for record in _records(where):
+        if isinstance(record, Channel) and record.topic == TOPIC_STATUS:
+            status_channels.add(record.id)
+        elif isinstance(record, Message) and record.channel_id in status_channels:
+            first_ns = record.log_time if first_ns is None else min(first_ns, record.log_time)
+            # ">=" so the last of several ticks with the same time wins, as in the run.
+            if record.log_time <= limit_ns and (best is None or record.log_time >= best[0]):
+                message = _decode(record.data, f"{where}@{record.log_time}", TOPIC_STATUS)
+                statuses = message.get("statuses")
+                if not isinstance(statuses, dict) or not all(
+                    isinstance(v, str) for v in statuses.values()
+                ):
+                    raise SampleFormatError(f"{where}@{record.log_time}", "statuses", "bad")
+                best = (record.log_time, statuses)
+    if first_ns is None:
+        raise RecordingError(f"{where}: no {TOPIC_STATUS} message in the recording")
+    if best is None:
+        raise RecordingError(
+            f"{where}: t_s={t_s} is before the first tick at {first_ns / 1e9:.6f} s"
+        )
+    return best[1]
+
+
+def _decode(data: bytes, source: str, topic: str) -> dict[str, Any]:
+    try:
+        message = json.loads(data)
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise SampleFormatError(source, topic, f"message is not JSON: {exc}") from exc
+    if not isinstance(message, dict):
+        raise SampleFormatError(source, topic, "message is not a JSON object")
+    return message
