@@ -13,9 +13,11 @@ Example::
     print(r.line())          # wrench_nan stopped=yes rest=0.08s max_force=79.9N logged=yes
     assert r.survived
 
-The tree thread runs in lock-step with the simulated clock (the loop waits for each tick,
-which only a simulation may do) until the fault; from then on the loop never waits, so a
-stalled tick really stalls while the controller keeps running.
+The tree thread runs in lock-step with the simulated clock (the loop waits for each tick to
+end, which only a simulation may do: the sim runs faster than real time). A tick that
+raises or kills the thread ends too, so those cases stay deterministic; in the stall case
+the loop stops waiting at the fault, so the stalled tick really stalls while the
+controller keeps running.
 """
 
 from __future__ import annotations
@@ -253,8 +255,8 @@ def _run(d: _Drill, runner: TreeRunner, expected: str) -> DrillResult:
 
                 with stop_on_signals(sup):
                     signal.raise_signal(signal.SIGUSR1)  # what `kill -USR1 <pid>` does
-            if d.case in ("tree_stall", "tree_death", "primitive_raising"):
-                lockstep = False
+            if d.case == "tree_stall":
+                lockstep = False  # the stalled tick never returns: from now on never wait
         if n % tree_every == 0:
             runner.request_tick(now)
             if lockstep:

@@ -134,7 +134,7 @@ class Supervisor:
         self._trusted_p: Vec3 = (p[0], p[1], p[2])
         self._trusted_q: Quat = (q[0], q[1], q[2], q[3])
         self._wrench: list[float] = [0.0] * 6
-        self._last_sample_t = float(s.time_s)
+        self._last_sample_t = -math.inf  # the first sample of a run is always fresh
         self._last_fresh_s = self.now()
         self._over_force = 0
         self._over_torque = 0
@@ -205,13 +205,18 @@ class Supervisor:
 
     # --- checks ------------------------------------------------------------------------------
     def _check(self, now: float, s: RobotState | None) -> None:
+        # sensors first, so the trusted pose is this period's even when the e-stop or the
+        # tree is what stops the robot
+        if s is not None and self._check_state(now, s):
+            return
         if self._estop is not None:
             self._fault(now, ESTOP, self._estop, {})
             return
-        if self.watch_tree and self._check_tree(now):
-            return
-        if s is None:
-            return
+        if self.watch_tree:
+            self._check_tree(now)
+
+    def _check_state(self, now: float, s: RobotState) -> bool:
+        """True if the sample caused a fault; a good sample becomes the trusted one."""
         lim = self.limits
         if not s.time_s > self._last_sample_t:  # also catches a NaN timestamp
             age = now - self._last_fresh_s
@@ -223,7 +228,7 @@ class Supervisor:
                     f"(limit {lim.stale_after_s * 1e3:.1f} ms)",
                     {"age_s": age, "limit_s": lim.stale_after_s, "sample_time_s": float(s.time_s)},
                 )
-            return  # keep running on the last good sample until the deadline
+            return False  # run on the last good sample until the deadline
         p, q = s.position.tolist(), s.quaternion.tolist()
         v = s.linear_velocity.tolist() + s.angular_velocity.tolist()
         if not _finite(p + q + v):
@@ -233,7 +238,7 @@ class Supervisor:
                 f"non-finite pose/twist: position {p}, quaternion {q}",
                 {"position": p, "quaternion": q},
             )
-            return
+            return True
         w = s.wrench.tolist()
         if not _finite(w):
             what = "NaN" if any(x != x for x in w) else "inf"
@@ -243,7 +248,7 @@ class Supervisor:
                 f"{what} in the sensed wrench {w}",
                 {"wrench": w, "value": what},
             )
-            return
+            return True
         self._last_sample_t = float(s.time_s)
         self._last_fresh_s = now
         self._trusted_p = (p[0], p[1], p[2])
@@ -261,7 +266,7 @@ class Supervisor:
                 f"|F| = {f:.1f} N > limit {lim.force_limit_n:g} N for {self._over_force} periods",
                 {"force_n": f, "limit_n": lim.force_limit_n},
             )
-            return
+            return True
         if self._over_torque >= lim.force_limit_samples:
             self._fault(
                 now,
@@ -270,10 +275,11 @@ class Supervisor:
                 f"{lim.torque_limit_nm:g} N m for {self._over_torque} periods",
                 {"torque_nm": t, "limit_nm": lim.torque_limit_nm},
             )
-            return
+            return True
         if not self.torque_feedback:
             w[3] = w[4] = w[5] = 0.0
         self._wrench = w
+        return False
 
     def _check_tree(self, now: float) -> bool:
         link = self.link

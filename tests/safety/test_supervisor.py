@@ -1,0 +1,266 @@
+"""Unit tests of the guards on a kinematic robot; the in-simulator drills are test_drills.py."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from motiontree.motion import MotionConfig
+from motiontree.safety.events import (
+    ESTOP,
+    FORCE_LIMIT,
+    MG_FAULT,
+    NON_FINITE_POSE,
+    NON_FINITE_WRENCH,
+    PRIMITIVE_ERROR,
+    SENSOR_ERROR,
+    STALE_SENSOR,
+    TREE_DIED,
+    TREE_STALL,
+)
+from motiontree.safety.limits import SafetyLimits
+from motiontree.safety.supervisor import Supervisor
+
+from ._fakes import PointRobot
+
+GOAL = MotionConfig(x_g=(0.6, 0.0, 0.3))
+
+
+def make(gain: float = 1.0, **limits: float) -> tuple[Supervisor, PointRobot]:
+    robot = PointRobot(gain=gain)
+    sup = Supervisor(robot, limits=SafetyLimits(**limits), watch_tree=False)  # type: ignore[arg-type]
+    sup.set_config(GOAL)
+    return sup, robot
+
+
+def run(sup: Supervisor, robot: PointRobot, n: int) -> None:
+    for _ in range(n):
+        sup.step()
+        robot.step(1)
+
+
+def test_without_faults_the_mg_drives_the_robot_and_the_outcome_stays_ok() -> None:
+    sup, robot = make()
+    run(sup, robot, 200)
+    assert sup.outcome.ok and sup.events == []
+    assert robot.position[0] > 0.51  # moving to the goal at up to v_max
+    assert sup.last_output is not None and not sup.last_output.holding
+
+
+@pytest.mark.parametrize(
+    ("value", "word"), [(math.nan, "NaN"), (math.inf, "inf"), (-math.inf, "inf")]
+)
+def test_non_finite_wrench_stops_in_the_same_period(value: float, word: str) -> None:
+    sup, robot = make()
+    run(sup, robot, 50)
+    robot.wrench[4] = value
+    sup.step()
+    assert str(sup.outcome) == "stopped(non_finite_wrench)"
+    (event,) = sup.events
+    assert event.kind == NON_FINITE_WRENCH and word in event.cause
+    assert event.t_s == pytest.approx(0.051)
+    assert sup.mg.holding and sup.mg.fault is not None
+
+
+def test_non_finite_pose_holds_at_the_last_trusted_pose() -> None:
+    sup, robot = make()
+    run(sup, robot, 100)
+    assert sup.last_state is not None
+    trusted = sup.last_state.position.copy()  # the last sample that passed every check
+    robot.position[:] = np.nan
+    ref = sup.step()
+    assert str(sup.outcome) == "stopped(non_finite_pose)"
+    assert sup.events[0].kind == NON_FINITE_POSE
+    assert np.all(np.isfinite(ref.position)) and np.all(ref.linear_velocity == 0)
+    robot.position = trusted.copy()  # the robot does not move by NaN
+    for _ in range(400):  # 8 time constants
+        ref = sup.step()
+    assert np.allclose(ref.position, trusted, atol=1e-6)
+
+
+def test_stale_sample_runs_on_until_the_deadline_then_stops() -> None:
+    sup, robot = make(stale_after_s=0.010)
+    run(sup, robot, 20)
+    sup.step()  # the sample of t = 20 ms is fresh; from here on time stands still
+    for _ in range(10):  # 10 ms of the same sample are still allowed
+        sup.step()
+        assert sup.outcome.ok
+    sup.step()
+    assert str(sup.outcome) == "stopped(stale_sensor)"
+    assert sup.events[0].kind == STALE_SENSOR and "11.0 ms" in sup.events[0].cause
+
+
+def test_a_state_read_that_raises_stops_at_once() -> None:
+    sup, robot = make()
+    run(sup, robot, 5)
+    robot.raise_on_state = OSError("fieldbus timeout")
+    ref = sup.step()
+    assert str(sup.outcome) == "stopped(sensor_error)"
+    assert sup.events[0].kind == SENSOR_ERROR and "fieldbus timeout" in sup.events[0].cause
+    assert np.all(np.isfinite(ref.position))
+
+
+def test_force_limit_needs_consecutive_samples_over_the_limit() -> None:
+    sup, robot = make(force_limit_n=100.0, force_limit_samples=3)
+    robot.wrench[:3] = (0.0, 0.0, 101.0)
+    run(sup, robot, 2)
+    robot.wrench[2] = 50.0  # a 2 ms spike does not trip (debounce)
+    run(sup, robot, 1)
+    assert sup.outcome.ok
+    robot.wrench[2] = -101.0
+    run(sup, robot, 3)
+    assert str(sup.outcome) == "stopped(force_limit)"
+    assert sup.events[0].detail["force_n"] == pytest.approx(101.0)
+
+
+def test_torque_limit_stops_as_force_limit() -> None:
+    sup, robot = make(torque_limit_nm=5.0, force_limit_samples=1)
+    robot.wrench[3:] = (0.0, 6.0, 0.0)
+    sup.step()
+    assert sup.events[0].kind == FORCE_LIMIT and "|T|" in sup.events[0].cause
+
+
+def test_estop_from_the_api_acts_next_period_and_is_logged_during_a_hold() -> None:
+    sup, robot = make()
+    run(sup, robot, 10)
+    sup.estop("operator pressed stop")
+    sup.step()
+    assert str(sup.outcome) == "stopped(estop)"
+    assert sup.events[0].cause == "operator pressed stop"
+
+    sup2, robot2 = make()
+    robot2.wrench[0] = math.nan
+    sup2.step()
+    sup2.estop()
+    sup2.step()
+    assert [e.kind for e in sup2.events] == [NON_FINITE_WRENCH, ESTOP]
+    assert str(sup2.outcome) == "stopped(non_finite_wrench)"  # the first fault is the cause
+
+
+class Clock:
+    def __init__(self) -> None:
+        self.t = 0.0
+
+    def __call__(self) -> float:
+        return self.t
+
+
+def test_tree_watchdog_runs_on_the_last_config_then_holds_past_the_deadline() -> None:
+    robot, clock = PointRobot(), Clock()
+    sup = Supervisor(robot, limits=SafetyLimits(tree_deadline_s=0.2), clock=clock)
+    sup.link.publish(GOAL)  # heartbeat at t = 0
+    x0 = robot.position[0]
+    for n in range(200):  # 0.2 s without a tick: still running on the last config
+        clock.t = (n + 1) * 0.001
+        sup.step()
+        robot.step(1)
+    assert sup.outcome.ok and robot.position[0] > x0 + 0.01
+    clock.t = 0.2011
+    sup.step()
+    assert str(sup.outcome) == "stopped(tree_stall)"
+    assert sup.events[0].kind == TREE_STALL and sup.events[0].detail["deadline_s"] == 0.2
+    out = sup.mg.step(GOAL, (0.0,) * 6)
+    assert out.holding and out.velocity == (0.0, 0.0, 0.0) and out.wrench_cmd == (0.0,) * 6
+
+
+def test_heartbeat_keeps_the_watchdog_quiet() -> None:
+    robot = PointRobot()
+    sup = Supervisor(robot)
+    for n in range(1000):
+        if n % 50 == 0:
+            sup.link.beat()
+        sup.step()
+        robot.step(1)
+    assert sup.outcome.ok
+
+
+def test_tree_problem_and_tree_death_stop_the_robot() -> None:
+    robot = PointRobot()
+    sup = Supervisor(robot)
+    sup.link.report_error(PRIMITIVE_ERROR, "primitive Push raised ValueError: x", {"node": "Push"})
+    sup.step()
+    assert str(sup.outcome) == "stopped(primitive_error)"
+    assert sup.events[0].detail == {"node": "Push"}
+
+    sup2 = Supervisor(PointRobot())
+    sup2.link.attach_liveness(lambda: False)
+    sup2.step()
+    assert str(sup2.outcome) == "stopped(tree_died)" and sup2.events[0].kind == TREE_DIED
+
+
+def test_an_unsafe_config_caught_by_the_mg_is_a_logged_stop() -> None:
+    sup, _ = make()
+    sup.set_config(MotionConfig(x_g=(0.6, 0.0, 0.3), k=(20000.0, 2000.0, 2000.0)))
+    sup.step()
+    assert str(sup.outcome) == "stopped(mg_fault)"
+    assert sup.events[0].kind == MG_FAULT and "unsafe_config" in sup.events[0].cause
+
+
+def test_hold_reference_decays_exponentially_to_the_trusted_pose_with_zero_twist() -> None:
+    sup, robot = make(gain=0.05, relief_time_constant_s=0.05)
+    run(sup, robot, 100)
+    mg_ref = np.array(sup.mg.position)
+    anchor = robot.position.copy()  # what the e-stop period reads and trusts
+    gap0 = np.linalg.norm(mg_ref - anchor)
+    assert gap0 > 1e-4
+    sup.estop()
+    t0 = None
+    for _ in range(50):
+        ref = sup.step()
+        t0 = sup.fault_t_s if t0 is None else t0
+        assert np.all(ref.linear_velocity == 0) and np.all(ref.angular_velocity == 0)
+    assert t0 is not None
+    elapsed = sup.now() - t0
+    gap = np.linalg.norm(ref.position - anchor)
+    assert gap == pytest.approx(gap0 * math.exp(-elapsed / 0.05), rel=1e-6)
+
+
+def test_reset_clears_the_outcome_and_keeps_the_log() -> None:
+    sup, _ = make()
+    sup.estop()
+    sup.step()
+    sup._estop = None  # the operator released the button
+    sup.reset()
+    assert sup.outcome.ok and len(sup.events) == 1 and not sup.mg.holding
+
+
+finite = st.floats(-1e3, 1e3)
+anything = st.one_of(
+    finite,
+    st.just(math.nan),
+    st.just(math.inf),
+    st.just(-math.inf),
+    st.floats(allow_nan=True, allow_infinity=True),
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.lists(anything, min_size=6, max_size=6),
+            st.lists(anything, min_size=3, max_size=3),
+            st.booleans(),
+        ),
+        min_size=1,
+        max_size=40,
+    )
+)
+def test_any_sensor_garbage_gives_finite_references_and_a_latched_outcome(
+    samples: list[tuple[list[float], list[float], bool]],
+) -> None:
+    sup, robot = make()
+    first = None
+    for wrench, pos, advance in samples:
+        robot.wrench = np.array(wrench)
+        robot.position = np.array(pos)
+        ref = sup.step()
+        assert np.all(np.isfinite(ref.position)) and np.all(np.isfinite(ref.linear_velocity))
+        if first is None and sup.stopped:
+            first = str(sup.outcome)
+        if first is not None:
+            assert str(sup.outcome) == first  # latched: nothing un-stops the robot
+        if advance:
+            robot.t_s += 0.001
