@@ -1,0 +1,42 @@
+"""`motiontree btcpp export|import`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from analysis.prims import INSERT_YAML
+from motiontree.cli import main
+
+LIB = ["--library", "analysis.prims:registry"]
+
+
+def test_export_then_import(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    src = tmp_path / "insert.yaml"
+    src.write_text(INSERT_YAML)
+    xml = tmp_path / "insert.xml"
+    assert main(["btcpp", "export", str(src), "-o", str(xml), *LIB]) == 0
+    assert xml.read_text().startswith('<?xml version="1.0"')
+    capsys.readouterr()
+    assert main(["btcpp", "import", str(xml), *LIB]) == 0
+    outline = capsys.readouterr().out.splitlines()
+    assert outline[0] == "Insert  [ParallelFf]"
+    assert "      Push  [primitive]" in outline
+    again = tmp_path / "again.xml"
+    assert main(["btcpp", "import", str(xml), "-o", str(again), *LIB]) == 0
+    assert again.read_text() == xml.read_text()  # the export is already normal form
+    assert main(["check", str(xml), *LIB]) == 0  # check reads the XML directly
+
+
+def test_export_to_stdout_and_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    src = tmp_path / "insert.yaml"
+    src.write_text(INSERT_YAML)
+    assert main(["btcpp", "export", str(src), *LIB]) == 0
+    assert '<BehaviorTree ID="Insert"' in capsys.readouterr().out
+    bad = tmp_path / "bad.xml"
+    bad.write_text('<root BTCPP_format="4"><BehaviorTree ID="M">\n<Nope/></BehaviorTree></root>')
+    assert main(["btcpp", "import", str(bad), *LIB]) == 2
+    err = capsys.readouterr().err
+    assert "bad.xml:2:" in err and "<Nope>" in err
+    assert main(["btcpp", "import", str(src), *LIB]) == 2  # not an .xml file
