@@ -6,6 +6,8 @@ import logging
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from motiontree.record.errors import RecordingError, RecordingFileError, SampleFormatError
 from motiontree.record.mcap_reader import read_recording, read_samples, status_at
@@ -105,3 +107,42 @@ def test_status_at_on_empty_and_truncated_recordings(tmp_path: Path) -> None:
     killed = snapshot(path, tmp_path / "killed.mcap")
     assert status_at(killed, 0.5) == {"root": "RUNNING", "root/Align": "RUNNING"}
     rec.close()
+
+
+@pytest.fixture(scope="module")
+def small_recording(tmp_path_factory: pytest.TempPathFactory) -> bytes:
+    path = tmp_path_factory.mktemp("fuzz") / "small.mcap"
+    clock = FakeClock()
+    rec, _ = make_recorder(path, clock, flush_interval_s=0.2, metadata={"k": "v"})
+    for s in experiment_b(24):
+        clock.now_s += 0.05
+        rec.write(s)
+    rec.close()
+    return path.read_bytes()
+
+
+@settings(
+    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(data=st.data())
+def test_damaged_files_give_samples_or_a_typed_error(
+    small_recording: bytes, tmp_path: Path, data: st.DataObject
+) -> None:
+    raw = bytearray(small_recording)
+    end = data.draw(st.integers(0, len(raw)), label="truncate_at")
+    flips = data.draw(st.lists(st.integers(0, len(raw) - 1), max_size=4), label="flips")
+    for i in flips:
+        raw[i] ^= data.draw(st.integers(1, 255))
+    path = tmp_path / "damaged.mcap"
+    path.write_bytes(bytes(raw[:end]))
+    logging.disable(logging.WARNING)
+    try:
+        recording = read_recording(path)
+    except RecordingError:
+        return  # typed, names the file
+    finally:
+        logging.disable(logging.NOTSET)
+    # Whatever came back is real data: a subsequence of what was written, in order.
+    written = [round(k * 0.05, 9) for k in range(24)]
+    got = [round(s.t_s, 9) for s in recording.samples]
+    assert all(t in written for t in got) and got == sorted(got)

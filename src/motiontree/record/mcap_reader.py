@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import mmap
 import os
 import struct
 from collections.abc import Iterator
@@ -54,6 +55,7 @@ _TAIL_ERRORS: Final[tuple[type[Exception], ...]] = (
     OSError,
     struct.error,
     RuntimeError,
+    OverflowError,  # a length field beyond ssize_t
     *_ZSTD_ERRORS,
 )
 
@@ -95,27 +97,37 @@ def _records(path: Path) -> Iterator[Any]:
     with stream:
         if stream.read(len(MCAP_MAGIC)) != MCAP_MAGIC:
             raise RecordingFileError(str(path), "not an MCAP file (bad or missing magic)")
-        stream.seek(0)
-        reader = StreamReader(stream, emit_chunks=True, record_size_limit=_READ_RECORD_LIMIT_BYTES)
-        records = iter(reader.records)
-        while True:
+        # Read through a memory map: a corrupt length field then yields a short read (and a
+        # clean "file ends inside a record") instead of a huge up-front allocation.
+        with mmap.mmap(stream.fileno(), 0, access=mmap.ACCESS_READ) as view:
+            yield from _walk(view)
+
+
+def _walk(view: mmap.mmap) -> Iterator[Any]:
+    reader = StreamReader(
+        view,  # type: ignore[arg-type]  # mmap offers the read() the stream reader needs
+        emit_chunks=True,
+        record_size_limit=_READ_RECORD_LIMIT_BYTES,
+    )
+    records = iter(reader.records)
+    while True:
+        try:
+            record = next(records)
+        except StopIteration:
+            return
+        except _TAIL_ERRORS as exc:
+            cut = isinstance(exc, EndOfFile | EOFError | struct.error)
+            yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
+            return
+        if isinstance(record, Chunk):
             try:
-                record = next(records)
-            except StopIteration:
-                return
+                inner = breakup_chunk(record, validate_crc=True)
             except _TAIL_ERRORS as exc:
-                cut = isinstance(exc, EndOfFile | EOFError | struct.error)
-                yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
-                return
-            if isinstance(record, Chunk):
-                try:
-                    inner = breakup_chunk(record, validate_crc=True)
-                except _TAIL_ERRORS as exc:
-                    yield _BadChunk(f"{type(exc).__name__}: {exc}")
-                    continue
-                yield from inner
-            else:
-                yield record
+                yield _BadChunk(f"{type(exc).__name__}: {exc}")
+                continue
+            yield from inner
+        else:
+            yield record
 
 
 @dataclass(frozen=True, slots=True)
