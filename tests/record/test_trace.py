@@ -10,7 +10,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from motiontree.record.errors import SampleFormatError
-from motiontree.record.trace import TickSample, is_finite_vec
+from motiontree.record.trace import TickSample
 
 from ._synthetic import experiment_b
 
@@ -91,9 +91,3 @@ def test_bad_fields_raise_typed_error_naming_source_and_field(
 def test_non_mapping_root_is_rejected() -> None:
     with pytest.raises(SampleFormatError, match="<root>"):
         TickSample.from_json_dict([1, 2])  # type: ignore[arg-type]
-
-
-def test_is_finite_vec() -> None:
-    assert is_finite_vec((0.0, 1.0, -2.0))
-    assert not is_finite_vec((0.0, float("nan"), 1.0))
-    assert not is_finite_vec((float("inf"),))

@@ -8,7 +8,6 @@ harness-only ground truth that plots compare against but the controller never se
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -161,8 +160,3 @@ def _obj(value: Any, source: str, name: str) -> Mapping[str, Any]:
     if not isinstance(value, Mapping):
         raise SampleFormatError(source, name, f"expected an object, got {_kind(value)}")
     return dict(value)
-
-
-def is_finite_vec(values: tuple[float, ...]) -> bool:
-    """True when every component is finite (plots skip NaN samples rather than draw spikes)."""
-    return all(math.isfinite(v) for v in values)
