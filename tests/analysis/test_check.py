@@ -11,7 +11,7 @@ import pytest
 
 from motiontree.analysis.check import base_config_of, check_tree
 from motiontree.analysis.errors import AnalysisError
-from motiontree.motion import MotionConfig, Platform
+from motiontree.motion import MotionConfig, Platform, derive
 from motiontree.tree import Registry, Status, load_tree, load_tree_text
 
 from .prims import INSERT_YAML, Ctrl, Motion, registry
@@ -167,4 +167,18 @@ def test_piston_copy_with_under_damped_lift_is_unsafe(tmp_path: Path) -> None:
         for f in errors:
             assert f.issue.code == "underdamped" and f.issue.axis == 3
             assert f.skills == ("Insert/Config/Branch3/CheckCollision/Lift",)
-            assert f.issue.bound == pytest.approx(14062.5)
+            # b²/4m of the tree's own base config (MotionCtrl's base param)
+            d = derive(report.base, report.platform)
+            assert f.issue.bound == pytest.approx(d.stiffness_bound_n_per_m)
+
+
+@pytest.mark.skipif(not PISTON_TREE.exists(), reason="piston library not present")
+def test_piston_base_config_comes_from_motion_ctrl_base_param() -> None:
+    tree = load_tree(PISTON_TREE, _piston_registry(False))
+    base = tree.node("Insert/MotionCtrl").effective_params().get("base") or {}
+    report = check_tree(tree)
+    for key, value in base.items():
+        if key == "v_max":
+            assert report.base.v_max == value
+        elif key.startswith("k_"):
+            assert report.base.k[int(key[2]) - 1] == value

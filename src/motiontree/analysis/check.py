@@ -96,30 +96,42 @@ class CheckReport:
         return {c.label(): c for c in self.combinations}
 
 
+def _base_hook(node: Any) -> Any:
+    """``motion_base(params)`` if the node declares it, else MotionCtrl's convention: a
+    primitive param ``base`` declared as a ``mapping`` of Table I fields."""
+    hook = getattr(node, "motion_base", None)
+    if callable(hook):
+        return hook
+    spec = node.specs.get("base") if node.kind == "primitive" else None
+    if spec is not None and spec.type == "mapping":
+        return lambda params: params.get("base") or None
+    return None
+
+
 def base_config_of(tree: Tree, default: MotionConfig, *, file: str) -> MotionConfig:
-    """The base config: ``default``, overridden by the first node declaring
-    ``motion_base(params) -> MotionConfig | Mapping | None`` (e.g. MotionCtrl's ``base``)."""
+    """The base config the contributions are superposed on: ``default``, overridden by the
+    first node declaring ``motion_base(params) -> MotionConfig | Mapping | None`` or, failing
+    that, by the first primitive with a ``base`` mapping param (MotionCtrl's ``base``)."""
     for node in tree.nodes():
-        hook = getattr(node, "motion_base", None)
-        if not callable(hook):
+        hook = _base_hook(node)
+        if hook is None:
             continue
         try:
-            got = hook(node.effective_params())
+            got = hook({**node.consts, **node.effective_params()})
             if got is None:
                 continue
             if isinstance(got, MotionConfig):
                 return got
             if isinstance(got, Mapping):
-                c = MotionContribution(
-                    node.path, {k: tuple(v) if isinstance(v, list) else v for k, v in got.items()}
-                )
-                return superpose([c], default).config
+                fields = {k: tuple(v) if isinstance(v, list) else v for k, v in got.items()}
+                return superpose([MotionContribution(node.path, fields)], default).config
         except Exception as e:
+            sub = str(getattr(e, "field", "") or "")
             raise AnalysisError(
                 str(getattr(e, "reason", e)),
                 file=file,
                 node_path=node.path,
-                field=str(getattr(e, "field", "") or "base"),
+                field=f"base.{sub}" if sub else "base",
             ) from None
         raise AnalysisError(
             f"motion_base returned {type(got).__name__}",

@@ -93,6 +93,11 @@ def format_table(report: CheckReport) -> str:
     lines.insert(1, "-" * min(120, sum(widths) + 6 + 8))
     n = len(report.combinations)
     lines.append("")
+    lines.append(
+        f"base config: {_params_text(key_parameters(report.base, MotionConfig()))} "
+        f"(platform {report.platform.name}: m = {report.platform.mass_kg:g} kg, "
+        f"I = {report.platform.inertia_kgm2:g} kg m^2)"
+    )
     if any(not c.simultaneous for c in report.combinations):
         lines.append(
             "[1] reachable only while a skill keeps running after the tick its "
@@ -149,6 +154,7 @@ def to_json(report: CheckReport) -> dict[str, Any]:
         "file": report.file,
         "combinations": combos,
         "unsafe": report.unsafe,
+        "base": key_parameters(report.base, MotionConfig()),
         "motion_primitives": list(report.motion_primitives),
         "elapsed_s": report.elapsed_s,
     }
