@@ -27,7 +27,7 @@ def test_local_insert_tree_is_safe_with_its_combinations() -> None:
     report = check_tree(load_tree_text(INSERT_YAML, registry()))
     got = labels(report)
     assert report.unsafe == 0
-    for name in ("Push", "Push+Shake", "Align+Retreat", "Done", "Align"):
+    for name in ("Push", "Push+Shake", "Align+CheckCollision/Retreat", "Done", "Align"):
         assert got[name].verdict != "unsafe", name
     # Push frees k_3 under a constant force: the MG's drift warning, attributed to Push
     push = got["Push"]
@@ -140,10 +140,17 @@ def test_piston_insert_tree_real_combinations_and_safe(declared: bool) -> None:
     got = labels(report)
     assert report.unsafe == 0
     assert report.elapsed_s <= 1.0
-    for name in ("Push", "Push+Shake", "Align+Lift", "Align", "Done", "Push+Lift"):
+    for name in (
+        "Push",
+        "Push+Shake",
+        "Align+CheckCollision/Lift",
+        "Align",
+        "Done",
+        "Push+CheckCollision/Lift",
+    ):
         assert name in got, (name, sorted(got))
     assert not any(len({"Done", "Push", "Align"} & set(c.names)) > 1 for c in report.combinations)
-    both = got["Push+Shake+Lift"]
+    both = got["Push+Shake+CheckCollision/Lift"]
     # |dz| < 4 cm and |dz| > 8 cm never hold in one tick; that needs the declarations
     # telling the analyser that no primitive rewrites 'target' or the thresholds
     assert both.simultaneous is (not declared)

@@ -75,3 +75,5 @@ def test_piston_tree_with_the_default_library(capsys: pytest.CaptureFixture[str]
     obj = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     names = {"+".join(c["names"]) for c in obj["combinations"]}
     assert {"Push", "Push+Shake", "Align+Lift"} <= names
+    labels = {c["label"] for c in obj["combinations"]}
+    assert "Align+CheckCollision/Lift" in labels

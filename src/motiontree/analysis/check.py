@@ -61,6 +61,9 @@ class Combination:
     findings: tuple[Finding, ...]
     simultaneous: bool
     conditions: tuple[str, ...]
+    #: per primitive, its name prefixed by the conditional skill it belongs to
+    #: (``CheckCollision/Lift``); what the table shows
+    display: tuple[str, ...] = ()
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -74,7 +77,8 @@ class Combination:
         return "warning" if severities else "safe"
 
     def label(self) -> str:
-        return "+".join(self.names) if self.primitives else "(none)"
+        """``Push+Shake``, ``Align+CheckCollision/Lift``; ``(none)`` for the empty set."""
+        return "+".join(self.display or self.names) if self.primitives else "(none)"
 
 
 @dataclass(frozen=True)
@@ -164,6 +168,7 @@ def check_tree(
             c = contribution_of(node, file=file)
             if c is not None:
                 contribs[node.path] = c
+    display = {p: _display(tree.node(p)) for p in contribs}
     kw: dict[str, Any] = {} if max_outcomes is None else {"max_outcomes": max_outcomes}
     sets = Enumerator(tree, motion_paths=contribs, **kw).active_sets()
     combos = [
@@ -174,6 +179,7 @@ def check_tree(
             platform,
             simultaneous,
             witness,
+            display,
         )
         for active, (simultaneous, witness) in sets.items()
     ]
@@ -195,13 +201,28 @@ def _combination(
     platform: Platform,
     simultaneous: bool,
     witness: Conj,
+    display: Mapping[str, str],
 ) -> Combination:
     used = [contribs[p] for p in paths]
     sup = superpose(used, base)
     findings = tuple(Finding(i, _setters(i, used)) for i in check_config(sup.config, platform))
     return Combination(
-        tuple(paths), sup, findings, simultaneous, tuple(sorted(str(lit) for lit in witness))
+        tuple(paths),
+        sup,
+        findings,
+        simultaneous,
+        tuple(sorted(str(lit) for lit in witness)),
+        tuple(display[p] for p in paths),
     )
+
+
+def _display(node: Any) -> str:
+    """A primitive inside a conditional compound skill is shown as ``Skill/Primitive``
+    (the paper's CheckCollision is a ParallelFs of Lift and Wait)."""
+    parent = node.parent
+    if parent is not None and parent.kind == "skill" and (parent.pre or parent.hold):
+        return f"{parent.name}/{node.name}"
+    return str(node.name)
 
 
 def _setters(issue: Issue, used: list[MotionContribution]) -> tuple[str, ...]:

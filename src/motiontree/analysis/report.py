@@ -120,6 +120,7 @@ def to_json(report: CheckReport) -> dict[str, Any]:
             {
                 "primitives": list(c.primitives),
                 "names": list(c.names),
+                "label": c.label(),
                 "simultaneous": c.simultaneous,
                 "verdict": c.verdict,
                 "key_parameters": key_parameters(sup.config, report.base),
