@@ -36,6 +36,7 @@ def test_small_alias_use_still_loads() -> None:
 def test_expansion_counts_shared_nodes_once_per_use() -> None:
     loader = yaml.SafeLoader(laughs(3, fan=2))
     node = loader.get_single_node()
+    assert node is not None
     # a0: 1 seq + 1 scalar; each level: 1 seq + 2 copies of the level below
     sizes = [2]
     for _ in range(3):
