@@ -29,6 +29,29 @@ def add_trial_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", choices=("iiwa", "gantry"), default="iiwa")
     p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated seconds")
     p.add_argument("--tick-hz", type=float, default=20.0, help="eBT tick rate (<= 1000)")
+    add_param_argument(p)
+
+
+def add_param_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--param", action="append", default=[], metavar="NAME=JSON",
+                   help="override a tree param of insert.yaml, e.g. force_threshold_n=12 or "
+                        'base=\'{"v_max": 0.5}\' (repeatable)')
+
+
+def parse_params(items: list[str]) -> dict[str, Any]:
+    """``NAME=JSON`` items as a dict; :class:`ExperimentSpecError` names a bad one."""
+    from motiontree.tasks.piston.errors import ExperimentSpecError
+
+    out: dict[str, Any] = {}
+    for item in items:
+        name, sep, raw = item.partition("=")
+        if not sep or not name.isidentifier():
+            raise ExperimentSpecError("param", f"expected NAME=JSON, got {item!r}")
+        try:
+            out[name] = json.loads(raw)
+        except json.JSONDecodeError as e:
+            raise ExperimentSpecError(f"param.{name}", f"not JSON: {e.msg}") from None
+    return out
 
 
 def spec_from_args(args: argparse.Namespace) -> Any:
@@ -36,7 +59,8 @@ def spec_from_args(args: argparse.Namespace) -> Any:
 
     return TrialSpec(experiment=args.experiment, misalignment_mm=args.misalignment_mm,
                      direction_deg=args.direction_deg, seed=args.seed, robot=args.robot,
-                     time_limit_s=args.time_limit_s, tick_hz=args.tick_hz)
+                     time_limit_s=args.time_limit_s, tick_hz=args.tick_hz,
+                     tree_params=parse_params(args.param))
 
 
 def register(subparsers: Any) -> None:

@@ -14,6 +14,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from motiontree.commands.run import add_param_argument, parse_params
 from motiontree.tasks.piston.errors import PistonTaskError
 
 
@@ -28,6 +29,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", default="out/table2", help="directory for table2.json / .md")
     p.add_argument("--json", action="store_true", help="print the rates as JSON last")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_param_argument(p)
     p.set_defaults(func=handler)
 
 
@@ -48,7 +50,8 @@ def handler(args: argparse.Namespace) -> int:
     try:
         table = run_table2(trials=args.trials, workers=args.workers, robot=args.robot,
                            seed=args.seed, time_limit_s=args.time_limit_s,
-                           progress=_bar(args.no_progress))
+                           progress=_bar(args.no_progress),
+                           tree_params=parse_params(args.param))
     except PistonTaskError as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2

@@ -96,7 +96,8 @@ def test_check_collision_lifts_for_the_wait_then_lets_push_resume() -> None:
     tree.tick(0.05)
     assert sources(sink) == ["Push", "Lift"]
     cfg = sink.last.config
-    assert cfg.x_off == (0.0, 0.0, 0.2) and cfg.k[2] == 6000.0  # rightmost k_3 wins
+    assert cfg.x_off == (0.0, 0.0, 0.2) and cfg.k[2] == 900.0  # rightmost k_3 wins
+    assert cfg.c_F[2] == 0.0  # Lift's +80 N cancels Push's -80 N (additive)
     conflict = [c for c in sink.last.conflicts if c.field == "k_3"]
     assert conflict and conflict[0].winner.endswith("Lift") and not conflict[0].agrees
     t = 0.05

@@ -24,7 +24,7 @@ params:
   collision_above_m: {type: float, default: 0.08, description: CheckCollision only when farther}
   done_depth_m: {type: float, default: 0.0, description: "head centre at or below the estimated deck: head bottom 25 mm in"}
   wait_s: {type: float, default: 5.0, description: CheckCollision waits this long for the rod to settle}
-  base: {type: mapping, default: {}, description: Table I fields of the task's base config}
+  base: {type: mapping, default: {v_max: 0.5, k_1: 900.0, k_2: 900.0}, description: Table I fields of the task base config (see docs/piston.md)}
   sink: {type: any, description: the controller side (set by the harness)}
 
 skills:

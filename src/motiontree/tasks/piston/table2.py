@@ -14,7 +14,7 @@ Example::
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
@@ -35,7 +35,7 @@ PAPER_TABLE2 = {"A": {"0-1": True, "1-2": False, "2-5": False},
 
 def trial_specs(
     *, trials: int, robot: str = "gantry", seed: int = 0, time_limit_s: float = 60.0,
-    experiments: Sequence[str] = EXPERIMENTS,
+    experiments: Sequence[str] = EXPERIMENTS, tree_params: Mapping[str, Any] | None = None,
 ) -> list[TrialSpec]:
     """The grid's trial specs, experiment-major, in a fixed order."""
     if trials < 1:
@@ -51,7 +51,8 @@ def trial_specs(
                 start_seed = int(rng.integers(0, 2**31 - 1))
                 specs.append(TrialSpec(experiment=exp, misalignment_mm=magnitude,
                                        direction_deg=direction, seed=start_seed, robot=robot,
-                                       time_limit_s=time_limit_s))
+                                       time_limit_s=time_limit_s,
+                                       tree_params=dict(tree_params or {})))
     return specs
 
 
@@ -98,14 +99,15 @@ def _run_summary(spec: TrialSpec) -> dict[str, Any]:
 def run_table2(
     *, trials: int = 20, workers: int = 2, robot: str = "gantry", seed: int = 0,
     time_limit_s: float = 60.0, progress: Callable[[Iterable[Any], int], Iterable[Any]]
-    | None = None,
+    | None = None, tree_params: Mapping[str, Any] | None = None,
 ) -> Table2:
     """Run the 3 x 3 grid. ``progress(iterable, total)`` wraps the results (a tqdm bar)."""
     import time
 
     if workers < 1:
         raise ExperimentSpecError("workers", f"must be >= 1, got {workers}")
-    specs = trial_specs(trials=trials, robot=robot, seed=seed, time_limit_s=time_limit_s)
+    specs = trial_specs(trials=trials, robot=robot, seed=seed, time_limit_s=time_limit_s,
+                        tree_params=tree_params)
     t0 = time.perf_counter()
     results: list[dict[str, Any]]
     if workers == 1:

@@ -1,0 +1,53 @@
+"""``motiontree run piston``: JSON contract, outputs, typed errors for bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from motiontree.cli import main
+
+pytest.importorskip("mujoco")
+
+FAST = ["run", "piston", "--experiment", "A", "--misalignment-mm", "0.3", "--seed", "0",
+        "--robot", "gantry", "--time-limit-s", "5"]
+
+
+def test_json_is_the_last_line_with_the_promised_keys(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([*FAST, "--json"]) == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    result = json.loads(last)
+    for key in ("success", "time_s", "max_force_n", "skills", "sim_time_s", "wall_time_s",
+                "real_time_factor", "raw_step_ratio"):
+        assert key in result
+    assert result["success"] is True and "Push" in result["skills"]
+    assert result["sim_time_s"] >= result["time_s"] > 0.0
+
+
+def test_plot_and_record_are_written(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from motiontree.record import read_samples
+
+    png, mcap = tmp_path / "fig8.png", tmp_path / "run.mcap"
+    assert main([*FAST, "--plot", str(png), "--record", str(mcap)]) == 0
+    assert png.stat().st_size > 10_000
+    samples = list(read_samples(mcap))
+    assert len(samples) > 20  # one per tree tick
+    assert samples[0].active[:2] == ("Insert", "Align")
+    assert "Insert/Config/Branch1/Push" in samples[-1].statuses
+    assert "error_to_true_target" in samples[-1].truth
+    capsys.readouterr()
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (["--tick-hz", "0"], "tick_hz"),
+    (["--misalignment-mm", "-2"], "misalignment_mm"),
+    (["--param", "nonsense"], "NAME=JSON"),
+    (["--param", "force_treshold_n=3"], "force_treshold_n"),
+])
+def test_bad_input_is_exit_2_with_the_field_named(
+    args: list[str], needle: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([*FAST, *args]) == 2
+    assert needle in capsys.readouterr().err

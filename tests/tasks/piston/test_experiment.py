@@ -1,0 +1,81 @@
+"""Short seeded closed-loop runs in MuJoCo: the three mechanisms of §IV-C, one run each.
+
+These are single trials on the gantry (the fast robot, same gripper/piston/rod); the full
+grid (Table II) is ``motiontree table2`` / benchmarks/piston.py, not a test.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
+
+pytest.importorskip("mujoco")
+
+
+def test_a_inserts_a_nearly_aligned_piston_with_align_push_done() -> None:
+    r = run_trial(TrialSpec(experiment="A", misalignment_mm=0.3, seed=0, robot="gantry",
+                            time_limit_s=6.0), measure_raw_steps=200)
+    assert r.success and r.time_s is not None and r.time_s < 6.0
+    assert r.skills == ["Insert", "Align", "Push", "Done"]
+    assert r.final_head_depth_m >= 0.02
+    assert r.raw_step_ratio > 0.0 and r.real_time_factor > 0.0
+
+
+def test_head_on_the_deck_needs_shake_b_inserts_where_a_stays_stuck() -> None:
+    spec = TrialSpec(misalignment_mm=2.5, direction_deg=30.0, seed=0, robot="gantry",
+                     time_limit_s=6.0)
+    a = run_trial(replace(spec, experiment="A"), measure_raw_steps=0)
+    b = run_trial(replace(spec, experiment="B"), measure_raw_steps=0)
+    assert not a.success and a.final_head_depth_m < 0.005  # the head sits on the deck
+    assert a.max_force_n > 60.0  # pressing with the 80 N push
+    assert b.success and "Shake" in b.skills
+
+
+def test_swinging_rod_on_the_deck_c_lifts_waits_and_retries() -> None:
+    # seed 4: the Align motion leaves the rod swinging; at 3.5 mm its big end lands on
+    # the deck on the first descent (B stays wedged), C lifts, waits 5 s and inserts
+    spec = TrialSpec(misalignment_mm=3.5, seed=4, robot="gantry")
+    b = run_trial(replace(spec, experiment="B", time_limit_s=9.0), measure_raw_steps=0)
+    c = run_trial(replace(spec, experiment="C", time_limit_s=12.0), measure_raw_steps=0)
+    assert not b.success and b.rod_block_contact
+    assert c.success and c.activations.get("CheckCollision") == 1
+    assert c.time_s is not None and c.time_s > 5.0  # the 5 s Wait is in there
+
+
+def test_same_seed_same_trajectory() -> None:
+    def run() -> list[tuple[float, ...]]:
+        samples: list[tuple[float, ...]] = []
+        Trial(TrialSpec(experiment="C", misalignment_mm=1.0, seed=7, robot="gantry",
+                        time_limit_s=1.0)).run(
+            on_sample=lambda s: samples.append((*s.position, *s.wrench)), measure_raw_steps=0)
+        return samples
+
+    first, second = run(), run()
+    assert len(first) == 21 and first == second
+
+
+def test_the_controller_only_sees_the_estimate() -> None:
+    trial = Trial(TrialSpec(experiment="A", misalignment_mm=3.0, direction_deg=0.0, seed=1,
+                            robot="gantry", time_limit_s=0.1))
+    truth = trial.scene.true_target_position()
+    assert trial.target_estimate[0] == pytest.approx(truth[0] - 0.003)
+    assert trial.task_world.world.world_pose(trial.task_world.target_id)[0][0] == (
+        pytest.approx(trial.target_estimate[0]))
+
+
+@pytest.mark.parametrize(("field", "kwargs"), [
+    ("experiment", {"experiment": "D"}),
+    ("robot", {"robot": "ur5"}),
+    ("misalignment_mm", {"misalignment_mm": -1.0}),
+    ("tick_hz", {"tick_hz": 0.0}),
+    ("start_height_m", {"start_height_m": (0.1, 0.2)}),
+    ("direction_deg", {"direction_deg": float("nan")}),
+])
+def test_bad_specs_name_the_field(field: str, kwargs: dict[str, object]) -> None:
+    with pytest.raises(ExperimentSpecError) as e:
+        TrialSpec(**kwargs).validate()  # type: ignore[arg-type]
+    assert e.value.field == field
