@@ -296,3 +296,31 @@ def test_random_trees_survive_export_and_import(root: Node) -> None:
     back = round_trip(tree)
     assert signature(back) == signature(tree)
     assert tree_params_signature(back) == tree_params_signature(tree)
+
+
+# ------------------------------------------------------------------ fuzzing
+EXPORTED = export_btcpp(load_tree_text(INSERT_YAML, registry()), registry=registry())
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.integers(0, len(EXPORTED) - 1),
+            st.sampled_from(
+                ["", "<", ">", '"', "{", "}", "x", "json:", "/", "&amp;", " a='1'", "\n"]
+            ),
+        ),
+        min_size=1,
+        max_size=4,
+    )
+)
+def test_fuzzed_documents_raise_only_typed_errors(edits: list[tuple[int, str]]) -> None:
+    """Like BT.CPP's XML fuzzing: a damaged export loads or fails with an InteropError."""
+    text = EXPORTED
+    for pos, ins in edits:
+        text = text[:pos] + ins + text[pos + 1 :]
+    try:
+        load_btcpp_text(text, registry())
+    except InteropError:
+        pass
