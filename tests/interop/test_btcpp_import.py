@@ -321,6 +321,8 @@ def test_fuzzed_documents_raise_only_typed_errors(edits: list[tuple[int, str]]) 
     for pos, ins in edits:
         text = text[:pos] + ins + text[pos + 1 :]
     try:
-        load_btcpp_text(text, registry())
-    except InteropError:
-        pass
+        tree = load_btcpp_text(text, registry())
+    except InteropError as e:
+        assert e.file == "<string>" and e.reason
+    else:
+        assert tree.root.name
