@@ -11,12 +11,14 @@ from types import ModuleType
 from typing import Any
 
 import yaml
-
 from motiontree.tree.builder import Builder
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
 from motiontree.tree.registry import Registry
 from motiontree.tree.tree import Tree
 from motiontree.tree.yaml_marks import DuplicateKeyError, load_yaml
+
+MAX_TREE_FILE_BYTES = 16 * 1024 * 1024
+"""Tree files above this size are refused before reading (a 10 000-node tree is ~0.5 MB)."""
 
 
 def _default_conditions() -> ModuleType:
@@ -36,9 +38,18 @@ def load_tree(
     """
     p = Path(path)
     try:
+        size = p.stat().st_size
+        if size > MAX_TREE_FILE_BYTES:  # bounded memory: never read a huge file whole
+            raise TreeDefinitionError(
+                f"tree file is {size} bytes, more than {MAX_TREE_FILE_BYTES}", file=str(p)
+            )
         text = p.read_text(encoding="utf-8")
     except OSError as e:
         raise TreeDefinitionError(f"cannot read tree file: {e.strerror}", file=str(p)) from None
+    except UnicodeDecodeError as e:  # UTF-16 / Latin-1 / binary files
+        raise TreeDefinitionError(
+            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p)
+        ) from None
     return load_tree_text(text, registry, file=str(p), world=world, conditions=conditions)
 
 
