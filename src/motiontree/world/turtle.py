@@ -21,6 +21,7 @@ Scalar properties are typed literals; lists and mappings are JSON strings typed
 from __future__ import annotations
 
 import json
+import logging
 import math
 import re
 from decimal import Decimal
@@ -50,6 +51,8 @@ _GEOMETRY: dict[str, tuple[str, ...]] = {
     SIZE: ("SizeX", "SizeY", "SizeZ"),
 }
 _GEOMETRY_BY_LOCAL = {n: (k, i) for k, names in _GEOMETRY.items() for i, n in enumerate(names)}
+MAX_TURTLE_FILE_BYTES = 16 * 1024 * 1024
+"""Scene and ontology files above this size are refused before reading."""
 RESERVED_NAMES = frozenset({"objectId", "json", *TREE_RELATIONS, *_GEOMETRY_BY_LOCAL})
 _LOCAL = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -66,10 +69,17 @@ def _class_uri(name: str) -> URIRef:
 
 def _parse(text: str, file: str) -> Graph:
     g = Graph()
+    # rdflib logs a full traceback for every ill-typed literal ("abc"^^xsd:integer); we
+    # report those ourselves as TurtleFormatError, so keep the user's terminal clean
+    term_log = logging.getLogger("rdflib.term")
+    level = term_log.level
+    term_log.setLevel(logging.CRITICAL)
     try:
         g.parse(data=text, format="turtle")
     except Exception as exc:  # rdflib raises many unrelated types for syntax errors
         raise TurtleFormatError(f"not valid Turtle: {exc}", file=file) from None
+    finally:
+        term_log.setLevel(level)
     return g
 
 
@@ -166,12 +176,23 @@ def _literal(value: Any, node: str) -> Literal:
     return Literal(text, datatype=JSON_DATATYPE)
 
 
+def _no_constant(name: str) -> Any:
+    raise ValueError(f"{name} is not allowed (numbers in scene files must be finite)")
+
+
 def _python(lit: Literal) -> Any:
+    """The Python value of a property literal; ValueError for bad JSON or a non-finite
+    number (a NaN property makes every comparison false and silently disables a guard)."""
     if lit.datatype == JSON_DATATYPE:
-        return json.loads(str(lit))
+        try:
+            return json.loads(str(lit), parse_constant=_no_constant)
+        except RecursionError:
+            raise ValueError("nested too deeply") from None
     value = lit.toPython()
     if isinstance(value, Decimal):
-        return float(value)
+        value = float(value)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError(f"non-finite number {lit!s}")
     return str(value) if isinstance(value, Literal) else value
 
 
@@ -241,9 +262,18 @@ def load_scene(path: str | Path, ontology: Ontology | None = None) -> WorldModel
 
 def _read(path: str | Path) -> str:
     try:
+        size = Path(path).stat().st_size
+        if size > MAX_TURTLE_FILE_BYTES:  # bounded memory: rdflib holds the whole graph
+            raise TurtleFormatError(
+                f"file is {size} bytes, more than {MAX_TURTLE_FILE_BYTES}", file=str(path)
+            )
         return Path(path).read_text(encoding="utf-8")
     except OSError as exc:
         raise TurtleFormatError(f"cannot read: {exc.strerror}", file=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise TurtleFormatError(
+            f"not UTF-8 text: {exc.reason} at byte {exc.start}", file=str(path)
+        ) from None
 
 
 class _SceneReader:
@@ -301,6 +331,7 @@ class _SceneReader:
             len(ids) != 1
             or not isinstance(ids[0], Literal)
             or not isinstance(ids[0].toPython(), int)
+            or isinstance(ids[0].toPython(), bool)  # `mt:objectId true` is not object 1
         ):
             raise self.fail(f"needs exactly one integer mt:objectId, got {ids}", s)
         if len(labels) != 1:
@@ -326,7 +357,7 @@ class _SceneReader:
                 try:
                     props[name] = _python(o)
                 except ValueError as exc:
-                    raise self.fail(f"property {name!r} has invalid JSON: {exc}", s) from None
+                    raise self.fail(f"property {name!r} has an invalid value: {exc}", s) from None
         for key, slot in geometry.items():
             missing = [n for n, v in zip(_GEOMETRY[key], slot, strict=True) if v is None]
             if missing:
