@@ -76,7 +76,12 @@ def build_tree(
 ) -> Tree:
     """Build a tree from an already parsed document (a mapping with ``skills``/``tree``)."""
     b = Builder(file, registry, world, conditions or _default_conditions())
-    root = b.build(doc)
+    try:
+        root = b.build(doc)
+    except RecursionError:  # the builder recurses once per nesting level
+        raise TreeDefinitionError(
+            "tree nested too deeply for the loader (hundreds of levels)", file=file
+        ) from None
     if b.errors:
         raise b.errors[0] if len(b.errors) == 1 else TreeValidationError(b.errors)
     assert root is not None  # no errors means a root was built
