@@ -40,3 +40,14 @@ def test_export_to_stdout_and_errors(tmp_path: Path, capsys: pytest.CaptureFixtu
     err = capsys.readouterr().err
     assert "bad.xml:2:" in err and "<Nope>" in err
     assert main(["btcpp", "import", str(src), *LIB]) == 2  # not an .xml file
+
+
+def test_import_converts_to_yaml(tmp_path: Path) -> None:
+    src = tmp_path / "insert.yaml"
+    src.write_text(INSERT_YAML)
+    xml = tmp_path / "insert.xml"
+    assert main(["btcpp", "export", str(src), "-o", str(xml), *LIB]) == 0
+    out = tmp_path / "converted.yaml"
+    assert main(["btcpp", "import", str(xml), "-o", str(out), *LIB]) == 0
+    assert main(["check", str(out), *LIB]) == 0
+    assert main(["btcpp", "import", str(xml), "-o", str(tmp_path / "x.txt"), *LIB]) == 2

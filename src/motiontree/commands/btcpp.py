@@ -2,7 +2,8 @@
 
 ``export TREE_FILE [-o out.xml]`` writes the tree as BT.CPP v4 XML with a TreeNodesModel.
 ``import FILE.xml`` validates an XML file against the primitive library and prints the
-tree it maps onto (node paths, processors); ``-o out.xml`` writes it back out normalised.
+tree it maps onto (node paths, processors); ``-o out.yaml`` converts it to a motiontree tree
+file, ``-o out.xml`` writes it back out normalised.
 Exit status: 0 done, 2 invalid input (with file, line, element and port).
 """
 
@@ -17,6 +18,7 @@ from motiontree.analysis.errors import LibraryError
 from motiontree.analysis.library import merge, registry_from
 from motiontree.commands.check import add_loading_options, load_any
 from motiontree.interop import export_btcpp
+from motiontree.interop.yaml_export import tree_to_yaml
 from motiontree.tree import Registry, Tree, TreeDefinitionError
 
 
@@ -76,9 +78,16 @@ def run_import(args: argparse.Namespace) -> int:
     if not path.endswith(".xml"):
         print(f"motiontree btcpp import: {path}: expected a .xml file", file=sys.stderr)
         return 2
+    out = args.output or ""
     try:
         tree = load_any(path, args.library, args.world)
-        text = export_btcpp(tree, registry=_registry(args.library, tree))
+        reg = _registry(args.library, tree)
+        if out.endswith((".yaml", ".yml")):
+            text = tree_to_yaml(tree, registry=reg)
+        elif out and not out.endswith(".xml"):
+            raise ValueError(f"{out}: expected a .yaml or .xml output file")
+        else:
+            text = export_btcpp(tree, registry=reg)
     except (TreeDefinitionError, LibraryError, ValueError) as e:
         print(f"motiontree btcpp import: {e}", file=sys.stderr)
         return 2

@@ -17,10 +17,22 @@ def _plain(v: Any) -> Any:
     return v
 
 
+def _conjuncts(conds: Any) -> list[Any]:
+    """A node's conditions of one kind mean "all of": nested all() flattened."""
+    out: list[Any] = []
+    for c in conds:
+        if type(c).__name__ == "All":
+            out.extend(_conjuncts(c.children))
+        else:
+            out.append(c)
+    return out
+
+
 def signature(tree: Tree) -> list[tuple[Any, ...]]:
     """Per node, depth first: path, kind, implementation (primitive class / processor and
     its arguments), skill type, literal params, blackboard keys, declared param specs and
-    the YAML form of its pre/post/hold conditions. Two trees with equal signatures tick
+    the YAML form of its pre/post/hold conditions (each kind as its flattened
+    conjuncts: a list of conditions means all of them). Two trees with equal signatures tick
     identically on the same world and primitives."""
     out = []
     for n in tree.nodes():
@@ -47,7 +59,7 @@ def signature(tree: Tree) -> list[tuple[Any, ...]]:
                     )
                 ),
                 tuple(
-                    tuple(_plain(c.to_spec()) for c in getattr(n, f))
+                    tuple(_plain(c.to_spec()) for c in _conjuncts(getattr(n, f)))
                     for f in ("pre", "post", "hold")
                 ),
             )

@@ -55,6 +55,8 @@ def parse_xml(text: str, file: str) -> Elem:
         raise InteropError(
             f"XML syntax: {e.getMessage()}", file=file, line=int(e.getLineNumber() or 0)
         ) from None
+    except LookupError as e:  # a damaged encoding="..." declaration (found by fuzzing)
+        raise InteropError(f"XML declaration: {e}", file=file) from None
     except DefusedXmlException as e:
         raise InteropError(f"forbidden XML construct: {e}", file=file) from None
     if handler.root is None:
