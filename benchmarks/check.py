@@ -9,6 +9,9 @@
    the 2^20 subsets. Budget: 10 s. The enumeration prunes every partial combination as soon
    as its conditions contradict, so it never visits the 2^20.
 
+Without the hold conditions the branches keep running once activated, every one of the
+2^20 subsets is reachable, and the analyser stops with an ``AnalysisError`` (timed too).
+
 Prints the times (best of 5 runs) and the combination counts; the LAST line is
 ``check_20_branches_s=<float>``.
 """
@@ -19,7 +22,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from motiontree.analysis import check_tree
+from motiontree.analysis import AnalysisError, check_tree
 from motiontree.tasks.piston.primitives import piston_registry
 from motiontree.tree import load_tree, load_tree_text
 
@@ -74,6 +77,16 @@ def main() -> None:
         f"{N_BRANCHES} branches: {branches_n} combinations of 2^{N_BRANCHES} = "
         f"{2**N_BRANCHES} subsets, load+check {branches_s:.3f} s (budget 10 s)"
     )
+    # the same branches without hold conditions keep running once activated (ConfigMotion
+    # answers RUNNING), so all 2^20 subsets are reachable: the analyser must say so, fast
+    unheld = text.replace("    hold: ", "    # hold: ")
+    t0 = time.perf_counter()
+    try:
+        check_tree(load_tree_text(unheld, lib, file="<20 branches, no hold>"))
+        verdict = "enumerated"
+    except AnalysisError as e:
+        verdict = f"AnalysisError at {e.node_path}"
+    print(f"{N_BRANCHES} branches without hold: {verdict} after {time.perf_counter() - t0:.2f} s")
     print(f"check_insert_s={insert_s:.4f}")
     print(f"check_20_branches_s={branches_s:.4f}")
 

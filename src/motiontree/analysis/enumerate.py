@@ -36,7 +36,7 @@ Outcome = tuple[Status, frozenset[str], Conj, bool]
 State = tuple[frozenset[str], Conj, bool, bool]  # active, conj, stale, flag
 
 #: default bound on the outcomes of one node (a guard against exponential trees)
-MAX_OUTCOMES = 200_000
+MAX_OUTCOMES = 50_000
 
 
 def _dedupe(items: Iterable[Any]) -> list[Any]:
@@ -138,7 +138,8 @@ class Enumerator:
                 out.append((F, EMPTY_SET, conj, False))
         gates = self._conds(node, gate, True) if getattr(node, gate) else [EMPTY_CONJ]
         # a continuing node whose pre-conditions were checked at an earlier tick is stale
-        stale_here = not fresh and bool(node.pre)
+        # (not when the hold conditions re-check every pre-condition each tick)
+        stale_here = not fresh and bool(node.pre) and not set(node.pre) <= set(node.hold)
         for g in gates:
             for status, active, conj, stale in body:
                 j = join(g, conj)
@@ -179,20 +180,22 @@ class Enumerator:
             return self._sequential(kids, fresh, go_on=F, memory=isinstance(proc, p.SelectorStar))
         if isinstance(proc, p.ParallelFs):
             lists = [self.fresh(c) if fresh else self.cont(c) for c in kids]
-            return self._parallel(lists, first_decides=True)
+            return self._parallel(lists, first_decides=True, where=node.path)
         if isinstance(proc, p.ParallelFfStar):
             if fresh:
-                return self._parallel([self.fresh(c) for c in kids], first_decides=False)
+                return self._parallel(
+                    [self.fresh(c) for c in kids], first_decides=False, where=node.path
+                )
             # a child that succeeded earlier in this activation is skipped (done); the others
             # all answered RUNNING last tick
             skip: Outcome = (S, EMPTY_SET, EMPTY_CONJ, False)
             lists = [([skip] if self.can(c, S) else []) + self.cont(c) for c in kids]
-            return self._parallel(lists, first_decides=False)
+            return self._parallel(lists, first_decides=False, where=node.path)
         if isinstance(proc, p.ParallelFf):
             lists = [
                 self.fresh(c) if fresh else _dedupe([*self.fresh(c), *self.cont(c)]) for c in kids
             ]
-            return self._parallel(lists, first_decides=False)
+            return self._parallel(lists, first_decides=False, where=node.path)
         return self._unknown(kids)
 
     # ------------------------------------------------------------------ processors
@@ -236,7 +239,9 @@ class Enumerator:
         out.extend((end, *st) for st in states)
         return _dedupe(out)
 
-    def _parallel(self, lists: list[list[Outcome]], *, first_decides: bool) -> list[Outcome]:
+    def _parallel(
+        self, lists: list[list[Outcome]], *, first_decides: bool, where: str = ""
+    ) -> list[Outcome]:
         """ParallelFf (fail on the first failure, SUCCESS when all succeeded) or ParallelFs
         (the first child that finishes decides); children are folded left to right and
         every partial combination is pruned as soon as its conditions contradict."""
@@ -263,8 +268,11 @@ class Enumerator:
             if len(states) > self.max_outcomes:
                 raise AnalysisError(
                     f"more than {self.max_outcomes} partial combinations in a parallel: its "
-                    "branches' conditions do not prune enough to enumerate them",
+                    "branches' conditions do not prune enough to enumerate them (branches "
+                    "that keep running are unconstrained: give them hold conditions, or "
+                    "declare tick_statuses / writes_params on their primitives)",
                     file=self.tree.file,
+                    node_path=where,
                 )
             if not states:
                 break
