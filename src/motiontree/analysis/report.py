@@ -47,7 +47,7 @@ def key_parameters(config: MotionConfig, base: MotionConfig) -> dict[str, Any]:
     return out
 
 
-def _params_text(params: dict[str, Any]) -> str:
+def _params_text(params: dict[str, Any], empty: str = "(base)") -> str:
     parts = []
     for k, v in params.items():
         if isinstance(v, dict):
@@ -59,7 +59,7 @@ def _params_text(params: dict[str, Any]) -> str:
             parts.append(f"{k}=({','.join(_num(x) for x in v)})")
         else:
             parts.append(f"{k}={_num(v)}")
-    return " ".join(parts) or "(base)"
+    return " ".join(parts) or empty
 
 
 def _verdict_text(c: Combination) -> str:
@@ -94,7 +94,7 @@ def format_table(report: CheckReport) -> str:
     n = len(report.combinations)
     lines.append("")
     lines.append(
-        f"base config: {_params_text(key_parameters(report.base, MotionConfig()))} "
+        f"base config: {_params_text(key_parameters(report.base, MotionConfig()), 'defaults')} "
         f"(platform {report.platform.name}: m = {report.platform.mass_kg:g} kg, "
         f"I = {report.platform.inertia_kgm2:g} kg m^2)"
     )
@@ -108,6 +108,11 @@ def format_table(report: CheckReport) -> str:
         f"motion primitive(s), {report.unsafe} unsafe "
         f"({report.elapsed_s * 1e3:.1f} ms)"
     )
+    if not report.motion_primitives:
+        lines.append(
+            "no primitive declares motion_contribution(params): nothing moves the "
+            "robot (see docs/analysis.md, the motion-primitive contract)"
+        )
     return "\n".join(lines)
 
 
