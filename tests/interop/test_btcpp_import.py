@@ -102,6 +102,8 @@ def test_typed_errors_name_element_line_and_port() -> None:
     e = bad('<Mooove name="x"/>')
     assert (e.file, e.line, e.element, e.field) == ("t.xml", 2, "Mooove", "ID")
     assert "unknown node ID" in e.reason and "Motion" in e.reason
+    e = bad("<ForceFailure><Wait/></ForceFailure>")
+    assert "no motiontree equivalent" in e.reason and e.element == "ForceFailure"
     e = bad('<Wait duration_s="2" speed="3"/>')
     assert e.field == "speed" and "unknown port" in e.reason and e.node_path == "Wait"
     e = bad('<Wait duration_s="soon"/>')

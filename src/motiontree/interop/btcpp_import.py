@@ -49,6 +49,56 @@ SEQUENTIAL: dict[str, type[Processor]] = {
 }
 DECORATOR_IDS = ("Inverter", "ForceSuccess", "RetryUntilSuccessful", "Repeat", "Timeout")
 EXPLICIT = ("Action", "Condition", "Control", "Decorator")
+#: BT.CPP v4 built-ins we do not map (a clear error instead of "unknown ID")
+UNSUPPORTED_BUILTINS = frozenset(
+    {
+        "ForceFailure",
+        "KeepRunningUntilFailure",
+        "Delay",
+        "RunOnce",
+        "Precondition",
+        "Script",
+        "ScriptCondition",
+        "SetBlackboard",
+        "UnsetBlackboard",
+        "AlwaysSuccess",
+        "AlwaysFailure",
+        "Sleep",
+        "ParallelAll",
+        "IfThenElse",
+        "WhileDoElse",
+        "Switch2",
+        "Switch3",
+        "Switch4",
+        "Switch5",
+        "Switch6",
+        "ManualSelector",
+        "LoopInt",
+        "LoopDouble",
+        "LoopString",
+        "LoopBool",
+        "WasEntryUpdated",
+        "SkipUnlessUpdated",
+        "WaitValueUpdate",
+        "EntryUpdated",
+        "ReactiveSequenceWithMemory",
+        "SubTreePlus",
+    }
+)
+SUPPORTED = (
+    "Sequence",
+    "SequenceWithMemory",
+    "ReactiveSequence",
+    "Fallback",
+    "ReactiveFallback",
+    "Parallel",
+    "Inverter",
+    "ForceSuccess",
+    "RetryUntilSuccessful",
+    "Repeat",
+    "Timeout",
+    "SubTree",
+)
 #: BT.CPP scripted pre/post conditions: we cannot evaluate BT.CPP scripts
 SCRIPT_ATTRS = (
     "_skipIf",
@@ -230,6 +280,14 @@ class _Importer:
             return self.compound(el, tag, name, path, keys, stack)
         if tag in self.registry:
             return self.leaf(el, tag, name, path, keys)
+        if tag in UNSUPPORTED_BUILTINS:
+            raise self.err(
+                el,
+                f"BT.CPP node {tag!r} has no motiontree equivalent (supported: "
+                f"{', '.join(SUPPORTED)})",
+                path,
+                "ID",
+            )
         raise self.err(
             el,
             f"unknown node ID {tag!r}; registered primitives: {self.registry.names()}",
