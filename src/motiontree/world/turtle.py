@@ -119,6 +119,13 @@ def ontology_from_graph(g: Graph, file: str = "<string>") -> Ontology | None:
     for child, parent in g.subject_objects(RDFS.subClassOf):
         if isinstance(child, BNode) or isinstance(parent, BNode):
             continue  # OWL restrictions: not part of the type hierarchy we reason over
+        if isinstance(child, Literal) or isinstance(parent, Literal):
+            bad = child if isinstance(child, Literal) else parent
+            raise TurtleFormatError(
+                f"rdfs:subClassOf needs classes, got the literal {str(bad)!r}",
+                file=file,
+                node=str(child),
+            )
         edges.append((name_of(child), name_of(parent)))
     with_parent = {c for c, _ in edges}
     for node in declared:
@@ -349,6 +356,8 @@ class _SceneReader:
             if name in _GEOMETRY_BY_LOCAL:
                 key, i = _GEOMETRY_BY_LOCAL[name]
                 slot = geometry.setdefault(key, [None] * len(_GEOMETRY[key]))
+                if slot[i] is not None:  # rdflib's triple order would pick one at random
+                    raise self.fail(f"{name} is given more than once", s)
                 value = o.toPython()
                 if isinstance(value, bool) or not isinstance(value, int | float | Decimal):
                     raise self.fail(f"{name} must be a number, got {o!r}", s)
