@@ -1,0 +1,2 @@
+source: Push
+fields: {A_F1: 10.0}

@@ -1,0 +1,2 @@
+source: Push
+fields: {c_T3: 50.0}

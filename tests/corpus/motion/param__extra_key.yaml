@@ -1,0 +1,3 @@
+source: Push
+fields: {k_3: 0.0}
+execute: rm -rf /

@@ -1,0 +1,2 @@
+source: Push
+fields: push hard

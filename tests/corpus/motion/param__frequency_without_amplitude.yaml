@@ -1,0 +1,2 @@
+source: Push
+fields: {f_F2: 2.0}

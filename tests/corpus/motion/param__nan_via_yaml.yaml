@@ -1,0 +1,2 @@
+source: Push
+fields: {c_F3: .nan}

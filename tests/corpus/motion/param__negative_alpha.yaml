@@ -1,0 +1,2 @@
+source: Push
+fields: {alpha_max: -40.0}

@@ -1,0 +1,2 @@
+source: Push
+fields: {kappa_1: -1.0}

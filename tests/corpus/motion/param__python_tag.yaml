@@ -1,0 +1,2 @@
+source: Push
+fields: !!python/object/apply:os.system ['true']

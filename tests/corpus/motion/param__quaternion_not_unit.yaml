@@ -1,0 +1,2 @@
+source: Push
+fields: {q_off: [2.0, 0.0, 0.0, 0.0]}

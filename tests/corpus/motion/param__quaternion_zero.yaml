@@ -1,0 +1,2 @@
+source: Push
+fields: {q_g: [0.0, 0.0, 0.0, 0.0]}

@@ -1,0 +1,2 @@
+source: [Push]
+fields: {k_3: 0.0}

@@ -1,0 +1,2 @@
+source: Push
+fields: {omega_max: 100.0}

@@ -1,0 +1,2 @@
+source: Push
+fields: {k_4: 100.0}

@@ -1,0 +1,2 @@
+source: Push
+fields: {c_F_3: -80.0}

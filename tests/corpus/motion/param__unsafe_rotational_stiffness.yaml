@@ -1,0 +1,2 @@
+source: Push
+fields: {kappa_2: 500.0}

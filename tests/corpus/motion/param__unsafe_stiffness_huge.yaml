@@ -1,0 +1,2 @@
+source: Push
+fields: {k_1: 1.0e+300}

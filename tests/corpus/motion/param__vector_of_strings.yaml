@@ -1,0 +1,2 @@
+source: Push
+fields: {x_off: [a, b, c]}

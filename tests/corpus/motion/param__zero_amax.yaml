@@ -1,0 +1,2 @@
+source: Push
+fields: {a_max: 0}

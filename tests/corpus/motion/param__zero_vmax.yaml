@@ -1,0 +1,2 @@
+source: Push
+fields: {v_max: 0.0}

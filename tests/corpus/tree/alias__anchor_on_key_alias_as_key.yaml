@@ -1,0 +1,5 @@
+tree: Align
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}
+? *k
+: 1

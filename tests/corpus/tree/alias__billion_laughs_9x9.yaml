@@ -1,0 +1,38 @@
+params:
+  l0: {type: list, default: &a0 [lol, lol, lol]}
+  l1: {type: list, default: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]}
+  l2: {type: list, default: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]}
+  l3: {type: list, default: &a3 [*a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2]}
+  l4: {type: list, default: &a4 [*a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3]}
+  l5: {type: list, default: &a5 [*a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4]}
+  l6: {type: list, default: &a6 [*a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5]}
+  l7: {type: list, default: &a7 [*a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6]}
+  l8: {type: list, default: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]}
+  l9: {type: list, default: &a9 [*a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8]}
+skills:
+  Done:
+    primitive: Contribute
+    params: {motion: stop, finish: true}
+    pre:
+      - {allen: [gripper, during, target, x]}
+      - {distance: [gripper, target, z, "<=", 0.0]}
+  Push:
+    primitive: Contribute
+    params: {motion: push}
+    pre: {allen: [gripper, during, target, x]}
+  Align:
+    primitive: Contribute
+    params: {motion: align}
+  Branch1:
+    params:
+      gripper: {type: object, default: gripper}
+      target: {type: object, default: hole}
+    processor: Selector
+    children: [Done, Push, Align]
+tree:
+  processor: ParallelFf
+  name: Insert
+  children:
+    - skill: Branch1
+    - skill: MotionCtrl
+      remap: {step_m: align_step_m}

@@ -1,0 +1,4 @@
+params: &p {x: *p}
+tree: Align
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: &t {processor: Sequence, children: [*t]}
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: *nowhere
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

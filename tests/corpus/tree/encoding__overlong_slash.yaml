@@ -1,0 +1,3 @@
+tree: À¯Align
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: í €
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

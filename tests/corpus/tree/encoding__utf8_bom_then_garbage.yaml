@@ -1,0 +1,1 @@
+ï»¿ÿþtree: Align

@@ -1,0 +1,2 @@
+# a tree file with nothing in it
+# really nothing

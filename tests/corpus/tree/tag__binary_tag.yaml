@@ -1,0 +1,3 @@
+tree: !!binary QWxpZ24=
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

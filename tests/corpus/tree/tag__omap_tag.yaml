@@ -1,0 +1,3 @@
+tree: !!omap [{skill: Align}]
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: !!python/bytes aGVsbG8=
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: !!python/module:os
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

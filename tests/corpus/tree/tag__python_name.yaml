@@ -1,0 +1,3 @@
+tree: !!python/name:os.system
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

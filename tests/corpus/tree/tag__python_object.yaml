@@ -1,0 +1,3 @@
+tree: !!python/object:collections.OrderedDict {}
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: !!python/tuple [Align]
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

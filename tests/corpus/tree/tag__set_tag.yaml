@@ -1,0 +1,3 @@
+tree: !!set {Align: null}
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,14 @@
+params:
+  contributions: {type: list, description: motion contributions of this tick}
+  align_step_m: {type: float, default: 0.02}
+skills:
+  Done:
+    primitive: Contribute
+    params: {motion: stop, finish: true}
+    pre:
+      - {allen: [gripper, during, target, x]}
+      - {distance: [gripper, target, z, "<=", 0.0]}
+  Push:
+    primitive: Contribute
+    params: {motion: push}
+    pre: {allen: [g

@@ -1,0 +1,4 @@
+skills:
+  Align: {primitive: Contribute, params: {motion: a}}
+  Align: {primitive: Contribute, params: {motion: b}}
+tree: Align

@@ -1,0 +1,4 @@
+tree: Align
+tree: Push
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,4 @@
+~: 1
+tree: Align
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

@@ -1,0 +1,3 @@
+tree: : Align
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}

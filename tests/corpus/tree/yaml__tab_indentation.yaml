@@ -1,0 +1,5 @@
+tree:
+	processor: Sequence
+	children: [Align]
+skills:
+  Align: {primitive: Contribute, params: {motion: align}}
