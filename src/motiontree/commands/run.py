@@ -11,6 +11,7 @@ import json
 import sys
 from typing import Any
 
+from motiontree.sim.errors import SimulationError
 from motiontree.tasks.piston.errors import PistonTaskError
 from motiontree.tree import TreeDefinitionError
 
@@ -36,6 +37,9 @@ def add_param_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument("--param", action="append", default=[], metavar="NAME=JSON",
                    help="override a tree param of insert.yaml, e.g. force_threshold_n=12 or "
                         'base=\'{"v_max": 0.5}\' (repeatable)')
+    p.add_argument("--scene", action="append", default=[], metavar="NAME=JSON",
+                   help="override a scene dimension (PistonSceneParams field), e.g. "
+                        "chamfer_width_m=0.0005 (repeatable)")
 
 
 def parse_params(items: list[str]) -> dict[str, Any]:
@@ -60,7 +64,7 @@ def spec_from_args(args: argparse.Namespace) -> Any:
     return TrialSpec(experiment=args.experiment, misalignment_mm=args.misalignment_mm,
                      direction_deg=args.direction_deg, seed=args.seed, robot=args.robot,
                      time_limit_s=args.time_limit_s, tick_hz=args.tick_hz,
-                     tree_params=parse_params(args.param))
+                     tree_params=parse_params(args.param), scene=parse_params(args.scene))
 
 
 def register(subparsers: Any) -> None:
@@ -81,7 +85,7 @@ def handler(args: argparse.Namespace) -> int:
         spec = spec_from_args(args)
         spec.validate()
         result, _ = run_with_outputs(spec, record_path=args.record, plot_path=args.plot)
-    except (PistonTaskError, TreeDefinitionError) as e:
+    except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree run: {e}", file=sys.stderr)
         return 2
     s = result.summary()

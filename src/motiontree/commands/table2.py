@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from motiontree.commands.run import add_param_argument, parse_params
+from motiontree.sim.errors import SimulationError
 from motiontree.tasks.piston.errors import PistonTaskError
 
 
@@ -51,8 +52,9 @@ def handler(args: argparse.Namespace) -> int:
         table = run_table2(trials=args.trials, workers=args.workers, robot=args.robot,
                            seed=args.seed, time_limit_s=args.time_limit_s,
                            progress=_bar(args.no_progress),
-                           tree_params=parse_params(args.param))
-    except PistonTaskError as e:
+                           tree_params=parse_params(args.param),
+                           scene=parse_params(args.scene))
+    except (PistonTaskError, SimulationError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
     out = Path(args.out)

@@ -16,6 +16,7 @@ Example::
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Mapping
@@ -55,6 +56,9 @@ class TrialSpec:
     start_radius_m: float = 0.05
     start_height_m: tuple[float, float] = (0.20, 0.24)
     tree_params: Mapping[str, Any] = field(default_factory=dict)
+    scene: Mapping[str, Any] = field(default_factory=dict)
+    """Overrides of :class:`motiontree.sim.params.PistonSceneParams` fields (documented
+    dimensions, e.g. ``{"chamfer_width_m": 0.0005}``) on top of the robot's defaults."""
     torque_feedback: bool = False
 
     def validate(self) -> None:
@@ -156,6 +160,11 @@ class Trial:
         height = float(rng.uniform(*spec.start_height_m))
         if scene_params is None:
             scene_params = default_params(spec.robot)
+        if spec.scene:
+            try:
+                scene_params = dataclasses.replace(scene_params, **dict(spec.scene))
+            except TypeError as e:
+                raise ExperimentSpecError("scene", f"unknown scene parameter: {e}") from None
         self.scene = PistonScene(scene_params, robot=spec.robot)  # type: ignore[arg-type]
         self.scene.set_misalignment(self.misalignment_m)
         # the controller's belief: the nominal (CAD / calibration) pose of the cylinder
@@ -237,7 +246,7 @@ class Trial:
         loop_rate = ctrl.steps * substeps / wall if wall > 0 else 0.0
         final = self.scene.truth()
         return TrialResult(
-            spec={**asdict(spec), "tree_params": {k: v for k, v in spec.tree_params.items()}},
+            spec=asdict(spec),
             success=success_t is not None,
             time_s=success_t,
             max_force_n=ctrl.max_force_n,

@@ -36,6 +36,7 @@ PAPER_TABLE2 = {"A": {"0-1": True, "1-2": False, "2-5": False},
 def trial_specs(
     *, trials: int, robot: str = "gantry", seed: int = 0, time_limit_s: float = 60.0,
     experiments: Sequence[str] = EXPERIMENTS, tree_params: Mapping[str, Any] | None = None,
+    scene: Mapping[str, Any] | None = None,
 ) -> list[TrialSpec]:
     """The grid's trial specs, experiment-major, in a fixed order."""
     if trials < 1:
@@ -52,7 +53,8 @@ def trial_specs(
                 specs.append(TrialSpec(experiment=exp, misalignment_mm=magnitude,
                                        direction_deg=direction, seed=start_seed, robot=robot,
                                        time_limit_s=time_limit_s,
-                                       tree_params=dict(tree_params or {})))
+                                       tree_params=dict(tree_params or {}),
+                                       scene=dict(scene or {})))
     return specs
 
 
@@ -100,6 +102,7 @@ def run_table2(
     *, trials: int = 20, workers: int = 2, robot: str = "gantry", seed: int = 0,
     time_limit_s: float = 60.0, progress: Callable[[Iterable[Any], int], Iterable[Any]]
     | None = None, tree_params: Mapping[str, Any] | None = None,
+    scene: Mapping[str, Any] | None = None,
 ) -> Table2:
     """Run the 3 x 3 grid. ``progress(iterable, total)`` wraps the results (a tqdm bar)."""
     import time
@@ -107,7 +110,7 @@ def run_table2(
     if workers < 1:
         raise ExperimentSpecError("workers", f"must be >= 1, got {workers}")
     specs = trial_specs(trials=trials, robot=robot, seed=seed, time_limit_s=time_limit_s,
-                        tree_params=tree_params)
+                        tree_params=tree_params, scene=scene)
     t0 = time.perf_counter()
     results: list[dict[str, Any]]
     if workers == 1:
