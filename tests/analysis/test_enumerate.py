@@ -339,3 +339,21 @@ def test_every_active_set_seen_while_ticking_is_enumerated(root: Node, data: Any
         tree.tick(0.1 * tick)
         active = frozenset(p for p, s in RAN if s is not F)
         assert active in enumerated, (active, sorted(map(sorted, enumerated)))
+
+
+def test_hold_conditions_keep_running_branches_exclusive() -> None:
+    lo = PropertyCompare("src", "force", "<", 4.0)
+    hi = PropertyCompare("src", "force", ">", 8.0)
+    root = Skill(
+        "Par",
+        ParallelFf(),
+        children=[
+            Skill("B2", ForceSuccess(), children=[m("Shake", pre=[lo], hold=[lo])]),
+            Skill("B3", ForceSuccess(), children=[m("Lift", pre=[hi], hold=[hi])]),
+        ],
+    )
+    sets = Enumerator(Tree(root, params={"src": ParamSpec("src", "object", default="src")}))
+    got = sets.active_sets()
+    # the hold condition is re-checked every tick: never both, and nothing is stale
+    assert not any(len(k) == 2 for k in got)
+    assert all(simultaneous for simultaneous, _ in got.values())
