@@ -5,7 +5,7 @@ from __future__ import annotations
 import itertools
 from typing import Any
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, given, reject, settings
 from hypothesis import strategies as st
 
 from motiontree.analysis.enumerate import Enumerator
@@ -318,7 +318,10 @@ def test_every_active_set_seen_while_ticking_is_enumerated(root: Node, data: Any
             "thr": ParamSpec("thr", "float", default=5.0),
         },
     )
-    enumerated = Enumerator(tree).active_sets()
+    try:
+        enumerated = Enumerator(tree).active_sets()
+    except AnalysisError:
+        reject()  # a random tree beyond the outcome bound: nothing to compare
     scripted = [n.path for n in tree.nodes() if isinstance(n, Scripted)]
     src, a = world.by_label("src"), world.by_label("a")
     for tick in range(8):
