@@ -1,1 +1,52 @@
-"""motiontree.tasks.piston."""
+"""motiontree.tasks.piston: the paper's piston insertion (§IV) as a skill library and tree.
+
+    from motiontree.tasks.piston import TrialSpec, run_trial, load_insert_tree
+
+    result = run_trial(TrialSpec(experiment="C", misalignment_mm=3.0, robot="gantry"))
+    result.success, result.skills
+
+See docs/piston.md. The simulator is imported only when a trial is built, so the tree, the
+primitives and the world model work without MuJoCo.
+"""
+
+from motiontree.tasks.piston.controller import ControllerSide
+from motiontree.tasks.piston.errors import ExperimentSpecError, PistonTaskError, SkillConfigError
+from motiontree.tasks.piston.experiment import Trial, TrialResult, TrialSpec, run_trial
+from motiontree.tasks.piston.primitives import (
+    ConfigMotion,
+    ConfigSink,
+    MotionCtrl,
+    Wait,
+    piston_registry,
+)
+from motiontree.tasks.piston.tree import (
+    EXPERIMENTS,
+    INSERT_TREE_PATH,
+    SKILL_NAMES,
+    insert_document,
+    load_insert_tree,
+)
+from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
+
+__all__ = [
+    "EXPERIMENTS",
+    "INSERT_TREE_PATH",
+    "SKILL_NAMES",
+    "ConfigMotion",
+    "ConfigSink",
+    "ControllerSide",
+    "ExperimentSpecError",
+    "InsertGeometry",
+    "MotionCtrl",
+    "PistonTaskError",
+    "SkillConfigError",
+    "TaskWorld",
+    "Trial",
+    "TrialResult",
+    "TrialSpec",
+    "Wait",
+    "insert_document",
+    "load_insert_tree",
+    "piston_registry",
+    "run_trial",
+]
