@@ -115,7 +115,7 @@ class Builder:
                 continue
             bad = set(decl) - PARAM_DECL_KEYS
             if bad:
-                self.err(f"unknown keys {sorted(bad)}; expected {sorted(PARAM_DECL_KEYS)}",
+                self.err(f"unknown keys {sorted(map(str, bad))}; expected {sorted(PARAM_DECL_KEYS)}",
                          line=ln, path=path, field=field)
             try:
                 out.append(ParamSpec(
