@@ -133,6 +133,7 @@ def tree_cases() -> Iterator[tuple[str, str | bytes]]:
         "wrong_type__vector_wrong_length",
         "params: {v: {type: 'vector[3]', default: [1, 2]}}\n" + SKILLS + TREE,
     )
+    yield "wrong_type__param_decl_number_keys", "params: {t: {1.5: x, 2: y}}\n" + SKILLS + TREE
     yield "wrong_type__unknown_param_type", "params: {v: {type: quaternion}}\n" + SKILLS + TREE
     yield "wrong_type__vector_length_zero", "params: {v: {type: 'vector[0]'}}\n" + SKILLS + TREE
     yield "wrong_type__vector_length_word", "params: {v: {type: 'vector[three]'}}\n" + SKILLS + TREE

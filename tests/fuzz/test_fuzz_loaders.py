@@ -196,6 +196,7 @@ NAMES = st.sampled_from(
         "",
     ]
 )
+KEYS_ANY = st.one_of(NAMES, NAMES, NAMES, st.integers(-5, 5), st.floats(-2, 2), st.booleans())
 SCALARS = st.one_of(
     NAMES,
     st.integers(-(10**6), 10**6),
@@ -206,7 +207,7 @@ SCALARS = st.one_of(
 )
 DOCS = st.recursive(
     SCALARS,
-    lambda kids: st.one_of(st.lists(kids, max_size=4), st.dictionaries(NAMES, kids, max_size=4)),
+    lambda kids: st.one_of(st.lists(kids, max_size=4), st.dictionaries(KEYS_ANY, kids, max_size=4)),
     max_leaves=25,
 )
 TOP = st.fixed_dictionaries({}, optional={"params": DOCS, "skills": DOCS, "tree": DOCS})

@@ -125,7 +125,8 @@ class DrillResult:
             f"stopped={'yes' if self.stopped else 'NO '} outcome={self.outcome:<26} "
             f"detect={self.detect_delay_s * 1e3:6.1f}ms rest={self.time_to_rest_s:5.3f}s "
             f"max_force={self.max_force_n:6.1f}N (bound {self.force_bound_n:5.1f}N) "
-            f"final_force={self.final_force_n:5.1f}N logged={'yes' if self.logged else 'NO'}"
+            f"final_force={self.final_force_n:5.1f}N logged={'yes' if self.logged else 'NO'} "
+            f"survived={'yes' if self.survived else 'NO'}"
         )
 
 
