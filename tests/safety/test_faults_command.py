@@ -22,7 +22,7 @@ def test_faults_prints_one_line_per_case_and_the_survival_count_last(
 
 
 def args(**kw: object) -> argparse.Namespace:
-    base = {"robot": "both", "scenario": "default", "case": None, "seed": 0}
+    base: dict[str, object] = {"robot": "both", "scenario": "default", "case": None, "seed": 0}
     base.update(kw)
     return argparse.Namespace(**base)
 
