@@ -264,3 +264,60 @@ def test_any_sensor_garbage_gives_finite_references_and_a_latched_outcome(
             assert str(sup.outcome) == first  # latched: nothing un-stops the robot
         if advance:
             robot.t_s += 0.001
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.integers(5, 300), st.sampled_from(["estop", "nan", "stale", "tree"]), st.floats(0.01, 0.2)
+)
+def test_after_any_fault_the_hold_only_closes_in_on_the_anchor_with_zero_twist(
+    fault_at: int, kind: str, tau: float
+) -> None:
+    robot, clock = PointRobot(gain=0.1), Clock()
+    sup = Supervisor(robot, limits=SafetyLimits(relief_time_constant_s=tau), clock=clock)
+    sup.link.publish(GOAL)
+    last_gap = first_gap = math.inf
+    for n in range(fault_at + 600):  # the tree case stops 200 ms after the last beat
+        clock.t = (n + 1) * 0.001
+        if n < fault_at:
+            sup.link.beat()
+        elif kind == "estop":
+            sup.estop()
+        elif kind == "nan":
+            robot.wrench[1] = math.nan
+        ref = sup.step()
+        if kind != "stale" or n < fault_at:
+            robot.step(1)  # "stale": the robot's clock stops at the fault
+        if sup.stopped:
+            anchor = np.array(sup._anchor)
+            gap = float(np.linalg.norm(ref.position - anchor))
+            assert gap <= last_gap + 1e-12
+            assert not ref.linear_velocity.any() and not ref.angular_velocity.any()
+            first_gap = min(first_gap, gap) if first_gap == math.inf else first_gap
+            last_gap = gap
+    assert sup.stopped
+    assert last_gap <= first_gap * math.exp(-0.35 / tau) + 1e-12  # >= 350 ms of hold
+
+
+def test_an_inline_tree_guard_drives_and_stops_the_loop() -> None:
+    from motiontree.safety.tree_guard import TreeGuard
+    from motiontree.tree import Primitive, Status, TickContext, Tree
+
+    robot = PointRobot()
+    sup = Supervisor(robot)
+
+    class Publish(Primitive):
+        def on_tick(self, ctx: TickContext) -> Status:
+            if ctx.now >= 0.3:
+                raise RuntimeError("lost the part")
+            sup.link.publish(GOAL)
+            return Status.RUNNING
+
+    guard = TreeGuard(Tree(Publish("Push")), sup.link)
+    for n in range(500):
+        if n % 50 == 0:
+            guard.tick(sup.now())
+        sup.step()
+        robot.step(1)
+    assert str(sup.outcome) == "stopped(primitive_error)"
+    assert sup.events[0].detail["node"] == "Push" and sup.fault_t_s == pytest.approx(0.301)
