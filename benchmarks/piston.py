@@ -29,7 +29,7 @@ def bench_robot(robot: str) -> None:
              ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot))]
     for label, spec in cases:
         t0 = time.perf_counter()
-        r = run_trial(spec, measure_raw_steps=2000)
+        r = run_trial(spec, raw_replay=True)
         total = time.perf_counter() - t0
         print(f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
               f"loop wall={r.wall_time_s:6.2f} s  real_time_factor={r.real_time_factor:5.1f}x "

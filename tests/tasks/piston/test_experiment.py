@@ -18,7 +18,7 @@ pytest.importorskip("mujoco")
 
 def test_a_inserts_a_nearly_aligned_piston_with_align_push_done() -> None:
     r = run_trial(TrialSpec(experiment="A", misalignment_mm=0.3, seed=0, robot="gantry",
-                            time_limit_s=6.0), measure_raw_steps=200)
+                            time_limit_s=6.0), raw_replay=True)
     assert r.success and r.time_s is not None and r.time_s < 6.0
     assert r.skills == ["Insert", "Align", "Push", "Done"]
     assert r.final_head_depth_m >= 0.02
@@ -28,8 +28,8 @@ def test_a_inserts_a_nearly_aligned_piston_with_align_push_done() -> None:
 def test_head_on_the_deck_needs_shake_b_inserts_where_a_stays_stuck() -> None:
     spec = TrialSpec(misalignment_mm=2.5, direction_deg=30.0, seed=0, robot="gantry",
                      time_limit_s=6.0)
-    a = run_trial(replace(spec, experiment="A"), measure_raw_steps=0)
-    b = run_trial(replace(spec, experiment="B"), measure_raw_steps=0)
+    a = run_trial(replace(spec, experiment="A"), raw_replay=False)
+    b = run_trial(replace(spec, experiment="B"), raw_replay=False)
     assert not a.success and a.final_head_depth_m < 0.005  # the head sits on the deck
     assert a.max_force_n > 60.0  # pressing with the 80 N push
     assert b.success and "Shake" in b.skills
@@ -39,8 +39,8 @@ def test_swinging_rod_on_the_deck_c_lifts_waits_and_retries() -> None:
     # seed 4: the Align motion leaves the rod swinging; at 3.5 mm its big end lands on
     # the deck on the first descent (B stays wedged), C lifts, waits 5 s and inserts
     spec = TrialSpec(misalignment_mm=3.5, seed=4, robot="gantry")
-    b = run_trial(replace(spec, experiment="B", time_limit_s=9.0), measure_raw_steps=0)
-    c = run_trial(replace(spec, experiment="C", time_limit_s=12.0), measure_raw_steps=0)
+    b = run_trial(replace(spec, experiment="B", time_limit_s=9.0), raw_replay=False)
+    c = run_trial(replace(spec, experiment="C", time_limit_s=12.0), raw_replay=False)
     assert not b.success and b.rod_block_contact
     assert c.success and c.activations.get("CheckCollision") == 1
     assert c.time_s is not None and c.time_s > 5.0  # the 5 s Wait is in there
@@ -51,7 +51,7 @@ def test_same_seed_same_trajectory() -> None:
         samples: list[tuple[float, ...]] = []
         Trial(TrialSpec(experiment="C", misalignment_mm=1.0, seed=7, robot="gantry",
                         time_limit_s=1.0)).run(
-            on_sample=lambda s: samples.append((*s.position, *s.wrench)), measure_raw_steps=0)
+            on_sample=lambda s: samples.append((*s.position, *s.wrench)), raw_replay=False)
         return samples
 
     first, second = run(), run()
@@ -79,3 +79,15 @@ def test_bad_specs_name_the_field(field: str, kwargs: dict[str, object]) -> None
     with pytest.raises(ExperimentSpecError) as e:
         TrialSpec(**kwargs).validate()  # type: ignore[arg-type]
     assert e.value.field == field
+
+
+def test_raw_replay_visits_the_same_trajectory_as_the_loop() -> None:
+    trial = Trial(TrialSpec(experiment="B", misalignment_mm=2.0, seed=3, robot="gantry",
+                            time_limit_s=2.5))
+    r = trial.run(raw_replay=True)
+    log = trial.control_log
+    assert log is not None and log.steps == round(r.sim_time_s * 1000)
+    body = trial.scene.piston_body
+    # same path to well under a micrometre (split vs whole mj_step round differently)
+    assert log.final_position(body) == pytest.approx(trial.scene.data.xpos[body], abs=1e-5)
+    assert 0.0 < r.raw_step_ratio < 1.0  # the loop can only add cost to bare physics

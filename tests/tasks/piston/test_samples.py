@@ -35,7 +35,7 @@ def test_samples_of_a_run_carry_truth_separately() -> None:
     samples: list[TickSample] = []
     Trial(TrialSpec(experiment="C", misalignment_mm=2.0, direction_deg=0.0, seed=0,
                     robot="gantry", time_limit_s=0.2)).run(on_sample=samples.append,
-                                                           measure_raw_steps=0)
+                                                           raw_replay=False)
     s = samples[0]
     assert s.t_s == 0.0 and s.active == ("Insert", "Align")
     assert s.target_estimate != tuple(s.truth["error_to_true_target"])

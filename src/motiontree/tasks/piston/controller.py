@@ -19,6 +19,7 @@ Example::
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from motiontree.motion import (
@@ -59,6 +60,8 @@ class ControllerSide:
         self.last_output: MGOutput | None = None
         self.max_force_n = 0.0
         self.steps = 0
+        self.on_step: Callable[[], None] | None = None
+        """Called after every control period (harness instrumentation, e.g. a torque log)."""
         self._published_at = 0.0
         self.reset()
 
@@ -89,6 +92,7 @@ class ControllerSide:
         cfg = self.config
         assert cfg is not None  # set in reset()
         fmax = self.max_force_n
+        hook = self.on_step
         for _ in range(n_steps):
             s = robot.state()
             w = s.wrench.tolist()
@@ -105,6 +109,8 @@ class ControllerSide:
             pose: Any = out
             robot.command(Reference(pose[0], pose[1], pose[2], pose[3]))
             robot.step(1)
+            if hook is not None:
+                hook()
             self.last_output = out
         self.max_force_n = fmax
         self.steps += n_steps

@@ -184,6 +184,7 @@ class Trial:
             spec.experiment, world=self.task_world.world, params=params
         )
         self.activations: dict[str, int] = {}
+        self.control_log: Any = None
         self.tree.add_listener(self._on_event)
 
     def _on_event(self, ev: TreeEvent) -> None:
@@ -201,10 +202,15 @@ class Trial:
         self,
         *,
         on_sample: SampleSink | None = None,
-        measure_raw_steps: int = 1000,
+        raw_replay: bool = True,
         settle_after_success_s: float = 0.5,
     ) -> TrialResult:
-        """Tick until success (+ ``settle_after_success_s``) or the time limit."""
+        """Tick until success (+ ``settle_after_success_s``) or the time limit.
+
+        ``raw_replay`` measures ``raw_step_ratio`` by replaying the run's joint torques with
+        raw ``mj_step`` afterwards (:mod:`motiontree.tasks.piston.replay`); it costs about
+        the physics time of the run again, so sweeps turn it off (ratio reported as 0).
+        """
         from motiontree.tasks.piston.samples import make_sample
 
         spec, robot, ctrl, tw = self.spec, self.robot, self.controller, self.task_world
@@ -212,10 +218,13 @@ class Trial:
         order: list[str] = []
         success_t: float | None = None
         rod_contact = False
-        # mj_step rate of this very scene at the start state (free motion, no contacts):
-        # the denominator of raw_step_ratio, measured before the loop so it is not skewed
-        # by the costlier in-bore contacts of the end state
-        raw = self.scene.measure_raw_step_rate(measure_raw_steps) if measure_raw_steps else 0.0
+        log = None
+        if raw_replay:
+            from motiontree.tasks.piston.replay import ControlLog
+
+            log = ControlLog(self.scene, round(spec.time_limit_s / robot.control_dt_s) + 1)
+            ctrl.on_step = log.log
+        self.control_log = log
         wall0 = time.perf_counter()
         t = 0.0
         while True:
@@ -242,8 +251,10 @@ class Trial:
                 break
             ctrl.run(steps_per_tick)
         wall = time.perf_counter() - wall0
+        ctrl.on_step = None
         substeps = self.scene.params.substeps
         loop_rate = ctrl.steps * substeps / wall if wall > 0 else 0.0
+        raw = log.replay_steps_per_s() if log is not None else 0.0
         final = self.scene.truth()
         return TrialResult(
             spec=asdict(spec),
@@ -269,10 +280,9 @@ def run_trial(
     spec: TrialSpec,
     *,
     on_sample: SampleSink | None = None,
-    measure_raw_steps: int = 1000,
+    raw_replay: bool = True,
     scene_params: Any = None,
 ) -> TrialResult:
     """Build and run one trial (see module docstring)."""
-    return Trial(spec, scene_params=scene_params).run(
-        on_sample=on_sample, measure_raw_steps=measure_raw_steps
-    )
+    return Trial(spec, scene_params=scene_params).run(on_sample=on_sample,
+                                                      raw_replay=raw_replay)

@@ -17,13 +17,13 @@ from motiontree.tasks.piston.experiment import Trial, TrialResult, TrialSpec
 def run_with_outputs(
     spec: TrialSpec, *, record_path: str | Path | None = None,
     plot_path: str | Path | None = None, scene_params: Any = None,
-    measure_raw_steps: int = 2000,
+    raw_replay: bool = True,
 ) -> tuple[TrialResult, list[TickSample]]:
     """Run ``spec``; write the recording / plot when paths are given."""
     trial = Trial(spec, scene_params=scene_params)
     samples: list[TickSample] = []
     if record_path is None:
-        result = trial.run(on_sample=samples.append, measure_raw_steps=measure_raw_steps)
+        result = trial.run(on_sample=samples.append, raw_replay=raw_replay)
     else:
         from motiontree.record import McapRecorder, terminate_gracefully
 
@@ -34,7 +34,7 @@ def run_with_outputs(
                 samples.append(sample)
                 rec.write(sample)
 
-            result = trial.run(on_sample=sink, measure_raw_steps=measure_raw_steps)
+            result = trial.run(on_sample=sink, raw_replay=raw_replay)
     if plot_path is not None:
         from motiontree.record import plot_fig8
 

@@ -95,7 +95,7 @@ class Table2:
 
 
 def _run_summary(spec: TrialSpec) -> dict[str, Any]:
-    return run_trial(spec, measure_raw_steps=0).summary()
+    return run_trial(spec, raw_replay=False).summary()
 
 
 def run_table2(
