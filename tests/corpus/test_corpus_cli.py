@@ -1,0 +1,51 @@
+"""The corpus end to end through the CLI a user runs: ``motiontree check FILE`` (and
+``--world FILE.ttl``) must answer exit status 2 with a one-line message naming the file —
+never a traceback (the CLI is called in-process, so any escaping exception fails here)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from motiontree.cli import main
+
+HERE = Path(__file__).resolve().parent
+# unknown__default_object is only wrong against a world that lacks the object; without
+# --world the CLI cannot know (test_corpus.py loads it with the example world)
+NEEDS_WORLD = {"unknown__default_object.yaml"}
+TREES = sorted(p for p in (HERE / "tree").iterdir() if p.name not in NEEDS_WORLD) + sorted(
+    p
+    for p in (HERE / "xml").iterdir()
+    if p.name
+    not in {
+        "xml__deep_nesting.xml",
+        "xml__invalid_utf8.xml",
+        "xml__utf16_declared_utf8.xml",
+    }  # interop gaps, see test_corpus.py
+)
+SCENES = sorted((HERE / "scene").iterdir())
+GOOD_TREE = Path(__file__).resolve().parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+
+
+def _check(argv: list[str], path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    status = main(argv)
+    out = capsys.readouterr()
+    text = out.out + out.err
+    assert status == 2, text
+    assert str(path) in text
+    assert "Traceback" not in text
+
+
+@pytest.mark.parametrize("path", TREES, ids=lambda p: p.name)
+def test_check_refuses_each_malformed_tree_file(
+    path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    _check(["check", str(path)], path, capsys)
+
+
+@pytest.mark.parametrize("path", SCENES, ids=lambda p: p.name)
+def test_check_refuses_each_malformed_world_file(
+    path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    _check(["check", "--world", str(path), str(GOOD_TREE)], path, capsys)
