@@ -48,3 +48,5 @@ def test_bad_injections_are_typed_errors() -> None:
         robot.inject("gremlins", at_s=1.0)
     with pytest.raises(SafetyConfigError, match="at_s"):
         robot.inject("dropout", at_s=math.nan)
+    with pytest.raises(SafetyConfigError, match="duration_s"):
+        robot.inject("dropout", at_s=1.0, duration_s=0.0)

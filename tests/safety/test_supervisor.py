@@ -321,3 +321,13 @@ def test_an_inline_tree_guard_drives_and_stops_the_loop() -> None:
         robot.step(1)
     assert str(sup.outcome) == "stopped(primitive_error)"
     assert sup.events[0].detail["node"] == "Push" and sup.fault_t_s == pytest.approx(0.301)
+
+
+def test_reset_refuses_a_robot_without_a_finite_pose() -> None:
+    from motiontree.safety.errors import SafetyError
+
+    robot = PointRobot()
+    sup = Supervisor(robot)
+    robot.position[:] = math.nan
+    with pytest.raises(SafetyError, match="non-finite pose"):
+        sup.reset()

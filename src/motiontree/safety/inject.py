@@ -55,9 +55,11 @@ class FaultyRobot:
             raise SafetyConfigError(
                 "FaultyRobot", "kind", f"unknown {kind!r}; known: {', '.join(SENSOR_FAULTS)}"
             )
-        if not (math.isfinite(at_s) and duration_s > 0):
+        if not math.isfinite(at_s):
+            raise SafetyConfigError("FaultyRobot", "at_s", f"needs a finite time, got {at_s}")
+        if not duration_s > 0:  # also refuses NaN
             raise SafetyConfigError(
-                "FaultyRobot", "at_s", "needs a finite time and a positive duration"
+                "FaultyRobot", "duration_s", f"must be > 0 (inf: forever), got {duration_s}"
             )
         self.injections.append(Injection(kind, float(at_s), float(duration_s)))
 

@@ -33,6 +33,7 @@ import numpy as np
 
 from motiontree.motion import Fault, MGOutput, MotionConfig, MotionGenerator, Platform
 from motiontree.robots.interface import Reference, Robot, RobotState
+from motiontree.safety.errors import SafetyError
 from motiontree.safety.events import (
     ESTOP,
     FORCE_LIMIT,
@@ -117,13 +118,14 @@ class Supervisor:
         """Start at rest at the robot's current pose, holding it, with no fault latched.
 
         The event log is kept; the outcome is ``ok`` again and the tree gets a fresh
-        deadline. Raises the robot's own error if its state cannot be read.
+        deadline. Raises :class:`SafetyError` for a non-finite pose (nothing to hold), the
+        robot's own error if its state cannot be read.
         """
         s = self.robot.state()
         p = s.position.tolist()
         q = s.quaternion.tolist()
         if not _finite(p + q):
-            raise ValueError("Supervisor.reset: the robot reports a non-finite pose")
+            raise SafetyError(f"Supervisor.reset: the robot reports a non-finite pose {p} {q}")
         self.mg.reset(p, q, t_s=self.now())
         self.base_config = MotionConfig(x_g=(p[0], p[1], p[2]), q_g=(q[0], q[1], q[2], q[3]))
         self._config: MotionConfig | None = None
