@@ -650,6 +650,7 @@ def motion_cases() -> Iterator[tuple[str, str | bytes]]:
     }
     for case, fields in bad_fields.items():
         yield f"param__{case}", f"source: Push\nfields: {fields}\n"
+    yield "param__int_beyond_float_range", "source: Push\nfields: {k_3: 1" + "0" * 400 + "}\n"
     yield "param__missing_fields", "source: Push\n"
     yield "param__missing_source", "fields: {k_3: 0.0}\n"
     yield "param__source_not_string", "source: [Push]\nfields: {k_3: 0.0}\n"
