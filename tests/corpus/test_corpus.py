@@ -43,15 +43,6 @@ LOADERS: dict[str, tuple[Loader, type[Exception]]] = {
     ),
 }
 FILES = sorted(p for d in LOADERS for p in (HERE / d).iterdir() if p.is_file())
-# Found by this corpus in motiontree.interop (not this package's code; reported to its
-# owner): load_btcpp lets UnicodeDecodeError and a deep-nesting RecursionError through.
-INTEROP_GAPS = {"xml__deep_nesting.xml", "xml__invalid_utf8.xml", "xml__utf16_declared_utf8.xml"}
-
-
-def _param(p: Path) -> Any:
-    if p.name in INTEROP_GAPS:
-        return pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="interop gap"))
-    return p
 
 
 class HangError(Exception):
@@ -79,7 +70,7 @@ def test_the_corpus_is_big_enough_and_covers_every_loader() -> None:
 
 
 @pytest.mark.parametrize(
-    "path", [_param(p) for p in FILES], ids=lambda p: f"{p.parent.name}/{p.name}"
+    "path", FILES, ids=lambda p: f"{p.parent.name}/{p.name}"
 )
 def test_malformed_file_gives_a_typed_error_naming_the_file(path: Path) -> None:
     load, expected = LOADERS[path.parent.name]

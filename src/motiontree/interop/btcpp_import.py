@@ -121,6 +121,10 @@ def load_btcpp(path: str | Path, registry: Registry, *, world: Any = None) -> Tr
         text = p.read_text(encoding="utf-8")
     except OSError as e:
         raise InteropError(f"cannot read XML file: {e.strerror}", file=str(p)) from None
+    except UnicodeDecodeError as e:
+        raise InteropError(
+            f"not UTF-8 text (byte {e.start}): BT.CPP XML files must be UTF-8", file=str(p)
+        ) from None
     return load_btcpp_text(text, registry, file=str(p), world=world)
 
 

@@ -12,6 +12,10 @@ from defusedxml import DefusedXmlException
 
 from motiontree.interop.errors import InteropError
 
+#: Deeper element nesting is refused while parsing: the importer recurses once per level,
+#: and no real behavior tree comes near this.
+MAX_DEPTH = 200
+
 
 @dataclass
 class Elem:
@@ -24,8 +28,9 @@ class Elem:
 
 
 class _Handler(ContentHandler):
-    def __init__(self) -> None:
+    def __init__(self, file: str) -> None:
         super().__init__()
+        self.file = file
         self.stack: list[Elem] = []
         self.root: Elem | None = None
         self._locator: Any = None
@@ -35,6 +40,11 @@ class _Handler(ContentHandler):
 
     def startElement(self, name: str, attrs: Any) -> None:  # noqa: N802 - SAX API
         line = self._locator.getLineNumber() if self._locator is not None else 0
+        if len(self.stack) >= MAX_DEPTH:
+            raise InteropError(
+                f"elements nested deeper than {MAX_DEPTH} levels", file=self.file, line=line,
+                element=name,
+            )
         el = Elem(name, {k: attrs.getValue(k) for k in attrs.getNames()}, line)
         if self.stack:
             self.stack[-1].children.append(el)
@@ -48,7 +58,7 @@ class _Handler(ContentHandler):
 
 def parse_xml(text: str, file: str) -> Elem:
     """Parse ``text``; syntax errors and forbidden constructs become :class:`InteropError`."""
-    handler = _Handler()
+    handler = _Handler(file)
     try:
         defusedxml.sax.parseString(text.encode("utf-8"), handler)
     except SAXParseException as e:
