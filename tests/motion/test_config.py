@@ -45,6 +45,7 @@ def test_lists_and_arrays_become_float_tuples() -> None:
     [
         ({"x_g": (0.0, math.nan, 0.0)}, "x_g[1]"),
         ({"v_max": math.inf}, "v_max"),
+        ({"v_max": 10**400}, "v_max"),
         ({"k": (1.0, -1.0, 1.0)}, "k_2"),
         ({"a_max": -3.0}, "a_max"),
         ({"q_g": (0.0, 0.0, 0.0, 0.0)}, "q_g"),

@@ -51,7 +51,10 @@ def as_float(source: str, name: str, value: Any) -> float:
             raise MotionConfigError(
                 source, name, f"expected a number, got {type(value).__name__}"
             ) from None
-    out = float(value)
+    try:
+        out = float(value)
+    except OverflowError:  # an int beyond the float range (e.g. 10**400 from a YAML file)
+        raise MotionConfigError(source, name, "number beyond the float range") from None
     if not math.isfinite(out):
         raise MotionConfigError(source, name, f"must be finite, got {out}")
     return out

@@ -43,18 +43,6 @@ def _with_place(e: MotionConfigError, file: str | None, node: str | None) -> Mot
     return cls(e.source, e.field, e.reason, file=file, node=node)
 
 
-def _screen_magnitude(
-    source: str, key: str, value: Any, file: str | None, node: str | None
-) -> None:
-    # an int beyond float range makes the motion package's float() raise OverflowError
-    items = value if isinstance(value, list | tuple) else (value,)
-    for x in items:
-        if isinstance(x, int) and not isinstance(x, bool) and abs(x) > 1e308:
-            raise MotionConfigError(
-                source, key, "number beyond the float range", file=file, node=node
-            )
-
-
 def check_motion_fields(
     source: str,
     fields: Mapping[str, Any],
@@ -66,9 +54,6 @@ def check_motion_fields(
 ) -> MotionContribution:
     """The validated contribution; raises :class:`MotionConfigError` (malformed) or
     :class:`UnsafeMotionConfig` (well-formed but unsafe) carrying ``file`` and ``node``."""
-    if isinstance(fields, Mapping):
-        for key, value in fields.items():
-            _screen_magnitude(source, str(key), value, file, node)
     try:
         contribution = MotionContribution(source, fields)
         config = superpose([contribution], base or MotionConfig()).config
