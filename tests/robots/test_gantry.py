@@ -1,77 +1,14 @@
-"""The simulated gantry: it holds still, tracks, senses contact honestly, is deterministic."""
+"""The simulated gantry: what only it has (its own scene).
+
+The behaviour both robots share is tested in ``test_backend.py``."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from motiontree.robots.gantry import GantrySim
-from motiontree.robots.interface import Reference, Robot
 from motiontree.sim.errors import SimulationError
 from motiontree.sim.scene import PistonScene
-
-from ._physics import PUSH_N, robot_on_deck, step_response
-
-
-def test_is_a_robot() -> None:
-    robot = GantrySim()
-    assert isinstance(robot, Robot)
-    assert robot.control_dt_s == pytest.approx(0.001)
-
-
-def test_gravity_compensation_holds_still() -> None:
-    robot = GantrySim()
-    start = robot.state()
-    robot.step(500)
-    end = robot.state()
-    assert end.time_s == pytest.approx(0.5)
-    assert np.linalg.norm(end.position - start.position) < 1e-5
-    assert np.linalg.norm(end.wrench[:3]) < 0.05  # weight compensated, nothing touching
-
-
-def test_step_reference_converges() -> None:
-    err = step_response(GantrySim, np.array([0.04, -0.03, -0.05]), steps=1500)
-    assert np.linalg.norm(err) < 5e-4
-
-
-def test_sensed_wrench_matches_the_deck_reaction() -> None:
-    robot, scene = robot_on_deck(GantrySim)
-    truth = scene.truth()
-    wrench = robot.state().wrench
-    assert truth.head_bore_contact and not truth.rod_block_contact
-    assert wrench[2] == pytest.approx(truth.head_force_n, rel=0.03)  # deck pushes up: +z
-    assert wrench[2] == pytest.approx(PUSH_N, rel=0.1)
-    assert abs(wrench[0]) < 3.0 and abs(wrench[1]) < 3.0
-
-
-def test_resting_penetration_is_far_below_the_clearance() -> None:
-    _, scene = robot_on_deck(GantrySim)
-    truth = scene.truth()
-    assert truth.head_force_n > 0.9 * PUSH_N
-    assert truth.max_penetration_m < 0.5 * scene.params.radial_clearance_m
-
-
-def test_same_inputs_same_result() -> None:
-    def run() -> np.ndarray:
-        robot = GantrySim()
-        goal = robot.state().position + np.array([0.05, 0.0, -0.1])
-        robot.command(Reference(position=goal, linear_velocity=np.array([0.0, 0.0, -0.01])))
-        robot.step(300)
-        s = robot.state()
-        return np.concatenate([s.position, s.quaternion, s.wrench])
-
-    np.testing.assert_array_equal(run(), run())
-
-
-def test_reset_restores_the_start() -> None:
-    robot = GantrySim()
-    first = robot.state()
-    robot.command(Reference(position=first.position + np.array([0.05, 0.0, 0.0])))
-    robot.step(200)
-    robot.reset()
-    again = robot.state()
-    assert again.time_s == 0.0
-    np.testing.assert_allclose(again.position, first.position, atol=1e-6)
 
 
 def test_scene_for_another_robot_is_rejected() -> None:
