@@ -50,97 +50,91 @@ class Processor:
         return {}
 
 
-class Sequence(Processor):
+class _Ordered(Processor):
+    """Shared shape of Sequence and Selector: tick from the left while children answer
+    ``_next`` (SUCCESS for a Sequence, FAILURE for a Selector); the first other answer is
+    returned and running children to its right are halted; ``_next`` when all answered it."""
+
+    __slots__ = ()
+    _next: ClassVar[Status]
+
+    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
+        nxt = self._next
+        for i, c in enumerate(children):
+            s = c.tick(ctx)
+            if s is not nxt:
+                halt_running(children, ctx, i + 1)
+                return s
+        return nxt
+
+
+class _OrderedStar(Processor):
+    """Shared shape of SerialStar and SelectorStar: the same as :class:`_Ordered` but with
+    memory — children that answered ``_next`` in this activation are not re-run; the next tick
+    resumes at the running child."""
+
+    __slots__ = ("index",)
+    _next: ClassVar[Status]
+
+    def __init__(self) -> None:
+        self.index = 0
+
+    def reset(self) -> None:
+        self.index = 0
+
+    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
+        nxt = self._next
+        i = self.index
+        n = len(children)
+        while i < n:
+            s = children[i].tick(ctx)
+            if s is nxt:
+                i += 1
+            elif s is RUNNING:
+                self.index = i
+                return RUNNING
+            else:
+                self.index = 0
+                return s
+        self.index = 0
+        return nxt
+
+
+class Sequence(_Ordered):
     """Sequence without memory: every tick re-ticks from the left (re-activating children that
     succeeded, so their pre-conditions are checked again); FAILURE/RUNNING of a child is
     returned at once and running children to its right are halted."""
 
     __slots__ = ()
     name = "Sequence"
-
-    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
-        for i, c in enumerate(children):
-            s = c.tick(ctx)
-            if s is not SUCCESS:
-                halt_running(children, ctx, i + 1)
-                return s
-        return SUCCESS
+    _next = SUCCESS
 
 
-class SerialStar(Processor):
+class SerialStar(_OrderedStar):
     """Serial with memory (``*``, Fig. 4): children that succeeded in this activation are
     not re-run; the next tick resumes at the running child."""
 
-    __slots__ = ("index",)
+    __slots__ = ()
     name = "SerialStar"
-
-    def __init__(self) -> None:
-        self.index = 0
-
-    def reset(self) -> None:
-        self.index = 0
-
-    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
-        i = self.index
-        n = len(children)
-        while i < n:
-            s = children[i].tick(ctx)
-            if s is SUCCESS:
-                i += 1
-            elif s is RUNNING:
-                self.index = i
-                return RUNNING
-            else:
-                self.index = 0
-                return FAILURE
-        self.index = 0
-        return SUCCESS
+    _next = SUCCESS
 
 
-class Selector(Processor):
+class Selector(_Ordered):
     """Reactive selector: every tick re-evaluates from the left; the first child answering
     RUNNING or SUCCESS decides, and a lower-priority child that was running is preempted."""
 
     __slots__ = ()
     name = "Selector"
-
-    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
-        for i, c in enumerate(children):
-            s = c.tick(ctx)
-            if s is not FAILURE:
-                halt_running(children, ctx, i + 1)
-                return s
-        return FAILURE
+    _next = FAILURE
 
 
-class SelectorStar(Processor):
+class SelectorStar(_OrderedStar):
     """Selector with memory: children that failed in this activation are not re-tried; the
     next tick resumes at the running child."""
 
-    __slots__ = ("index",)
+    __slots__ = ()
     name = "SelectorStar"
-
-    def __init__(self) -> None:
-        self.index = 0
-
-    def reset(self) -> None:
-        self.index = 0
-
-    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
-        i = self.index
-        n = len(children)
-        while i < n:
-            s = children[i].tick(ctx)
-            if s is FAILURE:
-                i += 1
-            elif s is RUNNING:
-                self.index = i
-                return RUNNING
-            else:
-                self.index = 0
-                return SUCCESS
-        self.index = 0
-        return FAILURE
+    _next = FAILURE
 
 
 class ParallelFf(Processor):
