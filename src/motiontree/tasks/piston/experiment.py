@@ -93,7 +93,9 @@ class TrialResult:
     time_s: float | None
     """Simulated time to success (None on failure)."""
     max_force_n: float
-    """Largest sensed force norm (what the F/T sensor saw), N."""
+    """Largest sensed force norm at the 1 kHz control rate (impact peaks included), N."""
+    max_force_tick_n: float
+    """Largest sensed force norm at the tree ticks (what a 20 Hz recording shows), N."""
     max_contact_force_n: float
     """Largest true contact force on the payload (ground truth), N."""
     skills: list[str]
@@ -115,6 +117,7 @@ class TrialResult:
         for k in (
             "time_s",
             "max_force_n",
+            "max_force_tick_n",
             "max_contact_force_n",
             "sim_time_s",
             "wall_time_s",
@@ -218,6 +221,7 @@ class Trial:
         order: list[str] = []
         success_t: float | None = None
         rod_contact = False
+        tick_fmax = 0.0
         log = None
         if raw_replay:
             from motiontree.tasks.piston.replay import ControlLog
@@ -230,11 +234,10 @@ class Trial:
         while True:
             s = robot.state()
             t = float(s.time_s)
-            tw.sync(
-                position=s.position.tolist(),
-                quaternion=s.quaternion.tolist(),
-                force_norm_n=s.force_norm_n,
-            )
+            fnorm = s.force_norm_n
+            tick_fmax = max(tick_fmax, fnorm)
+            tw.sync(position=s.position.tolist(), quaternion=s.quaternion.tolist(),
+                    force_norm_n=fnorm)
             self.tree.tick(t)
             for name in self.activations:
                 if name not in order:
@@ -261,6 +264,7 @@ class Trial:
             success=success_t is not None,
             time_s=success_t,
             max_force_n=ctrl.max_force_n,
+            max_force_tick_n=tick_fmax,
             max_contact_force_n=final.max_contact_force_n,
             skills=order,
             activations=dict(self.activations),
