@@ -23,19 +23,25 @@ TARGETS = {"iiwa": 10.0, "gantry": 30.0}
 
 
 def bench_robot(robot: str) -> None:
-    cases = [("free phase 1 s", TrialSpec(experiment="C", misalignment_mm=0.5, seed=1,
-                                           robot=robot, time_limit_s=1.0)),
-             ("C 0.5 mm", TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot)),
-             ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot))]
+    cases = [
+        (
+            "free phase 1 s",
+            TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=1.0),
+        ),
+        ("C 0.5 mm", TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot)),
+        ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot)),
+    ]
     for label, spec in cases:
         t0 = time.perf_counter()
         r = run_trial(spec, raw_replay=True)
         total = time.perf_counter() - t0
-        print(f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
-              f"loop wall={r.wall_time_s:6.2f} s  real_time_factor={r.real_time_factor:5.1f}x "
-              f"(target {TARGETS[robot]:.0f}x)  raw_step_ratio={r.raw_step_ratio:4.2f} "
-              f"(loop {r.loop_steps_per_s:7.0f} steps/s, raw {r.raw_steps_per_s:7.0f}/s)  "
-              f"trial wall incl. build={total:5.2f} s")
+        print(
+            f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
+            f"loop wall={r.wall_time_s:6.2f} s  real_time_factor={r.real_time_factor:5.1f}x "
+            f"(target {TARGETS[robot]:.0f}x)  raw_step_ratio={r.raw_step_ratio:4.2f} "
+            f"(loop {r.loop_steps_per_s:7.0f} steps/s, raw {r.raw_steps_per_s:7.0f}/s)  "
+            f"trial wall incl. build={total:5.2f} s"
+        )
 
 
 def main() -> None:

@@ -11,16 +11,36 @@ from motiontree.cli import main
 
 pytest.importorskip("mujoco")
 
-FAST = ["run", "piston", "--experiment", "A", "--misalignment-mm", "0.3", "--seed", "0",
-        "--robot", "gantry", "--time-limit-s", "5"]
+FAST = [
+    "run",
+    "piston",
+    "--experiment",
+    "A",
+    "--misalignment-mm",
+    "0.3",
+    "--seed",
+    "0",
+    "--robot",
+    "gantry",
+    "--time-limit-s",
+    "5",
+]
 
 
 def test_json_is_the_last_line_with_the_promised_keys(capsys: pytest.CaptureFixture[str]) -> None:
     assert main([*FAST, "--json"]) == 0
     last = capsys.readouterr().out.strip().splitlines()[-1]
     result = json.loads(last)
-    for key in ("success", "time_s", "max_force_n", "skills", "sim_time_s", "wall_time_s",
-                "real_time_factor", "raw_step_ratio"):
+    for key in (
+        "success",
+        "time_s",
+        "max_force_n",
+        "skills",
+        "sim_time_s",
+        "wall_time_s",
+        "real_time_factor",
+        "raw_step_ratio",
+    ):
         assert key in result
     assert result["success"] is True and "Push" in result["skills"]
     assert result["sim_time_s"] >= result["time_s"] > 0.0
@@ -40,12 +60,15 @@ def test_plot_and_record_are_written(tmp_path: Path, capsys: pytest.CaptureFixtu
     capsys.readouterr()
 
 
-@pytest.mark.parametrize(("args", "needle"), [
-    (["--tick-hz", "0"], "tick_hz"),
-    (["--misalignment-mm", "-2"], "misalignment_mm"),
-    (["--param", "nonsense"], "NAME=JSON"),
-    (["--param", "force_treshold_n=3"], "force_treshold_n"),
-])
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--tick-hz", "0"], "tick_hz"),
+        (["--misalignment-mm", "-2"], "misalignment_mm"),
+        (["--param", "nonsense"], "NAME=JSON"),
+        (["--param", "force_treshold_n=3"], "force_treshold_n"),
+    ],
+)
 def test_bad_input_is_exit_2_with_the_field_named(
     args: list[str], needle: str, capsys: pytest.CaptureFixture[str]
 ) -> None:

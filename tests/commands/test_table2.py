@@ -22,17 +22,34 @@ def _fake(spec: TrialSpec) -> dict[str, Any]:
     return {"success": ok, "misalignment_mm": spec.misalignment_mm, "spec": {}}
 
 
-def test_rates_json_last_and_files(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
-                                   capsys: pytest.CaptureFixture[str]) -> None:
+def test_rates_json_last_and_files(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     monkeypatch.setattr(t2, "_run_summary", _fake)
     out = tmp_path / "t2"
-    assert main(["table2", "--trials", "3", "--workers", "1", "--out", str(out), "--json",
-                 "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "table2",
+                "--trials",
+                "3",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--json",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     lines = capsys.readouterr().out.strip().splitlines()
     rates = json.loads(lines[-1])
-    assert rates == {"A": {"0-1": 1.0, "1-2": 1.0, "2-5": 0.0},
-                     "B": {"0-1": 1.0, "1-2": 1.0, "2-5": 0.0},
-                     "C": {"0-1": 1.0, "1-2": 1.0, "2-5": 1.0}}
+    assert rates == {
+        "A": {"0-1": 1.0, "1-2": 1.0, "2-5": 0.0},
+        "B": {"0-1": 1.0, "1-2": 1.0, "2-5": 0.0},
+        "C": {"0-1": 1.0, "1-2": 1.0, "2-5": 1.0},
+    }
     md = (out / "table2.md").read_text(encoding="utf-8")
     assert "| C | ✓ 3/3" in md and "✗ 0/3" in md
     saved = json.loads((out / "table2.json").read_text(encoding="utf-8"))

@@ -18,8 +18,9 @@ from motiontree.commands.run import add_trial_arguments, spec_from_args
 
 
 def register(subparsers: Any) -> None:
-    p = subparsers.add_parser("demo", help="run the piston demo (experiment C, ~3 mm, iiwa)",
-                              description=__doc__)
+    p = subparsers.add_parser(
+        "demo", help="run the piston demo (experiment C, ~3 mm, iiwa)", description=__doc__
+    )
     p.add_argument("--out", default="out/demo", help="output directory (default out/demo)")
     add_trial_arguments(p)
     p.set_defaults(func=handler)
@@ -32,8 +33,11 @@ def _fallback(out: Path, reason: str) -> int:
     status = run_example(out=lines.append)
     (out / "example.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
     print("\n".join(lines))
-    print(f"motiontree demo: simulator unavailable ({reason}); ran the tree example "
-          f"(root {status.value}); wrote {out / 'example.txt'}", file=sys.stderr)
+    print(
+        f"motiontree demo: simulator unavailable ({reason}); ran the tree example "
+        f"(root {status.value}); wrote {out / 'example.txt'}",
+        file=sys.stderr,
+    )
     return 0
 
 
@@ -68,8 +72,7 @@ def handler(args: argparse.Namespace) -> int:
     spec = spec_from_args(args)
     if spec.direction_deg is None:
         spec = type(spec)(**{**spec.__dict__, "direction_deg": 45.0})
-    result, _ = run_with_outputs(spec, record_path=out / "demo.mcap",
-                                 plot_path=out / "fig8.png")
+    result, _ = run_with_outputs(spec, record_path=out / "demo.mcap", plot_path=out / "fig8.png")
     from motiontree.tasks.piston.tree import load_insert_tree
 
     tree = load_insert_tree(spec.experiment)
@@ -81,6 +84,8 @@ def handler(args: argparse.Namespace) -> int:
     (out / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
     (out / "summary.md").write_text(summary_markdown(summary, text), encoding="utf-8")
     print(summary_markdown(summary, text))
-    print(f"wrote fig8.png, tree.png, tree.dot, tree.txt, demo.mcap, summary.json, summary.md "
-          f"to {out}")
+    print(
+        f"wrote fig8.png, tree.png, tree.dot, tree.txt, demo.mcap, summary.json, summary.md "
+        f"to {out}"
+    )
     return 0  # the demo worked even when the insertion failed: its outputs say which

@@ -20,12 +20,24 @@ TASKS = ("piston",)
 
 def add_trial_arguments(p: argparse.ArgumentParser) -> None:
     """The trial options shared by ``run`` and ``demo``."""
-    p.add_argument("--experiment", choices=("A", "B", "C"), default="C",
-                   help="A = Branch 1, B = Branches 1+2, C = Branches 1+2+3 (default C)")
-    p.add_argument("--misalignment-mm", type=float, default=3.0,
-                   help="error of the cylinder estimate, mm (default 3)")
-    p.add_argument("--direction-deg", type=float, default=None,
-                   help="direction of the misalignment (default: drawn from the seed)")
+    p.add_argument(
+        "--experiment",
+        choices=("A", "B", "C"),
+        default="C",
+        help="A = Branch 1, B = Branches 1+2, C = Branches 1+2+3 (default C)",
+    )
+    p.add_argument(
+        "--misalignment-mm",
+        type=float,
+        default=3.0,
+        help="error of the cylinder estimate, mm (default 3)",
+    )
+    p.add_argument(
+        "--direction-deg",
+        type=float,
+        default=None,
+        help="direction of the misalignment (default: drawn from the seed)",
+    )
     p.add_argument("--seed", type=int, default=1, help="seed of every random choice")
     p.add_argument("--robot", choices=("iiwa", "gantry"), default="iiwa")
     p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated seconds")
@@ -34,12 +46,22 @@ def add_trial_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def add_param_argument(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--param", action="append", default=[], metavar="NAME=JSON",
-                   help="override a tree param of insert.yaml, e.g. force_threshold_n=12 or "
-                        'base=\'{"v_max": 0.5}\' (repeatable)')
-    p.add_argument("--scene", action="append", default=[], metavar="NAME=JSON",
-                   help="override a scene dimension (PistonSceneParams field), e.g. "
-                        "chamfer_width_m=0.0005 (repeatable)")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=JSON",
+        help="override a tree param of insert.yaml, e.g. force_threshold_n=12 or "
+        "base='{\"v_max\": 0.5}' (repeatable)",
+    )
+    p.add_argument(
+        "--scene",
+        action="append",
+        default=[],
+        metavar="NAME=JSON",
+        help="override a scene dimension (PistonSceneParams field), e.g. "
+        "chamfer_width_m=0.0005 (repeatable)",
+    )
 
 
 def parse_params(items: list[str]) -> dict[str, Any]:
@@ -61,15 +83,21 @@ def parse_params(items: list[str]) -> dict[str, Any]:
 def spec_from_args(args: argparse.Namespace) -> Any:
     from motiontree.tasks.piston.experiment import TrialSpec
 
-    return TrialSpec(experiment=args.experiment, misalignment_mm=args.misalignment_mm,
-                     direction_deg=args.direction_deg, seed=args.seed, robot=args.robot,
-                     time_limit_s=args.time_limit_s, tick_hz=args.tick_hz,
-                     tree_params=parse_params(args.param), scene=parse_params(args.scene))
+    return TrialSpec(
+        experiment=args.experiment,
+        misalignment_mm=args.misalignment_mm,
+        direction_deg=args.direction_deg,
+        seed=args.seed,
+        robot=args.robot,
+        time_limit_s=args.time_limit_s,
+        tick_hz=args.tick_hz,
+        tree_params=parse_params(args.param),
+        scene=parse_params(args.scene),
+    )
 
 
 def register(subparsers: Any) -> None:
-    p = subparsers.add_parser("run", help="run one task trial in simulation",
-                              description=__doc__)
+    p = subparsers.add_parser("run", help="run one task trial in simulation", description=__doc__)
     p.add_argument("task", choices=TASKS, help="the task (piston)")
     add_trial_arguments(p)
     p.add_argument("--plot", metavar="FILE.png", help="write a Fig. 8-style plot")
@@ -91,12 +119,16 @@ def handler(args: argparse.Namespace) -> int:
     s = result.summary()
     verdict = "SUCCESS" if result.success else "FAILURE"
     t = f"{result.time_s:.2f} s" if result.time_s is not None else "-"
-    print(f"experiment {spec.experiment} on {spec.robot}, misalignment "
-          f"{spec.misalignment_mm:g} mm, seed {spec.seed}: {verdict} (time {t}, max force "
-          f"{result.max_force_n:.0f} N, skills {', '.join(result.skills)})")
-    print(f"sim {result.sim_time_s:.2f} s in {result.wall_time_s:.2f} s wall: "
-          f"{result.real_time_factor:.1f}x real time, raw_step_ratio "
-          f"{result.raw_step_ratio:.2f}")
+    print(
+        f"experiment {spec.experiment} on {spec.robot}, misalignment "
+        f"{spec.misalignment_mm:g} mm, seed {spec.seed}: {verdict} (time {t}, max force "
+        f"{result.max_force_n:.0f} N, skills {', '.join(result.skills)})"
+    )
+    print(
+        f"sim {result.sim_time_s:.2f} s in {result.wall_time_s:.2f} s wall: "
+        f"{result.real_time_factor:.1f}x real time, raw_step_ratio "
+        f"{result.raw_step_ratio:.2f}"
+    )
     if args.json:
         print(json.dumps(s))
     return 0 if result.success else 1

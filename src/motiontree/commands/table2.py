@@ -20,8 +20,9 @@ from motiontree.tasks.piston.errors import PistonTaskError
 
 
 def register(subparsers: Any) -> None:
-    p = subparsers.add_parser("table2", help="reproduce Table II (success rates) in simulation",
-                              description=__doc__)
+    p = subparsers.add_parser(
+        "table2", help="reproduce Table II (success rates) in simulation", description=__doc__
+    )
     p.add_argument("--trials", type=int, default=20, help="trials per cell (default 20)")
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--robot", choices=("iiwa", "gantry"), default="gantry")
@@ -49,23 +50,41 @@ def handler(args: argparse.Namespace) -> int:
     from motiontree.tasks.piston.table2 import run_table2
 
     try:
-        table = run_table2(trials=args.trials, workers=args.workers, robot=args.robot,
-                           seed=args.seed, time_limit_s=args.time_limit_s,
-                           progress=_bar(args.no_progress),
-                           tree_params=parse_params(args.param),
-                           scene=parse_params(args.scene))
+        table = run_table2(
+            trials=args.trials,
+            workers=args.workers,
+            robot=args.robot,
+            seed=args.seed,
+            time_limit_s=args.time_limit_s,
+            progress=_bar(args.no_progress),
+            tree_params=parse_params(args.param),
+            scene=parse_params(args.scene),
+        )
     except (PistonTaskError, SimulationError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    md = (f"Table II on the {table.robot}, {args.trials} trials per cell, seed {args.seed}, "
-          f"{table.wall_time_s:.0f} s wall with {args.workers} workers\n\n{table.markdown()}\n")
+    md = (
+        f"Table II on the {table.robot}, {args.trials} trials per cell, seed {args.seed}, "
+        f"{table.wall_time_s:.0f} s wall with {args.workers} workers\n\n{table.markdown()}\n"
+    )
     (out / "table2.md").write_text(md, encoding="utf-8")
-    (out / "table2.json").write_text(json.dumps(
-        {"robot": table.robot, "trials_per_cell": args.trials, "seed": args.seed,
-         "wall_time_s": table.wall_time_s, "rates": table.rates,
-         "counts": table.counts, "trials": table.trials}, indent=1), encoding="utf-8")
+    (out / "table2.json").write_text(
+        json.dumps(
+            {
+                "robot": table.robot,
+                "trials_per_cell": args.trials,
+                "seed": args.seed,
+                "wall_time_s": table.wall_time_s,
+                "rates": table.rates,
+                "counts": table.counts,
+                "trials": table.trials,
+            },
+            indent=1,
+        ),
+        encoding="utf-8",
+    )
     print(md)
     print(f"wrote {out / 'table2.md'} and {out / 'table2.json'}")
     if args.json:

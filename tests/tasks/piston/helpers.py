@@ -36,8 +36,9 @@ def insert_tree(experiment: str = "C", **params: Any) -> tuple[Tree, TaskWorld, 
 def place(tw: TaskWorld, dx: float, dy: float, dz: float, force_n: float = 0.0) -> None:
     """Put the tool (head centre) at TARGET + (dx, dy, dz), upright, sensing force_n."""
     tx, ty, tz = TARGET
-    tw.sync(position=(tx + dx, ty + dy, tz + dz), quaternion=(1.0, 0.0, 0.0, 0.0),
-            force_norm_n=force_n)
+    tw.sync(
+        position=(tx + dx, ty + dy, tz + dz), quaternion=(1.0, 0.0, 0.0, 0.0), force_norm_n=force_n
+    )
 
 
 def sources(sink: RecordingSink) -> list[str]:

@@ -26,8 +26,9 @@ class FakeRobot:
 
     def state(self) -> RobotState:
         z = np.zeros(3)
-        return RobotState(self.t, self.p.copy(), np.array([1.0, 0, 0, 0]), z, z.copy(),
-                          self.wrench.copy())
+        return RobotState(
+            self.t, self.p.copy(), np.array([1.0, 0, 0, 0]), z, z.copy(), self.wrench.copy()
+        )
 
     def command(self, ref: Reference) -> None:
         self.p = ref.position.copy()

@@ -6,10 +6,12 @@ from motiontree.tasks.piston.errors import ExperimentSpecError, PistonTaskError,
 
 
 def test_messages_name_file_node_field_and_reason() -> None:
-    e = SkillConfigError("Insert/Push", "fields.c_F9", "unknown motion parameter key",
-                         file="insert.yaml")
-    assert str(e) == ("insert.yaml: node Insert/Push: field fields.c_F9: "
-                      "unknown motion parameter key")
+    e = SkillConfigError(
+        "Insert/Push", "fields.c_F9", "unknown motion parameter key", file="insert.yaml"
+    )
+    assert str(e) == (
+        "insert.yaml: node Insert/Push: field fields.c_F9: unknown motion parameter key"
+    )
     assert isinstance(e, PistonTaskError) and isinstance(e, ValueError)
     s = ExperimentSpecError("robot", "must be one of ('iiwa', 'gantry')")
     assert s.field == "robot" and "robot" in str(s)

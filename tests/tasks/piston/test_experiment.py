@@ -17,8 +17,10 @@ pytest.importorskip("mujoco")
 
 
 def test_a_inserts_a_nearly_aligned_piston_with_align_push_done() -> None:
-    r = run_trial(TrialSpec(experiment="A", misalignment_mm=0.3, seed=0, robot="gantry",
-                            time_limit_s=6.0), raw_replay=True)
+    r = run_trial(
+        TrialSpec(experiment="A", misalignment_mm=0.3, seed=0, robot="gantry", time_limit_s=6.0),
+        raw_replay=True,
+    )
     assert r.success and r.time_s is not None and r.time_s < 6.0
     assert r.skills == ["Insert", "Align", "Push", "Done"]
     assert r.final_head_depth_m >= 0.02
@@ -26,8 +28,9 @@ def test_a_inserts_a_nearly_aligned_piston_with_align_push_done() -> None:
 
 
 def test_head_on_the_deck_needs_shake_b_inserts_where_a_stays_stuck() -> None:
-    spec = TrialSpec(misalignment_mm=2.5, direction_deg=30.0, seed=0, robot="gantry",
-                     time_limit_s=6.0)
+    spec = TrialSpec(
+        misalignment_mm=2.5, direction_deg=30.0, seed=0, robot="gantry", time_limit_s=6.0
+    )
     a = run_trial(replace(spec, experiment="A"), raw_replay=False)
     b = run_trial(replace(spec, experiment="B"), raw_replay=False)
     assert not a.success and a.final_head_depth_m < 0.005  # the head sits on the deck
@@ -49,9 +52,9 @@ def test_swinging_rod_on_the_deck_c_lifts_waits_and_retries() -> None:
 def test_same_seed_same_trajectory() -> None:
     def run() -> list[tuple[float, ...]]:
         samples: list[tuple[float, ...]] = []
-        Trial(TrialSpec(experiment="C", misalignment_mm=1.0, seed=7, robot="gantry",
-                        time_limit_s=1.0)).run(
-            on_sample=lambda s: samples.append((*s.position, *s.wrench)), raw_replay=False)
+        Trial(
+            TrialSpec(experiment="C", misalignment_mm=1.0, seed=7, robot="gantry", time_limit_s=1.0)
+        ).run(on_sample=lambda s: samples.append((*s.position, *s.wrench)), raw_replay=False)
         return samples
 
     first, second = run(), run()
@@ -59,22 +62,34 @@ def test_same_seed_same_trajectory() -> None:
 
 
 def test_the_controller_only_sees_the_estimate() -> None:
-    trial = Trial(TrialSpec(experiment="A", misalignment_mm=3.0, direction_deg=0.0, seed=1,
-                            robot="gantry", time_limit_s=0.1))
+    trial = Trial(
+        TrialSpec(
+            experiment="A",
+            misalignment_mm=3.0,
+            direction_deg=0.0,
+            seed=1,
+            robot="gantry",
+            time_limit_s=0.1,
+        )
+    )
     truth = trial.scene.true_target_position()
     assert trial.target_estimate[0] == pytest.approx(truth[0] - 0.003)
     assert trial.task_world.world.world_pose(trial.task_world.target_id)[0][0] == (
-        pytest.approx(trial.target_estimate[0]))
+        pytest.approx(trial.target_estimate[0])
+    )
 
 
-@pytest.mark.parametrize(("field", "kwargs"), [
-    ("experiment", {"experiment": "D"}),
-    ("robot", {"robot": "ur5"}),
-    ("misalignment_mm", {"misalignment_mm": -1.0}),
-    ("tick_hz", {"tick_hz": 0.0}),
-    ("start_height_m", {"start_height_m": (0.1, 0.2)}),
-    ("direction_deg", {"direction_deg": float("nan")}),
-])
+@pytest.mark.parametrize(
+    ("field", "kwargs"),
+    [
+        ("experiment", {"experiment": "D"}),
+        ("robot", {"robot": "ur5"}),
+        ("misalignment_mm", {"misalignment_mm": -1.0}),
+        ("tick_hz", {"tick_hz": 0.0}),
+        ("start_height_m", {"start_height_m": (0.1, 0.2)}),
+        ("direction_deg", {"direction_deg": float("nan")}),
+    ],
+)
 def test_bad_specs_name_the_field(field: str, kwargs: dict[str, object]) -> None:
     with pytest.raises(ExperimentSpecError) as e:
         TrialSpec(**kwargs).validate()  # type: ignore[arg-type]
@@ -82,8 +97,9 @@ def test_bad_specs_name_the_field(field: str, kwargs: dict[str, object]) -> None
 
 
 def test_raw_replay_visits_the_same_trajectory_as_the_loop() -> None:
-    trial = Trial(TrialSpec(experiment="B", misalignment_mm=2.0, seed=3, robot="gantry",
-                            time_limit_s=2.5))
+    trial = Trial(
+        TrialSpec(experiment="B", misalignment_mm=2.0, seed=3, robot="gantry", time_limit_s=2.5)
+    )
     r = trial.run(raw_replay=True)
     log = trial.control_log
     assert log is not None and log.steps == round(r.sim_time_s * 1000)

@@ -12,8 +12,18 @@ def test_dot_and_text_show_every_node_and_the_conditions(tmp_path: Path) -> None
     tree = load_insert_tree("C")
     dot, text = tree_dot(tree), tree_text(tree)
     assert dot.startswith("digraph") and dot.count("->") == len(tree.paths()) - 1
-    for name in ("Insert", "Config", "Done", "Push", "Align", "Shake", "CheckCollision",
-                 "Lift", "Wait", "MotionCtrl"):
+    for name in (
+        "Insert",
+        "Config",
+        "Done",
+        "Push",
+        "Align",
+        "Shake",
+        "CheckCollision",
+        "Lift",
+        "Wait",
+        "MotionCtrl",
+    ):
         assert name in text and name in dot
     assert "allen(gripper during target on x)" in text
     assert "$force_threshold_n" in text

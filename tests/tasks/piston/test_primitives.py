@@ -15,8 +15,10 @@ from .helpers import TARGET, insert_tree, place
 
 def test_config_motion_contributes_every_tick_with_its_path_as_source() -> None:
     push = ConfigMotion("Push", params={"fields": {"k_3": 0.0, "c_F3": -80.0}})
-    tree = Tree(Skill("Root", ParallelFf(), children=[push]),
-                params={"contributions": ParamSpec("contributions", "list")})
+    tree = Tree(
+        Skill("Root", ParallelFf(), children=[push]),
+        params={"contributions": ParamSpec("contributions", "list")},
+    )
     for k in range(3):
         assert tree.tick(0.05 * k) is Status.RUNNING
     contribs = tree.blackboard["contributions"]
@@ -27,8 +29,12 @@ def test_config_motion_contributes_every_tick_with_its_path_as_source() -> None:
 
 
 def test_motion_contribution_is_available_without_a_tree() -> None:
-    shake = ConfigMotion("Shake", params={"fields": {"A_F1": 10.0, "f_F1": 2.0, "A_F2": 10.0,
-                                                      "f_F2": 2.0, "phi_F2_deg": 90.0}})
+    shake = ConfigMotion(
+        "Shake",
+        params={
+            "fields": {"A_F1": 10.0, "f_F1": 2.0, "A_F2": 10.0, "f_F2": 2.0, "phi_F2_deg": 90.0}
+        },
+    )
     c = shake.motion_contribution({"fields": shake.consts["fields"]})
     assert isinstance(c, MotionContribution)
     assert c.fields["phi_F2"] == pytest.approx(1.5707963267948966)

@@ -12,9 +12,14 @@ from motiontree.tasks.piston.samples import blackboard_json, conflict_text
 
 
 def test_blackboard_json_drops_the_controller_and_flattens_contributions() -> None:
-    data = {"sink": object(), "force_threshold_n": 10.0, "nan": float("nan"),
-            "contributions": [MotionContribution("Insert/Push", {"c_F3": -80.0})],
-            "base": {"v_max": 0.5}, "target": "target"}
+    data = {
+        "sink": object(),
+        "force_threshold_n": 10.0,
+        "nan": float("nan"),
+        "contributions": [MotionContribution("Insert/Push", {"c_F3": -80.0})],
+        "base": {"v_max": 0.5},
+        "target": "target",
+    }
     out = blackboard_json(data)
     assert "sink" not in out and out["nan"] is None
     assert out["contributions"] == [{"source": "Insert/Push", "fields": {"c_F3": -80.0}}]
@@ -33,9 +38,16 @@ def test_samples_of_a_run_carry_truth_separately() -> None:
     from motiontree.tasks.piston.experiment import Trial, TrialSpec
 
     samples: list[TickSample] = []
-    Trial(TrialSpec(experiment="C", misalignment_mm=2.0, direction_deg=0.0, seed=0,
-                    robot="gantry", time_limit_s=0.2)).run(on_sample=samples.append,
-                                                           raw_replay=False)
+    Trial(
+        TrialSpec(
+            experiment="C",
+            misalignment_mm=2.0,
+            direction_deg=0.0,
+            seed=0,
+            robot="gantry",
+            time_limit_s=0.2,
+        )
+    ).run(on_sample=samples.append, raw_replay=False)
     s = samples[0]
     assert s.t_s == 0.0 and s.active == ("Insert", "Align")
     assert s.target_estimate != tuple(s.truth["error_to_true_target"])

@@ -16,9 +16,8 @@ def test_a_b_c_see_identical_situations_and_magnitudes_fall_in_their_bin() -> No
     assert key == [(s.misalignment_mm, s.direction_deg, s.seed) for s in by_exp["B"]]
     assert key == [(s.misalignment_mm, s.direction_deg, s.seed) for s in by_exp["C"]]
     for i, (name, lo, hi) in enumerate(BINS_MM):
-        cell = by_exp["A"][5 * i: 5 * i + 5]
-        assert all(lo <= s.misalignment_mm < hi and bin_of(s.misalignment_mm) == name
-                   for s in cell)
+        cell = by_exp["A"][5 * i : 5 * i + 5]
+        assert all(lo <= s.misalignment_mm < hi and bin_of(s.misalignment_mm) == name for s in cell)
     assert len({s.seed for s in by_exp["A"]}) == 15  # start poses differ per trial
     assert trial_specs(trials=5, seed=3) == specs  # same seed, same grid
     assert trial_specs(trials=5, seed=4) != specs
@@ -33,7 +32,9 @@ def test_bins_and_counts_are_checked() -> None:
 
 
 def test_marks_use_the_issue_thresholds() -> None:
-    t = Table2(rates={"A": {"0-1": 0.9, "1-2": 0.5, "2-5": 0.2}},
-               counts={"A": {"0-1": (18, 20), "1-2": (10, 20), "2-5": (4, 20)}})
+    t = Table2(
+        rates={"A": {"0-1": 0.9, "1-2": 0.5, "2-5": 0.2}},
+        counts={"A": {"0-1": (18, 20), "1-2": (10, 20), "2-5": (4, 20)}},
+    )
     assert [t.mark("A", b) for b in ("0-1", "1-2", "2-5")] == ["✓", "~", "✗"]
     assert "| A | ✓ 18/20 (90 %; paper ✓) | ~ 10/20 (50 %; paper ✗) |" in t.markdown()

@@ -25,8 +25,11 @@ def test_experiments_keep_one_two_three_branches_of_one_file() -> None:
         assert tree.file == str(INSERT_TREE_PATH)
     assert branches["A"] == ["Insert/Config/Branch1"]
     assert branches["B"] == ["Insert/Config/Branch1", "Insert/Config/Branch2"]
-    assert branches["C"] == ["Insert/Config/Branch1", "Insert/Config/Branch2",
-                             "Insert/Config/Branch3"]
+    assert branches["C"] == [
+        "Insert/Config/Branch1",
+        "Insert/Config/Branch2",
+        "Insert/Config/Branch3",
+    ]
 
 
 def test_bad_experiment_and_unknown_param_are_typed_errors() -> None:
@@ -71,8 +74,10 @@ def test_shake_joins_push_near_the_deck_under_force_and_stays() -> None:
     tree.tick(0.05)
     assert sources(sink) == ["Push", "Shake"]
     terms = sink.last.config.force_excitation
-    assert [(t.axis, t.amplitude, t.frequency_hz) for t in terms] == [(1, 10.0, 2.0),
-                                                                       (2, 10.0, 2.0)]
+    assert [(t.axis, t.amplitude, t.frequency_hz) for t in terms] == [
+        (1, 10.0, 2.0),
+        (2, 10.0, 2.0),
+    ]
     assert terms[1].phase_rad - terms[0].phase_rad == pytest.approx(1.5707963267948966)
     place(tw, 0.0, 0.0, 0.01, force_n=2.0)  # force gone: Shake was activated, keeps running
     tree.tick(0.1)

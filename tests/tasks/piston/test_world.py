@@ -13,13 +13,18 @@ from motiontree.world.conditions import StaticContext, condition_from_spec
 
 from .helpers import TARGET, place
 
-ALIGNED = condition_from_spec([{"allen": ["gripper", "during", "x", "target"]},
-                               {"allen": ["gripper", "during", "y", "target"]}])
+ALIGNED = condition_from_spec(
+    [
+        {"allen": ["gripper", "during", "x", "target"]},
+        {"allen": ["gripper", "during", "y", "target"]},
+    ]
+)
 
 
 def _ctx(tw: TaskWorld) -> StaticContext:
-    return StaticContext(tw.world, {"gripper": "gripper", "target": "target",
-                                    "piston": "piston", "src": "ft_sensor"})
+    return StaticContext(
+        tw.world, {"gripper": "gripper", "target": "target", "piston": "piston", "src": "ft_sensor"}
+    )
 
 
 def test_sync_puts_the_piston_at_the_tool_point_and_the_gripper_above() -> None:
@@ -37,8 +42,11 @@ def test_tilted_tool_moves_the_gripper_along_the_tool_axis() -> None:
     g = InsertGeometry()
     tw = TaskWorld(g, TARGET)
     a = 0.1  # rotation about y: the tool z axis leans towards +x
-    tw.sync(position=(0.0, 0.0, 0.0), quaternion=(math.cos(a / 2), 0.0, math.sin(a / 2), 0.0),
-            force_norm_n=0.0)
+    tw.sync(
+        position=(0.0, 0.0, 0.0),
+        quaternion=(math.cos(a / 2), 0.0, math.sin(a / 2), 0.0),
+        force_norm_n=0.0,
+    )
     gripper = tw.world.world_pose(tw.gripper_id)[0]
     h = g.gripper_above_tool_m
     assert gripper == pytest.approx((h * math.sin(a), 0.0, h * math.cos(a)), abs=1e-12)

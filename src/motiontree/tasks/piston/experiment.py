@@ -236,8 +236,9 @@ class Trial:
             t = float(s.time_s)
             fnorm = s.force_norm_n
             tick_fmax = max(tick_fmax, fnorm)
-            tw.sync(position=s.position.tolist(), quaternion=s.quaternion.tolist(),
-                    force_norm_n=fnorm)
+            tw.sync(
+                position=s.position.tolist(), quaternion=s.quaternion.tolist(), force_norm_n=fnorm
+            )
             self.tree.tick(t)
             for name in self.activations:
                 if name not in order:
@@ -288,5 +289,4 @@ def run_trial(
     scene_params: Any = None,
 ) -> TrialResult:
     """Build and run one trial (see module docstring)."""
-    return Trial(spec, scene_params=scene_params).run(on_sample=on_sample,
-                                                      raw_replay=raw_replay)
+    return Trial(spec, scene_params=scene_params).run(on_sample=on_sample, raw_replay=raw_replay)

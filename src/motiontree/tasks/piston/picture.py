@@ -102,15 +102,27 @@ def _render_matplotlib(tree: Tree, out: Path) -> Path:
     ax.set_axis_off()
     for n in tree.nodes():
         for c in n.children:
-            ax.plot([xs[n.path], xs[c.path]], [-depth[n.path], -depth[c.path]],
-                    color="0.5", linewidth=0.8, zorder=1)
+            ax.plot(
+                [xs[n.path], xs[c.path]],
+                [-depth[n.path], -depth[c.path]],
+                color="0.5",
+                linewidth=0.8,
+                zorder=1,
+            )
     for n in tree.nodes():
         style = "round,pad=0.3" if n.kind == "primitive" else "square,pad=0.3"
         face = {"primitive": "#E8F0FA", "decorator": "#F2F2F2"}.get(n.kind, "#FFF4E0")
         # "$name" thresholds must not switch matplotlib into math mode
-        ax.text(xs[n.path], -depth[n.path], _label(n).replace("$", r"\$"), ha="center",
-                va="center", fontsize=6.5, zorder=2,
-                bbox={"boxstyle": style, "facecolor": face, "edgecolor": "0.3"})
+        ax.text(
+            xs[n.path],
+            -depth[n.path],
+            _label(n).replace("$", r"\$"),
+            ha="center",
+            va="center",
+            fontsize=6.5,
+            zorder=2,
+            bbox={"boxstyle": style, "facecolor": face, "edgecolor": "0.3"},
+        )
     ax.set_xlim(-0.7, width - 0.3)
     ax.set_ylim(-levels + 0.4, 0.6)
     fig.savefig(out, bbox_inches="tight")

@@ -15,8 +15,11 @@ from motiontree.tasks.piston.experiment import Trial, TrialResult, TrialSpec
 
 
 def run_with_outputs(
-    spec: TrialSpec, *, record_path: str | Path | None = None,
-    plot_path: str | Path | None = None, scene_params: Any = None,
+    spec: TrialSpec,
+    *,
+    record_path: str | Path | None = None,
+    plot_path: str | Path | None = None,
+    scene_params: Any = None,
     raw_replay: bool = True,
 ) -> tuple[TrialResult, list[TickSample]]:
     """Run ``spec``; write the recording / plot when paths are given."""
@@ -27,9 +30,15 @@ def run_with_outputs(
     else:
         from motiontree.record import McapRecorder, terminate_gracefully
 
-        meta = {"task": "piston", "experiment": spec.experiment, "robot": spec.robot,
-                "seed": str(spec.seed), "misalignment_mm": str(spec.misalignment_mm)}
+        meta = {
+            "task": "piston",
+            "experiment": spec.experiment,
+            "robot": spec.robot,
+            "seed": str(spec.seed),
+            "misalignment_mm": str(spec.misalignment_mm),
+        }
         with terminate_gracefully(), McapRecorder(record_path, metadata=meta) as rec:
+
             def sink(sample: TickSample) -> None:
                 samples.append(sample)
                 rec.write(sample)
@@ -38,8 +47,10 @@ def run_with_outputs(
     if plot_path is not None:
         from motiontree.record import plot_fig8
 
-        title = (f"experiment {spec.experiment}, {spec.misalignment_mm:g} mm, {spec.robot}, "
-                 f"seed {spec.seed}: {'success' if result.success else 'failure'}")
+        title = (
+            f"experiment {spec.experiment}, {spec.misalignment_mm:g} mm, {spec.robot}, "
+            f"seed {spec.seed}: {'success' if result.success else 'failure'}"
+        )
         threshold = float(trial.tree.blackboard.data.get("force_threshold_n") or 10.0)
         plot_fig8(samples, plot_path, title=title, force_limit_n=threshold)
     return result, samples

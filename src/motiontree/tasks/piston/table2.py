@@ -25,17 +25,27 @@ from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tasks.piston.experiment import TrialSpec, run_trial
 from motiontree.tasks.piston.tree import EXPERIMENTS
 
-BINS_MM: tuple[tuple[str, float, float], ...] = (("0-1", 0.0, 1.0), ("1-2", 1.0, 2.0),
-                                                 ("2-5", 2.0, 5.0))
-PAPER_TABLE2 = {"A": {"0-1": True, "1-2": False, "2-5": False},
-                "B": {"0-1": True, "1-2": True, "2-5": False},
-                "C": {"0-1": True, "1-2": True, "2-5": True}}
+BINS_MM: tuple[tuple[str, float, float], ...] = (
+    ("0-1", 0.0, 1.0),
+    ("1-2", 1.0, 2.0),
+    ("2-5", 2.0, 5.0),
+)
+PAPER_TABLE2 = {
+    "A": {"0-1": True, "1-2": False, "2-5": False},
+    "B": {"0-1": True, "1-2": True, "2-5": False},
+    "C": {"0-1": True, "1-2": True, "2-5": True},
+}
 """The paper's Table II (✓ = True)."""
 
 
 def trial_specs(
-    *, trials: int, robot: str = "gantry", seed: int = 0, time_limit_s: float = 60.0,
-    experiments: Sequence[str] = EXPERIMENTS, tree_params: Mapping[str, Any] | None = None,
+    *,
+    trials: int,
+    robot: str = "gantry",
+    seed: int = 0,
+    time_limit_s: float = 60.0,
+    experiments: Sequence[str] = EXPERIMENTS,
+    tree_params: Mapping[str, Any] | None = None,
     scene: Mapping[str, Any] | None = None,
 ) -> list[TrialSpec]:
     """The grid's trial specs, experiment-major, in a fixed order."""
@@ -50,11 +60,18 @@ def trial_specs(
                 magnitude = float(rng.uniform(lo, hi))
                 direction = float(rng.uniform(0.0, 360.0))
                 start_seed = int(rng.integers(0, 2**31 - 1))
-                specs.append(TrialSpec(experiment=exp, misalignment_mm=magnitude,
-                                       direction_deg=direction, seed=start_seed, robot=robot,
-                                       time_limit_s=time_limit_s,
-                                       tree_params=dict(tree_params or {}),
-                                       scene=dict(scene or {})))
+                specs.append(
+                    TrialSpec(
+                        experiment=exp,
+                        misalignment_mm=magnitude,
+                        direction_deg=direction,
+                        seed=start_seed,
+                        robot=robot,
+                        time_limit_s=time_limit_s,
+                        tree_params=dict(tree_params or {}),
+                        scene=dict(scene or {}),
+                    )
+                )
     return specs
 
 
@@ -88,8 +105,9 @@ class Table2:
             for b, _, _ in BINS_MM:
                 ok, n = self.counts[exp][b]
                 paper = "✓" if PAPER_TABLE2[exp][b] else "✗"
-                cells.append(f"{self.mark(exp, b)} {ok}/{n} ({100.0 * ok / n:.0f} %; paper "
-                             f"{paper})")
+                cells.append(
+                    f"{self.mark(exp, b)} {ok}/{n} ({100.0 * ok / n:.0f} %; paper {paper})"
+                )
             rows.append(f"| {exp} | " + " | ".join(cells) + " |")
         return "\n".join(rows)
 
@@ -99,9 +117,14 @@ def _run_summary(spec: TrialSpec) -> dict[str, Any]:
 
 
 def run_table2(
-    *, trials: int = 20, workers: int = 2, robot: str = "gantry", seed: int = 0,
-    time_limit_s: float = 60.0, progress: Callable[[Iterable[Any], int], Iterable[Any]]
-    | None = None, tree_params: Mapping[str, Any] | None = None,
+    *,
+    trials: int = 20,
+    workers: int = 2,
+    robot: str = "gantry",
+    seed: int = 0,
+    time_limit_s: float = 60.0,
+    progress: Callable[[Iterable[Any], int], Iterable[Any]] | None = None,
+    tree_params: Mapping[str, Any] | None = None,
     scene: Mapping[str, Any] | None = None,
 ) -> Table2:
     """Run the 3 x 3 grid. ``progress(iterable, total)`` wraps the results (a tqdm bar)."""
@@ -109,8 +132,14 @@ def run_table2(
 
     if workers < 1:
         raise ExperimentSpecError("workers", f"must be >= 1, got {workers}")
-    specs = trial_specs(trials=trials, robot=robot, seed=seed, time_limit_s=time_limit_s,
-                        tree_params=tree_params, scene=scene)
+    specs = trial_specs(
+        trials=trials,
+        robot=robot,
+        seed=seed,
+        time_limit_s=time_limit_s,
+        tree_params=tree_params,
+        scene=scene,
+    )
     t0 = time.perf_counter()
     results: list[dict[str, Any]]
     if workers == 1:
@@ -127,6 +156,7 @@ def run_table2(
         b = bin_of(spec.misalignment_mm)
         ok, n = cell[b]
         cell[b] = (ok + int(bool(res["success"])), n + 1)
-    rates = {e: {b: (ok / n if n else math.nan) for b, (ok, n) in c.items()}
-             for e, c in counts.items()}
+    rates = {
+        e: {b: (ok / n if n else math.nan) for b, (ok, n) in c.items()} for e, c in counts.items()
+    }
     return Table2(rates=rates, counts=counts, trials=results, wall_time_s=wall, robot=robot)
