@@ -7,7 +7,10 @@ sensed force, ticks, and reads which skills contributed to the published config.
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from motiontree.motion import Platform, check_config
 from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tasks.piston.tree import INSERT_TREE_PATH, load_insert_tree
 from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
@@ -120,3 +123,30 @@ def test_check_collision_lifts_for_the_wait_then_lets_push_resume() -> None:
     tree.tick(t)  # re-activation checks the pre-condition again: no force, no lift
     assert sources(sink) == ["Push"]
     assert tree.status is Status.RUNNING  # a finished branch never ends Insert
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(-0.01, 0.01),
+            st.floats(-0.01, 0.01),
+            st.floats(-0.01, 0.25),
+            st.floats(0.0, 200.0),
+        ),
+        min_size=1,
+        max_size=40,
+    )
+)
+def test_every_tick_publishes_one_config_that_passes_the_safety_check(
+    states: list[tuple[float, float, float, float]],
+) -> None:
+    tree, tw, sink = insert_tree("C", wait_s=0.5)
+    platform = Platform()
+    for k, (dx, dy, dz, f) in enumerate(states):
+        place(tw, dx, dy, dz, force_n=f)
+        assert tree.tick(0.05 * k) is Status.RUNNING  # Insert never finishes by itself
+        assert len(sink.published) == k + 1
+        issues = check_config(sink.last.config, platform)
+        assert not [i for i in issues if i.severity == "error"], issues
+        assert tree.blackboard["contributions"] == []
