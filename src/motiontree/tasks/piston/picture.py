@@ -71,9 +71,11 @@ def render_tree_png(tree: Tree, path: str | Path) -> Path:
     if shutil.which("dot") is not None:
         import graphviz
 
-        src = graphviz.Source(tree_dot(tree))
-        src.render(outfile=str(out), format="png", cleanup=True)
-        return out
+        try:
+            graphviz.Source(tree_dot(tree)).render(outfile=str(out), format="png", cleanup=True)
+            return out
+        except (graphviz.ExecutableNotFound, graphviz.CalledProcessError):
+            pass  # a broken Graphviz install: draw it ourselves
     return _render_matplotlib(tree, out)
 
 
