@@ -80,8 +80,11 @@ class MotionCtrl(Primitive):
 def world() -> WorldModel:
     w = WorldModel()
     w.add(WorldObject(w.next_id(), "Hole", "hole", {"position": (0.5, 0, 0), "size": (0.04,) * 3}))
-    w.add(WorldObject(w.next_id(), "Gripper", "gripper",
-                      {"position": (0.4, 0, 0.06), "size": (0.02,) * 3}))
+    w.add(
+        WorldObject(
+            w.next_id(), "Gripper", "gripper", {"position": (0.4, 0, 0.06), "size": (0.02,) * 3}
+        )
+    )
     w.add(WorldObject(w.next_id(), "Tool", "src", {"position": (0, 0, 0), "WrenchNorm": 3.0}))
     return w
 
@@ -90,24 +93,39 @@ def mt_fig6(w: WorldModel) -> Tree:
     aligned = condition_from_spec({"allen": ["gripper", "during", "target", "x"]})
     down = condition_from_spec({"distance": ["gripper", "target", "z", "<=", 0.0]})
     force = condition_from_spec({"property": ["src", "WrenchNorm", ">", "$force_threshold_n"]})
-    objs = [ParamSpec("gripper", "object", "gripper"), ParamSpec("target", "object", "hole"),
-            ParamSpec("src", "object", "src")]
-    branch1 = Skill("Branch1", Selector(), children=[
-        Contribute("Done", params={"motion": "stop"}, pre=[aligned, down]),
-        Contribute("Push", params={"motion": "push"}, pre=[aligned]),
-        Contribute("Align", params={"motion": "align"}),
-    ])
-    check = Skill("CheckCollision", ParallelFf(), pre=[force], children=[
-        Contribute("ConfigMotion", params={"motion": "retreat"}), Contribute("Wait")])
-    config = Skill("Config", ParallelFf(), children=[
-        branch1,
-        Contribute("Shake", params={"motion": "shake"}),
-        Skill("B3", ForceSuccess(), children=[check]),
-    ])
-    root = Skill("Insert", ParallelFf(), children=[config, MotionCtrl("MotionCtrl")],
-                 specs=objs)
-    return Tree(root, world=w,
-                params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)})
+    objs = [
+        ParamSpec("gripper", "object", "gripper"),
+        ParamSpec("target", "object", "hole"),
+        ParamSpec("src", "object", "src"),
+    ]
+    branch1 = Skill(
+        "Branch1",
+        Selector(),
+        children=[
+            Contribute("Done", params={"motion": "stop"}, pre=[aligned, down]),
+            Contribute("Push", params={"motion": "push"}, pre=[aligned]),
+            Contribute("Align", params={"motion": "align"}),
+        ],
+    )
+    check = Skill(
+        "CheckCollision",
+        ParallelFf(),
+        pre=[force],
+        children=[Contribute("ConfigMotion", params={"motion": "retreat"}), Contribute("Wait")],
+    )
+    config = Skill(
+        "Config",
+        ParallelFf(),
+        children=[
+            branch1,
+            Contribute("Shake", params={"motion": "shake"}),
+            Skill("B3", ForceSuccess(), children=[check]),
+        ],
+    )
+    root = Skill("Insert", ParallelFf(), children=[config, MotionCtrl("MotionCtrl")], specs=objs)
+    return Tree(
+        root, world=w, params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)}
+    )
 
 
 def mt_sequence(n: int) -> Tree:
@@ -115,14 +133,20 @@ def mt_sequence(n: int) -> Tree:
 
 
 def mt_parallel(n: int) -> Tree:
-    return Tree(Skill("root", ParallelFf(),
-                      children=[leaf(f"l{i}", RUNNING) for i in range(n - 1)]))
+    return Tree(
+        Skill("root", ParallelFf(), children=[leaf(f"l{i}", RUNNING) for i in range(n - 1)])
+    )
 
 
 def mt_big(groups: int, per: int) -> Tree:
-    sels = [Skill(f"s{g}", Selector(), children=[
-        leaf(f"l{i}", FAILURE if i < per - 1 else RUNNING) for i in range(per)])
-        for g in range(groups)]
+    sels = [
+        Skill(
+            f"s{g}",
+            Selector(),
+            children=[leaf(f"l{i}", FAILURE if i < per - 1 else RUNNING) for i in range(per)],
+        )
+        for g in range(groups)
+    ]
     return Tree(Skill("root", ParallelFf(), children=sels))
 
 
@@ -178,46 +202,79 @@ def pt_fig6(w: WorldModel) -> py_trees.behaviour.Behaviour:
         return bool(tlo[0] < glo[0] and ghi[0] < thi[0])
 
     def down() -> bool:
-        return bool(w.world_pose(w.by_label("gripper").id)[0][2]
-                    - w.world_pose(w.by_label("hole").id)[0][2] <= 0.0)
+        return bool(
+            w.world_pose(w.by_label("gripper").id)[0][2] - w.world_pose(w.by_label("hole").id)[0][2]
+            <= 0.0
+        )
 
     def force() -> bool:
         return bool(w.by_label("src").properties["WrenchNorm"] > 10.0)
 
     def guarded(name: str, conds: list[Callable[[], bool]], motion: str) -> Any:
         kids = [PtCond(f"{name}?{i}", c) for i, c in enumerate(conds)]
-        return py_trees.composites.Sequence(name, memory=True,
-                                            children=[*kids, PtContribute(name, motion)])
+        return py_trees.composites.Sequence(
+            name, memory=True, children=[*kids, PtContribute(name, motion)]
+        )
 
-    branch1 = py_trees.composites.Selector("Branch1", memory=False, children=[
-        guarded("Done", [aligned, down], "stop"), guarded("Push", [aligned], "push"),
-        PtContribute("Align", "align")])
-    check = py_trees.composites.Sequence("CheckCollision", memory=True, children=[
-        PtCond("force?", force), py_trees.composites.Parallel("CheckBody", policy=_all(), children=[
-            PtContribute("ConfigMotion", "retreat"), PtContribute("Wait", "x")])])
-    config = py_trees.composites.Parallel("Config", policy=_all(), children=[
-        branch1,
-        PtContribute("Shake", "shake"),
-        py_trees.decorators.FailureIsSuccess("B3", check),
-    ])
-    return py_trees.composites.Parallel("Insert", policy=_all(),
-                                        children=[config, PtMotionCtrl("MotionCtrl", "")])
+    branch1 = py_trees.composites.Selector(
+        "Branch1",
+        memory=False,
+        children=[
+            guarded("Done", [aligned, down], "stop"),
+            guarded("Push", [aligned], "push"),
+            PtContribute("Align", "align"),
+        ],
+    )
+    check = py_trees.composites.Sequence(
+        "CheckCollision",
+        memory=True,
+        children=[
+            PtCond("force?", force),
+            py_trees.composites.Parallel(
+                "CheckBody",
+                policy=_all(),
+                children=[PtContribute("ConfigMotion", "retreat"), PtContribute("Wait", "x")],
+            ),
+        ],
+    )
+    config = py_trees.composites.Parallel(
+        "Config",
+        policy=_all(),
+        children=[
+            branch1,
+            PtContribute("Shake", "shake"),
+            py_trees.decorators.FailureIsSuccess("B3", check),
+        ],
+    )
+    return py_trees.composites.Parallel(
+        "Insert", policy=_all(), children=[config, PtMotionCtrl("MotionCtrl", "")]
+    )
 
 
 def pt_sequence(n: int) -> Any:
-    return py_trees.composites.Sequence("root", memory=False, children=[
-        PtLeaf(f"l{i}", PtStatus.SUCCESS) for i in range(n - 1)])
+    return py_trees.composites.Sequence(
+        "root", memory=False, children=[PtLeaf(f"l{i}", PtStatus.SUCCESS) for i in range(n - 1)]
+    )
 
 
 def pt_parallel(n: int) -> Any:
-    return py_trees.composites.Parallel("root", policy=_all(), children=[
-        PtLeaf(f"l{i}", PtStatus.RUNNING) for i in range(n - 1)])
+    return py_trees.composites.Parallel(
+        "root", policy=_all(), children=[PtLeaf(f"l{i}", PtStatus.RUNNING) for i in range(n - 1)]
+    )
 
 
 def pt_big(groups: int, per: int) -> Any:
-    sels = [py_trees.composites.Selector(f"s{g}", memory=False, children=[
-        PtLeaf(f"l{i}", PtStatus.FAILURE if i < per - 1 else PtStatus.RUNNING)
-        for i in range(per)]) for g in range(groups)]
+    sels = [
+        py_trees.composites.Selector(
+            f"s{g}",
+            memory=False,
+            children=[
+                PtLeaf(f"l{i}", PtStatus.FAILURE if i < per - 1 else PtStatus.RUNNING)
+                for i in range(per)
+            ],
+        )
+        for g in range(groups)
+    ]
     return py_trees.composites.Parallel("root", policy=_all(), children=sels)
 
 
@@ -235,15 +292,20 @@ def best_us_per_tick(tick: Callable[[], object], ticks: int, repeats: int = 3) -
 
 def generated_yaml(groups: int, per: int) -> str:
     lines = [
-        "params:", "  force_threshold_n: {type: float, default: 10.0}",
+        "params:",
+        "  force_threshold_n: {type: float, default: 10.0}",
         "skills:",
-        "  Guarded:", "    primitive: Contribute",
-        "    pre: {property: [src, WrenchNorm, \">\", \"$force_threshold_n\"]}",
-        "  Group:", "    params: {src: {type: object, default: src}}",
-        "    processor: Selector", "    children:",
+        "  Guarded:",
+        "    primitive: Contribute",
+        '    pre: {property: [src, WrenchNorm, ">", "$force_threshold_n"]}',
+        "  Group:",
+        "    params: {src: {type: object, default: src}}",
+        "    processor: Selector",
+        "    children:",
     ]
-    lines += [f"      - {{skill: Guarded, name: g{i}, params: {{motion: m{i}}}}}"
-              for i in range(per)]
+    lines += [
+        f"      - {{skill: Guarded, name: g{i}, params: {{motion: m{i}}}}}" for i in range(per)
+    ]
     lines += ["tree:", "  processor: ParallelFf", "  name: root", "  children:"]
     lines += [f"    - {{skill: Group, name: grp{g}}}" for g in range(groups)]
     return "\n".join(lines) + "\n"
@@ -258,8 +320,10 @@ def main() -> None:
         ("tree_10000", mt_big(100, 99), pt_big(100, 99), 8),
     ]
     ratios = []
-    print(f"{'shape':15s} {'nodes mt/pt':>12s} {'mt us/tick':>11s} {'pt us/tick':>11s} "
-          f"{'mt us/node':>11s} {'pt us/node':>11s} {'ratio':>6s}")
+    print(
+        f"{'shape':15s} {'nodes mt/pt':>12s} {'mt us/tick':>11s} {'pt us/tick':>11s} "
+        f"{'mt us/node':>11s} {'pt us/node':>11s} {'ratio':>6s}"
+    )
     for name, mt, pt, ticks in shapes:
         mt_nodes = len(mt.paths())
         pt_nodes = sum(1 for _ in pt.iterate())
@@ -272,16 +336,20 @@ def main() -> None:
         pt_us = best_us_per_tick(pt.tick_once, ticks)
         r = (mt_us / mt_nodes) / (pt_us / pt_nodes)
         ratios.append(r)
-        print(f"{name:15s} {mt_nodes:>5d}/{pt_nodes:<6d} {mt_us:11.1f} {pt_us:11.1f} "
-              f"{mt_us / mt_nodes:11.3f} {pt_us / pt_nodes:11.3f} {r:6.3f}")
+        print(
+            f"{name:15s} {mt_nodes:>5d}/{pt_nodes:<6d} {mt_us:11.1f} {pt_us:11.1f} "
+            f"{mt_us / mt_nodes:11.3f} {pt_us / pt_nodes:11.3f} {r:6.3f}"
+        )
     lib = Registry()
     lib.register(Contribute)
     text = generated_yaml(100, 99)
     t0 = time.perf_counter()
     tree = load_tree_text(text, lib, file="<generated>", world=w)
     load_s = time.perf_counter() - t0
-    print(f"load+validate generated YAML tree: {len(tree.paths())} nodes, "
-          f"{text.count(chr(10))} lines, {load_s:.3f} s (target <= 1 s)")
+    print(
+        f"load+validate generated YAML tree: {len(tree.paths())} nodes, "
+        f"{text.count(chr(10))} lines, {load_s:.3f} s (target <= 1 s)"
+    )
     geo = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
     print(f"ratio_vs_py_trees={geo:.4f}")
 

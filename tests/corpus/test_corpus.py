@@ -69,9 +69,7 @@ def test_the_corpus_is_big_enough_and_covers_every_loader() -> None:
         assert any(p.parent.name == d for p in FILES), d
 
 
-@pytest.mark.parametrize(
-    "path", FILES, ids=lambda p: f"{p.parent.name}/{p.name}"
-)
+@pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_malformed_file_gives_a_typed_error_naming_the_file(path: Path) -> None:
     load, expected = LOADERS[path.parent.name]
     tracemalloc.start()

@@ -30,8 +30,9 @@ class Scripted(Primitive):
     """Returns the statuses of ``script`` one per tick (the last one repeats) and logs its
     hooks into the shared ``log`` as ``(hook, name[, preempted])`` tuples."""
 
-    def __init__(self, name: str, script: Iterable[Status], log: list[tuple[Any, ...]],
-                 **kw: Any) -> None:
+    def __init__(
+        self, name: str, script: Iterable[Status], log: list[tuple[Any, ...]], **kw: Any
+    ) -> None:
         super().__init__(name, **kw)
         self.script = list(script)
         self.log = log

@@ -33,12 +33,36 @@ def test_builder_builds_nodes_without_a_file() -> None:
 
 
 _yaml_atoms = st.sampled_from(
-    ["tree", "skills", "params", "skill", "processor", "children", "decorator", "child",
-     "Counter", "Sequence", "Selector", "Timeout", "pre", "n", 1, -2.5, None, True, "$n"]
+    [
+        "tree",
+        "skills",
+        "params",
+        "skill",
+        "processor",
+        "children",
+        "decorator",
+        "child",
+        "Counter",
+        "Sequence",
+        "Selector",
+        "Timeout",
+        "pre",
+        "n",
+        1,
+        -2.5,
+        None,
+        True,
+        "$n",
+    ]
 )
-_docs = st.recursive(_yaml_atoms, lambda inner: st.lists(inner, max_size=4)
-                     | st.dictionaries(_yaml_atoms.filter(lambda x: isinstance(x, str)), inner,
-                                       max_size=4), max_leaves=20)
+_docs = st.recursive(
+    _yaml_atoms,
+    lambda inner: (
+        st.lists(inner, max_size=4)
+        | st.dictionaries(_yaml_atoms.filter(lambda x: isinstance(x, str)), inner, max_size=4)
+    ),
+    max_leaves=20,
+)
 
 
 @settings(max_examples=150, deadline=None)

@@ -9,10 +9,18 @@ from .helpers import Counter
 
 
 def _tree(world: WorldModel | None, target: object) -> Tree:
-    skill = Skill("S", Sequence(), children=[Counter("c")],
-                  specs=[ParamSpec("target", "object", default=None)], params={"target": target})
-    tree = Tree(skill, world=world,
-                params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)})
+    skill = Skill(
+        "S",
+        Sequence(),
+        children=[Counter("c")],
+        specs=[ParamSpec("target", "object", default=None)],
+        params={"target": target},
+    )
+    tree = Tree(
+        skill,
+        world=world,
+        params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)},
+    )
     tree.tick(0.0)
     return tree
 

@@ -38,10 +38,16 @@ def test_force_success_keeps_parallel_alive_when_branch_pre_fails() -> None:
     state = {"contact": False}
     log: list = []
     check = Scripted("CheckCollision", [R], log, pre=[Flag(state, "contact")])
-    tree = Tree(Skill("root", ParallelFf(), children=[
-        Scripted("ConfigMotion", [R], log),
-        Skill("guard", ForceSuccess(), children=[check]),
-    ]))
+    tree = Tree(
+        Skill(
+            "root",
+            ParallelFf(),
+            children=[
+                Scripted("ConfigMotion", [R], log),
+                Skill("guard", ForceSuccess(), children=[check]),
+            ],
+        )
+    )
     assert tree.tick(0.0) is R
     state["contact"] = True
     assert tree.tick(0.1) is R

@@ -8,8 +8,13 @@ from motiontree.tree import TreeDefinitionError, TreeValidationError
 def test_definition_error_fields_and_one_line_str() -> None:
     e = TreeDefinitionError("bad", file="f.yaml", line=3, node_path="A/B", field="params.x")
     assert str(e) == "f.yaml:3: node A/B: field params.x: bad"
-    assert (e.file, e.line, e.node_path, e.field, e.reason) == ("f.yaml", 3, "A/B", "params.x",
-                                                                "bad")
+    assert (e.file, e.line, e.node_path, e.field, e.reason) == (
+        "f.yaml",
+        3,
+        "A/B",
+        "params.x",
+        "bad",
+    )
 
 
 def test_validation_error_lists_all() -> None:

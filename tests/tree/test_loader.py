@@ -71,8 +71,13 @@ tree: {skill: Insert}
 
 def test_full_tree_loads_and_ticks() -> None:
     tree = _load(GOOD, _world())
-    assert tree.paths() == ["Insert", "Insert/Shake", "Insert/ForceSuccess",
-                            "Insert/ForceSuccess/CheckCollision", "Insert/Counter"]
+    assert tree.paths() == [
+        "Insert",
+        "Insert/Shake",
+        "Insert/ForceSuccess",
+        "Insert/ForceSuccess/CheckCollision",
+        "Insert/Counter",
+    ]
     assert tree.tick(0.0) is Status.RUNNING
     assert tree.node("Insert/ForceSuccess/CheckCollision").status is Status.FAILURE
 
@@ -92,16 +97,23 @@ def test_param_threshold_in_condition_is_read_each_activation() -> None:
 
 def test_mapping_vector_and_number_params_from_yaml() -> None:
     class Config(Counter):
-        params = (*Counter.params, ParamSpec("fields", "mapping"), ParamSpec("v", "vector[3]"),
-                  ParamSpec("gain", "float", default=1.0))
+        params = (
+            *Counter.params,
+            ParamSpec("fields", "mapping"),
+            ParamSpec("v", "vector[3]"),
+            ParamSpec("gain", "float", default=1.0),
+        )
 
     lib = _lib()
     lib.register(Config)
-    tree = load_tree_text(textwrap.dedent("""\
+    tree = load_tree_text(
+        textwrap.dedent("""\
         tree:
           skill: Config
           params: {fields: {k_3: 0.0, c_F3: -80.0}, v: [0, 0.1, 0.2], gain: 3}
-    """), lib)
+    """),
+        lib,
+    )
     assert tree.root.values["fields"] == {"k_3": 0.0, "c_F3": -80.0}
     assert tree.root.values["v"] == [0, 0.1, 0.2] and tree.root.values["gain"] == 3
     assert type(tree.root.values["fields"]) is dict  # no YAML mark types leak into values
@@ -121,8 +133,12 @@ def test_inline_compound_remap_and_procedure() -> None:
               name: C
               remap: {n: count}
     """)
-    assert tree.paths()[:4] == ["Root", "Root/Align", "Root/Align/FastAlign",
-                                "Root/Align/SlowAlign"]
+    assert tree.paths()[:4] == [
+        "Root",
+        "Root/Align",
+        "Root/Align/FastAlign",
+        "Root/Align/SlowAlign",
+    ]
     assert tree.node("Root/C").blackboard_key("n") == "count"
     tree.tick(0.0)
     assert tree.node("Root/Align/FastAlign").status is Status.RUNNING
@@ -178,7 +194,8 @@ def test_condition_naming_unknown_param() -> None:
 
 
 def test_condition_naming_unknown_object_or_property() -> None:
-    e = _error("""\
+    e = _error(
+        """\
         skills:
           S:
             params: {src: {type: object, default: nothere}}
@@ -186,9 +203,12 @@ def test_condition_naming_unknown_object_or_property() -> None:
             pre: {is_grounded: src}
             children: [Counter]
         tree: {skill: S}
-    """, _world())
+    """,
+        _world(),
+    )
     assert e.field.startswith("pre") and "nothere" in e.reason
-    e = _error("""\
+    e = _error(
+        """\
         skills:
           S:
             params: {src: {type: object, default: src}}
@@ -196,7 +216,9 @@ def test_condition_naming_unknown_object_or_property() -> None:
             pre: {property: [src, Colour, "==", red]}
             children: [Counter]
         tree: {skill: S}
-    """, _world())
+    """,
+        _world(),
+    )
     assert e.field == "pre.property[1]" and "Colour" in e.reason
 
 
@@ -309,24 +331,30 @@ def test_documented_example_loads() -> None:
 
 def test_hold_condition_from_yaml_preempts() -> None:
     world = _world()
-    tree = _load("""\
+    tree = _load(
+        """\
         params: {src: {type: object, default: src}}
         tree:
           skill: Counter
           hold: {property: [src, WrenchNorm, "<", 5.0]}
-    """, world)
+    """,
+        world,
+    )
     assert tree.tick(0.0) is Status.RUNNING
     world.set_property(world.by_label("src").id, "WrenchNorm", 6.0)
     assert tree.tick(0.1) is Status.FAILURE
 
 
 def test_threshold_reference_to_undeclared_param() -> None:
-    e = _error("""\
+    e = _error(
+        """\
         params: {src: {type: object, default: src}}
         tree:
           skill: Counter
           pre: {property: [src, WrenchNorm, ">", "$nope"]}
-    """, _world())
+    """,
+        _world(),
+    )
     assert e.field == "pre" and "nope" in e.reason and e.line == 4
 
 
@@ -361,7 +389,8 @@ def test_procedure_from_yaml_chooses_by_pre_conditions(obj: str, chosen: str) ->
 def test_remap_on_a_compound_reaches_conditions_in_its_subtree() -> None:
     world = _world()
     world.add(WorldObject(world.next_id(), "Tool", "src2", {"WrenchNorm": 50.0}))
-    tree = _load("""\
+    tree = _load(
+        """\
         params:
           src: {type: object, default: src}
           other: {type: object, default: src2}
@@ -379,7 +408,9 @@ def test_remap_on_a_compound_reaches_conditions_in_its_subtree() -> None:
           children:
             - {decorator: ForceSuccess, child: {skill: Guard, name: Plain}}
             - {decorator: ForceSuccess, child: {skill: Guard, name: Remapped, remap: {src: other}}}
-    """, world)
+    """,
+        world,
+    )
     tree.tick(0.0)
     assert tree.node("Root/ForceSuccess/Plain/Check").status is Status.FAILURE  # src: 0 N
     # src -> other inside the remapped subtree: 50 N

@@ -66,9 +66,16 @@ def test_pull_before_tick_push_after() -> None:
 
 
 def test_rightmost_push_wins() -> None:
-    tree = Tree(Skill("root", ParallelFf(), children=[
-        Writer("left", params={"value": "L"}), Writer("right", params={"value": "R"}),
-    ]))
+    tree = Tree(
+        Skill(
+            "root",
+            ParallelFf(),
+            children=[
+                Writer("left", params={"value": "L"}),
+                Writer("right", params={"value": "R"}),
+            ],
+        )
+    )
     tree.tick(0.0)
     assert tree.blackboard["out"] == "R"
 
@@ -80,9 +87,16 @@ def test_literal_param_is_private_and_not_pushed() -> None:
 
 
 def test_remap_binds_param_to_other_key() -> None:
-    tree = Tree(Skill("root", ParallelFf(), children=[
-        Counter("a", remap={"n": "count_a"}), Counter("b"),
-    ]))
+    tree = Tree(
+        Skill(
+            "root",
+            ParallelFf(),
+            children=[
+                Counter("a", remap={"n": "count_a"}),
+                Counter("b"),
+            ],
+        )
+    )
     tree.tick(0.0)
     tree.tick(0.1)
     assert (tree.blackboard["count_a"], tree.blackboard["n"]) == (2, 2)
@@ -90,10 +104,17 @@ def test_remap_binds_param_to_other_key() -> None:
 
 def test_list_entry_appended_by_several_and_consumed_by_rightmost() -> None:
     consumer = Consumer("MotionCtrl")
-    tree = Tree(Skill("root", ParallelFf(), children=[
-        Appender("a", params={"item": "align"}), Appender("b", params={"item": "shake"}),
-        consumer,
-    ]))
+    tree = Tree(
+        Skill(
+            "root",
+            ParallelFf(),
+            children=[
+                Appender("a", params={"item": "align"}),
+                Appender("b", params={"item": "shake"}),
+                consumer,
+            ],
+        )
+    )
     tree.tick(0.0)
     tree.tick(0.1)
     assert consumer.seen == [["align", "shake"], ["align", "shake"]]
@@ -157,8 +178,10 @@ def test_failing_hook_and_non_status_result_name_the_node() -> None:
 @given(st.lists(st.one_of(st.none(), st.integers(-5, 5)), min_size=1, max_size=8))
 def test_rightmost_writer_wins_for_any_layout(values: list[int | None]) -> None:
     # None = a leaf that only reads; the last writer (left to right) decides the tick's output
-    kids: list[Primitive] = [Writer(f"w{i}", params={"value": v}) if v is not None
-                             else Counter(f"r{i}") for i, v in enumerate(values)]
+    kids: list[Primitive] = [
+        Writer(f"w{i}", params={"value": v}) if v is not None else Counter(f"r{i}")
+        for i, v in enumerate(values)
+    ]
     tree = Tree(Skill("root", ParallelFf(), children=kids))
     tree.tick(0.0)
     writers = [v for v in values if v is not None]

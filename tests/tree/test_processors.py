@@ -147,8 +147,10 @@ def test_parallel_ff_star_waits_for_all() -> None:
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.lists(st.lists(st.sampled_from([S, F, R]), min_size=1, max_size=4), min_size=1,
-                max_size=5), st.integers(1, 5))
+@given(
+    st.lists(st.lists(st.sampled_from([S, F, R]), min_size=1, max_size=4), min_size=1, max_size=5),
+    st.integers(1, 5),
+)
 def test_selector_and_sequence_leave_at_most_one_child_running(
     scripts: list[list[Status]], n_ticks: int
 ) -> None:

@@ -15,9 +15,13 @@ def test_compound_with_only_a_processor() -> None:
 
 def test_compound_publishes_literal_params_at_activation() -> None:
     # Insert(target=peg) makes its children see target=peg through the blackboard
-    skill = Skill("Insert", Sequence(), children=[Counter("c")],
-                  specs=[ParamSpec("target", "object", default="hole")],
-                  params={"target": "peg"})
+    skill = Skill(
+        "Insert",
+        Sequence(),
+        children=[Counter("c")],
+        specs=[ParamSpec("target", "object", default="hole")],
+        params={"target": "peg"},
+    )
     tree = Tree(skill)
     tree.tick(0.0)
     assert tree.blackboard["target"] == "peg"
@@ -57,10 +61,16 @@ def test_procedure_halt_preempts_chosen_implementation() -> None:
 
 
 def test_compound_remap_applies_to_its_subtree() -> None:
-    inner = Skill("Inner", Sequence(), children=[Counter("c")], remap={"n": "count_inner"},
-                  specs=[ParamSpec("n", "int", 0)])
-    outer = Skill("Outer", ParallelFf(), children=[inner, Counter("d")],
-                  remap={"count_inner": "total"})
+    inner = Skill(
+        "Inner",
+        Sequence(),
+        children=[Counter("c")],
+        remap={"n": "count_inner"},
+        specs=[ParamSpec("n", "int", 0)],
+    )
+    outer = Skill(
+        "Outer", ParallelFf(), children=[inner, Counter("d")], remap={"count_inner": "total"}
+    )
     tree = Tree(outer)
     tree.tick(0.0)
     assert tree.node("Outer/Inner/c").blackboard_key("n") == "total"

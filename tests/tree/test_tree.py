@@ -20,19 +20,36 @@ from .helpers import Counter, Flag, R, S, Scripted
 
 
 def _tree(state: dict[str, bool], log: list) -> Tree:
-    branch = Skill("Branch1", Selector(), children=[
-        Scripted("Push", [R], log, pre=[Flag(state, "aligned")]),
-        Scripted("Align", [R], log),
-    ])
-    return Tree(Skill("Insert", ParallelFf(), children=[
-        branch, Skill("guard", ForceSuccess(), children=[Scripted("Align", [S], log)]),
-    ]))
+    branch = Skill(
+        "Branch1",
+        Selector(),
+        children=[
+            Scripted("Push", [R], log, pre=[Flag(state, "aligned")]),
+            Scripted("Align", [R], log),
+        ],
+    )
+    return Tree(
+        Skill(
+            "Insert",
+            ParallelFf(),
+            children=[
+                branch,
+                Skill("guard", ForceSuccess(), children=[Scripted("Align", [S], log)]),
+            ],
+        )
+    )
 
 
 def test_paths_are_stable_and_unique() -> None:
     tree = _tree({"aligned": False}, [])
-    assert tree.paths() == ["Insert", "Insert/Branch1", "Insert/Branch1/Push",
-                            "Insert/Branch1/Align", "Insert/guard", "Insert/guard/Align"]
+    assert tree.paths() == [
+        "Insert",
+        "Insert/Branch1",
+        "Insert/Branch1/Push",
+        "Insert/Branch1/Align",
+        "Insert/guard",
+        "Insert/guard/Align",
+    ]
     dup = Tree(Skill("r", ParallelFf(), children=[Counter("c"), Counter("c")]))
     assert dup.paths() == ["r", "r/c", "r/c[1]"]
 
@@ -48,9 +65,17 @@ def test_status_snapshot() -> None:
 
 
 def test_info_lists_kind_processor_params_and_conditions() -> None:
-    tree = Tree(Skill("root", Selector(), children=[
-        Counter("c", remap={"n": "count"}),
-    ], specs=[ParamSpec("target", "object", default="hole")], pre=[Flag({"x": True}, "x")]))
+    tree = Tree(
+        Skill(
+            "root",
+            Selector(),
+            children=[
+                Counter("c", remap={"n": "count"}),
+            ],
+            specs=[ParamSpec("target", "object", default="hole")],
+            pre=[Flag({"x": True}, "x")],
+        )
+    )
     infos = {i.path: i for i in tree.info()}
     root, leaf = infos["root"], infos["root/c"]
     assert (root.kind, root.processor, len(root.pre)) == ("skill", "Selector", 1)
@@ -85,7 +110,8 @@ def test_node_used_twice_is_a_definition_error() -> None:
 
 
 def test_tree_level_params_are_declared_on_the_blackboard() -> None:
-    tree = Tree(Counter("c"), params={"force_threshold_n": ParamSpec("force_threshold_n",
-                                                                      "float", 10.0)})
+    tree = Tree(
+        Counter("c"), params={"force_threshold_n": ParamSpec("force_threshold_n", "float", 10.0)}
+    )
     assert tree.blackboard["force_threshold_n"] == 10.0
     assert tree.node("c") is tree.root and list(tree.nodes()) == [tree.root]

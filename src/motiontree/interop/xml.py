@@ -42,7 +42,9 @@ class _Handler(ContentHandler):
         line = self._locator.getLineNumber() if self._locator is not None else 0
         if len(self.stack) >= MAX_DEPTH:
             raise InteropError(
-                f"elements nested deeper than {MAX_DEPTH} levels", file=self.file, line=line,
+                f"elements nested deeper than {MAX_DEPTH} levels",
+                file=self.file,
+                line=line,
                 element=name,
             )
         el = Elem(name, {k: attrs.getValue(k) for k in attrs.getNames()}, line)

@@ -34,11 +34,16 @@ class Blackboard:
 
     def declare(self, key: str, type_name: str = "any", value: Any = None) -> None:
         """Create ``key`` with a type and an initial value (kept if the key already exists)."""
-        if key in self.types and self.types[key] != type_name and "any" not in (
-            self.types[key], type_name
+        if (
+            key in self.types
+            and self.types[key] != type_name
+            and "any" not in (self.types[key], type_name)
         ):
             raise BlackboardTypeError(
-                skill="<blackboard>", param=key, key=key, expected=self.types[key],
+                skill="<blackboard>",
+                param=key,
+                key=key,
+                expected=self.types[key],
                 value=f"redeclared as {type_name}",
             )
         if key not in self.types or self.types[key] == "any":

@@ -17,7 +17,12 @@ class TreeDefinitionError(TreeError):
     """
 
     def __init__(
-        self, reason: str, *, file: str = "<python>", line: int = 0, node_path: str = "",
+        self,
+        reason: str,
+        *,
+        file: str = "<python>",
+        line: int = 0,
+        node_path: str = "",
         field: str = "",
     ) -> None:
         self.file = file
@@ -47,7 +52,10 @@ class TreeValidationError(TreeDefinitionError):
         self.errors = list(errors)
         first = self.errors[0]
         super().__init__(
-            first.reason, file=first.file, line=first.line, node_path=first.node_path,
+            first.reason,
+            file=first.file,
+            line=first.line,
+            node_path=first.node_path,
             field=first.field,
         )
         self.args = ("\n".join(e._one_line() for e in self.errors),)

@@ -112,16 +112,27 @@ def example_world() -> object:
     from motiontree.world.model import WorldModel, WorldObject
 
     world = WorldModel()
-    world.add(WorldObject(world.next_id(), "Hole", "hole",
-                          {"position": (0.5, 0.0, 0.0), "size": (0.04, 0.04, 0.04)}))
-    world.add(WorldObject(world.next_id(), "Gripper", "gripper",
-                          {"position": (0.4, 0.0, 0.06), "size": (0.02, 0.02, 0.02)}))
+    world.add(
+        WorldObject(
+            world.next_id(),
+            "Hole",
+            "hole",
+            {"position": (0.5, 0.0, 0.0), "size": (0.04, 0.04, 0.04)},
+        )
+    )
+    world.add(
+        WorldObject(
+            world.next_id(),
+            "Gripper",
+            "gripper",
+            {"position": (0.4, 0.0, 0.06), "size": (0.02, 0.02, 0.02)},
+        )
+    )
     return world
 
 
 def build_example() -> Tree:
-    return load_tree_text(EXAMPLE_YAML, example_registry(), file="<example>",
-                          world=example_world())
+    return load_tree_text(EXAMPLE_YAML, example_registry(), file="<example>", world=example_world())
 
 
 def run_example(out: Callable[[str], object] = print, max_ticks: int = 40) -> Status:
@@ -133,13 +144,17 @@ def run_example(out: Callable[[str], object] = print, max_ticks: int = 40) -> St
         status = ex.tick()
         ex.clock.wait_until(ex.clock.now() + ex.period_s)  # type: ignore[attr-defined]
         snap = tree.status_snapshot()
-        active = [p.rsplit("/", 1)[1] for p in ("Insert/Branch1/Done", "Insert/Branch1/Push",
-                                                  "Insert/Branch1/Align")
-                  if snap[p] is not Status.IDLE and snap[p] is not Status.FAILURE]
+        active = [
+            p.rsplit("/", 1)[1]
+            for p in ("Insert/Branch1/Done", "Insert/Branch1/Push", "Insert/Branch1/Align")
+            if snap[p] is not Status.IDLE and snap[p] is not Status.FAILURE
+        ]
         pos = tree.world.by_label("gripper").properties["position"]
-        out(f"tick {ex.tree.context.tick_count:2d} t={tree.context.now:4.2f}s "
+        out(
+            f"tick {ex.tree.context.tick_count:2d} t={tree.context.now:4.2f}s "
             f"root={status.value:8s} active={','.join(active) or '-':6s} "
-            f"gripper=({pos[0]:.3f}, {pos[2]:.3f})")
+            f"gripper=({pos[0]:.3f}, {pos[2]:.3f})"
+        )
         if status is not RUNNING:
             break
     return status

@@ -44,8 +44,13 @@ class Executor:
     """
 
     def __init__(
-        self, tree: Tree, clock: Clock, *, rate_hz: float = 20.0,
-        timer: Callable[[], float] = time.perf_counter, keep_durations: bool = True,
+        self,
+        tree: Tree,
+        clock: Clock,
+        *,
+        rate_hz: float = 20.0,
+        timer: Callable[[], float] = time.perf_counter,
+        keep_durations: bool = True,
     ) -> None:
         if not rate_hz > 0:
             raise ValueError(f"rate_hz must be > 0, got {rate_hz}")
@@ -71,8 +76,12 @@ class Executor:
         return status
 
     def run(
-        self, *, until: Callable[[Executor], bool] | None = None, max_ticks: int | None = None,
-        max_time_s: float | None = None, stop_when_done: bool = True,
+        self,
+        *,
+        until: Callable[[Executor], bool] | None = None,
+        max_ticks: int | None = None,
+        max_time_s: float | None = None,
+        stop_when_done: bool = True,
     ) -> Status:
         """Tick at the configured rate until the root finishes (``stop_when_done``), ``until(self)``
         is true, ``max_ticks`` ticks ran or ``max_time_s`` clock seconds passed."""

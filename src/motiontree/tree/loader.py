@@ -11,6 +11,7 @@ from types import ModuleType
 from typing import Any
 
 import yaml
+
 from motiontree.tree.builder import Builder
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
 from motiontree.tree.registry import Registry
@@ -28,7 +29,10 @@ def _default_conditions() -> ModuleType:
 
 
 def load_tree(
-    path: str | Path, registry: Registry, *, world: Any = None,
+    path: str | Path,
+    registry: Registry,
+    *,
+    world: Any = None,
     conditions: ModuleType | Any = None,
 ) -> Tree:
     """Load and validate a YAML tree file; the tree is bound to ``world`` for its conditions.
@@ -54,7 +58,11 @@ def load_tree(
 
 
 def load_tree_text(
-    text: str, registry: Registry, *, file: str = "<string>", world: Any = None,
+    text: str,
+    registry: Registry,
+    *,
+    file: str = "<string>",
+    world: Any = None,
     conditions: ModuleType | Any = None,
 ) -> Tree:
     """Like :func:`load_tree` for YAML text already in memory."""
@@ -71,7 +79,11 @@ def load_tree_text(
 
 
 def build_tree(
-    doc: Any, registry: Registry, *, file: str = "<python>", world: Any = None,
+    doc: Any,
+    registry: Registry,
+    *,
+    file: str = "<python>",
+    world: Any = None,
     conditions: ModuleType | Any = None,
 ) -> Tree:
     """Build a tree from an already parsed document (a mapping with ``skills``/``tree``)."""

@@ -28,8 +28,23 @@ class Node:
     or build :class:`Skill`/:class:`Procedure` nodes; they do not subclass Node directly."""
 
     __slots__ = (
-        "_cond_ctx", "_links", "_scope", "_writes", "children", "consts", "hold", "name",
-        "parent", "path", "post", "pre", "remap", "skill_type", "specs", "status", "values",
+        "_cond_ctx",
+        "_links",
+        "_scope",
+        "_writes",
+        "children",
+        "consts",
+        "hold",
+        "name",
+        "parent",
+        "path",
+        "post",
+        "pre",
+        "remap",
+        "skill_type",
+        "specs",
+        "status",
+        "values",
     )
 
     #: primitives push their params after the tick; compound nodes only re-read them
@@ -170,8 +185,11 @@ class Node:
                 if v is not data[key]:
                     if not check(v):
                         raise BlackboardTypeError(
-                            skill=self.path, param=local, key=key,
-                            expected=ctx.blackboard.types[key], value=v,
+                            skill=self.path,
+                            param=local,
+                            key=key,
+                            expected=ctx.blackboard.types[key],
+                            value=v,
                         )
                     data[key] = v
         elif status is RUNNING:

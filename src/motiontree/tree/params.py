@@ -69,8 +69,9 @@ def make_checker(type_name: str) -> Checker:
         "mapping": _is_mapping,
         "list": lambda v: isinstance(v, list),
         # an object param holds a world-object label (str) or id (int), or the object itself
-        "object": lambda v: (isinstance(v, str | int) and not isinstance(v, bool))
-        or hasattr(v, "label"),
+        "object": lambda v: (
+            (isinstance(v, str | int) and not isinstance(v, bool)) or hasattr(v, "label")
+        ),
         "any": lambda v: True,
     }
     inner = checks[base]

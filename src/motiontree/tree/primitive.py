@@ -58,8 +58,14 @@ class Primitive(Node):
                 f"{cls.__name__}: unknown param(s) {sorted(unknown)}; declared {sorted(declared)}"
             )
         super().__init__(
-            name or cls.__name__, params=params, remap=remap, pre=pre, post=post, hold=hold,
-            specs=cls.params, skill_type=skill_type or cls.__name__,
+            name or cls.__name__,
+            params=params,
+            remap=remap,
+            pre=pre,
+            post=post,
+            hold=hold,
+            specs=cls.params,
+            skill_type=skill_type or cls.__name__,
         )
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
@@ -113,9 +119,9 @@ def primitive(
 ) -> Callable[[TickFunction], type[Primitive]]:
     """Decorator turning a tick function ``f(node, ctx) -> Status`` into a Primitive class::
 
-        @primitive(params=[ParamSpec("flag", "bool", default=True)])
-        def CheckFlag(node, ctx):
-            return Status.SUCCESS if node["flag"] else Status.FAILURE
+    @primitive(params=[ParamSpec("flag", "bool", default=True)])
+    def CheckFlag(node, ctx):
+        return Status.SUCCESS if node["flag"] else Status.FAILURE
     """
 
     def wrap(fn: TickFunction) -> type[Primitive]:
@@ -125,8 +131,12 @@ def primitive(
         cls = type(
             name or fn.__name__,
             (Primitive,),
-            {"params": tuple(params), "on_tick": on_tick, "__doc__": fn.__doc__,
-             "__module__": fn.__module__},
+            {
+                "params": tuple(params),
+                "on_tick": on_tick,
+                "__doc__": fn.__doc__,
+                "__module__": fn.__module__,
+            },
         )
         return cls
 

@@ -38,8 +38,15 @@ class Skill(Node):
         skill_type: str | None = None,
     ) -> None:
         super().__init__(
-            name, params=params, remap=remap, pre=pre, post=post, hold=hold, specs=specs,
-            skill_type=skill_type, children=children,
+            name,
+            params=params,
+            remap=remap,
+            pre=pre,
+            post=post,
+            hold=hold,
+            specs=specs,
+            skill_type=skill_type,
+            children=children,
         )
         self.processor = processor
         processor.check_children(len(self.children))

@@ -43,8 +43,13 @@ class Tree:
     """
 
     def __init__(
-        self, root: Node, *, world: Any = None, params: Mapping[str, ParamSpec] | None = None,
-        blackboard: Blackboard | None = None, file: str = "<python>",
+        self,
+        root: Node,
+        *,
+        world: Any = None,
+        params: Mapping[str, ParamSpec] | None = None,
+        blackboard: Blackboard | None = None,
+        file: str = "<python>",
     ) -> None:
         self.root = root
         self.file = file
@@ -85,7 +90,9 @@ class Tree:
             if id(n) in seen or pth in self._nodes:
                 raise TreeDefinitionError(
                     "node used twice in the tree (a node instance may have only one parent)",
-                    file=self.file, node_path=pth, field="children",
+                    file=self.file,
+                    node_path=pth,
+                    field="children",
                 )
             seen.add(id(n))
             n.parent = p
@@ -97,8 +104,9 @@ class Tree:
                 k = counts.get(c.name, 0)
                 counts[c.name] = k + 1
                 # duplicate sibling names get an index so every path is unique and stable
-                entries.append((c, n, f"{pth}/{c.name}" if k == 0 else f"{pth}/{c.name}[{k}]",
-                                child_scope))
+                entries.append(
+                    (c, n, f"{pth}/{c.name}" if k == 0 else f"{pth}/{c.name}[{k}]", child_scope)
+                )
             stack.extend(reversed(entries))
 
     # ------------------------------------------------------------------ ticking
@@ -142,12 +150,18 @@ class Tree:
         for n in self._nodes.values():
             proc = getattr(n, "processor", None)
             yield NodeInfo(
-                path=n.path, kind=n.kind, name=n.name, skill_type=n.skill_type,
+                path=n.path,
+                kind=n.kind,
+                name=n.name,
+                skill_type=n.skill_type,
                 processor=n.processor_name,
                 processor_args=proc.args() if proc is not None else {},
-                declared_params=dict(n.specs), effective_params=n.effective_params(),
+                declared_params=dict(n.specs),
+                effective_params=n.effective_params(),
                 blackboard_keys={p: n.blackboard_key(p) for p in n.specs if p not in n.consts},
-                pre=n.pre, post=n.post, hold=n.hold,
+                pre=n.pre,
+                post=n.post,
+                hold=n.hold,
                 children=tuple(c.path for c in n.children),
             )
 
