@@ -1,14 +1,14 @@
-"""``motiontree demo``: every output lands in the out directory; the fallback works."""
+"""``motiontree demo``: every output lands in the out directory."""
 
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
 
 from motiontree.cli import main
-from motiontree.commands import demo
 
 
 def test_demo_writes_plot_tree_recording_and_summary(
@@ -34,9 +34,12 @@ def test_demo_writes_plot_tree_recording_and_summary(
         )
         == 0
     )
+    has_dot = shutil.which("dot") is not None
+    assert (out / "tree.png").exists() == has_dot  # the paper-notation picture needs Graphviz
+    captured = capsys.readouterr()
+    assert has_dot or "no tree.png" in captured.err
     for name in (
         "fig8.png",
-        "tree.png",
         "tree.dot",
         "tree.txt",
         "demo.mcap",
@@ -48,11 +51,4 @@ def test_demo_writes_plot_tree_recording_and_summary(
     assert summary["spec"]["experiment"] == "C" and summary["spec"]["direction_deg"] == 45.0
     assert "CheckCollision" in (out / "tree.txt").read_text(encoding="utf-8")
     assert "digraph" in (out / "tree.dot").read_text(encoding="utf-8")
-    assert "real-time factor" in capsys.readouterr().out
-
-
-def test_fallback_runs_the_tree_example(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert demo._fallback(tmp_path, "no mujoco") == 0
-    text = (tmp_path / "example.txt").read_text(encoding="utf-8")
-    assert "tick" in text and "active=" in text
-    assert "simulator unavailable" in capsys.readouterr().err
+    assert "real-time factor" in captured.out

@@ -2,8 +2,9 @@
 
 Writes into ``--out`` (default ``out/demo``): ``fig8.png`` (errors to the true target, force,
 active skills), ``tree.png`` / ``tree.dot`` / ``tree.txt`` (the Insert tree), ``demo.mcap``
-(the recording, readable in Foxglove), ``summary.json`` and ``summary.md``. If the
-simulator cannot be imported it runs the tree-only example instead and says so.
+(the recording, readable in Foxglove), ``summary.json`` and ``summary.md``. The tree
+picture is drawn in the paper's notation by Graphviz's ``dot``; without it the demo says so
+and leaves the ``.dot`` source and the text picture.
 """
 
 from __future__ import annotations
@@ -24,21 +25,6 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", default="out/demo", help="output directory (default out/demo)")
     add_trial_arguments(p)
     p.set_defaults(func=handler)
-
-
-def _fallback(out: Path, reason: str) -> int:
-    from motiontree.tree.examples import run_example
-
-    lines: list[str] = []
-    status = run_example(out=lines.append)
-    (out / "example.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    print("\n".join(lines))
-    print(
-        f"motiontree demo: simulator unavailable ({reason}); ran the tree example "
-        f"(root {status.value}); wrote {out / 'example.txt'}",
-        file=sys.stderr,
-    )
-    return 0
 
 
 def summary_markdown(summary: dict[str, Any], tree_text: str) -> str:
@@ -65,28 +51,28 @@ def summary_markdown(summary: dict[str, Any], tree_text: str) -> str:
 def handler(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    try:
-        from motiontree.tasks.piston.picture import render_tree_png, tree_dot, tree_text
-        from motiontree.tasks.piston.session import run_with_outputs
-    except ImportError as e:  # no MuJoCo / matplotlib / mcap: the tree-only example
-        return _fallback(out, str(e))
+    from motiontree.record.render import RenderError, render_tree
+    from motiontree.tasks.piston.picture import tree_text
+    from motiontree.tasks.piston.session import run_with_outputs
+    from motiontree.tasks.piston.tree import load_insert_tree
+
     spec = spec_from_args(args)
     if spec.direction_deg is None:
         spec = type(spec)(**{**spec.__dict__, "direction_deg": 45.0})
     result, _ = run_with_outputs(spec, record_path=out / "demo.mcap", plot_path=out / "fig8.png")
-    from motiontree.tasks.piston.tree import load_insert_tree
-
     tree = load_insert_tree(spec.experiment)
     text = tree_text(tree)
-    (out / "tree.dot").write_text(tree_dot(tree), encoding="utf-8")
     (out / "tree.txt").write_text(text, encoding="utf-8")
-    render_tree_png(tree, out / "tree.png")
+    render_tree(tree, out / "tree.dot")
+    pictures = "tree.png, tree.dot"
+    try:
+        render_tree(tree, out / "tree.png")
+    except RenderError as e:  # no Graphviz `dot`: the .dot source and text picture remain
+        print(f"motiontree demo: no tree.png: {e}", file=sys.stderr)
+        pictures = "tree.dot"
     summary = result.summary()
     (out / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
     (out / "summary.md").write_text(summary_markdown(summary, text), encoding="utf-8")
     print(summary_markdown(summary, text))
-    print(
-        f"wrote fig8.png, tree.png, tree.dot, tree.txt, demo.mcap, summary.json, summary.md "
-        f"to {out}"
-    )
+    print(f"wrote fig8.png, {pictures}, tree.txt, demo.mcap, summary.json, summary.md to {out}")
     return 0  # the demo worked even when the insertion failed: its outputs say which

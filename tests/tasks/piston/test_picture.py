@@ -1,17 +1,15 @@
-"""Tree pictures: DOT source, text picture, PNG."""
+"""The text picture of a tree."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from motiontree.tasks.piston.picture import render_tree_png, tree_dot, tree_text
+from motiontree.tasks.piston.picture import tree_text
 from motiontree.tasks.piston.tree import load_insert_tree
 
 
-def test_dot_and_text_show_every_node_and_the_conditions(tmp_path: Path) -> None:
+def test_text_shows_every_node_and_the_conditions() -> None:
     tree = load_insert_tree("C")
-    dot, text = tree_dot(tree), tree_text(tree)
-    assert dot.startswith("digraph") and dot.count("->") == len(tree.paths()) - 1
+    text = tree_text(tree)
+    assert len(text.splitlines()) == len(tree.paths())
     for name in (
         "Insert",
         "Config",
@@ -24,8 +22,6 @@ def test_dot_and_text_show_every_node_and_the_conditions(tmp_path: Path) -> None
         "Wait",
         "MotionCtrl",
     ):
-        assert name in text and name in dot
+        assert name in text
     assert "allen(gripper during target on x)" in text
     assert "$force_threshold_n" in text
-    png = render_tree_png(tree, tmp_path / "tree.png")
-    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
