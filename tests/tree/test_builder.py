@@ -74,3 +74,36 @@ def test_fuzz_only_definition_errors_escape(doc: object) -> None:
         assert e.reason and e.file == "<python>"  # a located error, never a crash
     else:
         assert tree.root.path == tree.paths()[0]
+
+
+_UNUSED_DEF_READS_TREE_PARAMS = {
+    "params": {
+        "src": {"type": "object", "default": "src"},
+        "force_threshold_n": {"type": "float", "default": 10.0},
+    },
+    "skills": {
+        "Spare": {
+            "primitive": "Counter",
+            "pre": {"property": ["src", "WrenchNorm", ">", "$force_threshold_n"]},
+        },
+    },
+    "tree": {"skill": "Counter"},
+}
+
+
+def test_unused_definition_sees_the_tree_level_params() -> None:
+    # checked as if instantiated at the root: the tree's params are in its conditions' scope
+    b = Builder("f.yaml", _lib(), None, conditions)
+    root = b.build(_UNUSED_DEF_READS_TREE_PARAMS)
+    assert b.errors == [] and root is not None and root.name == "Counter"
+
+
+def test_unused_definition_naming_an_undeclared_param_is_still_an_error() -> None:
+    doc = {
+        **_UNUSED_DEF_READS_TREE_PARAMS,
+        "skills": {"Spare": {"primitive": "Counter", "pre": {"is_grounded": "nope"}}},
+    }
+    b = Builder("f.yaml", _lib(), None, conditions)
+    b.build(doc)
+    [err] = b.errors
+    assert (err.node_path, err.field) == ("skills/Spare", "pre") and "nope" in err.reason

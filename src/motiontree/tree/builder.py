@@ -76,7 +76,10 @@ class Builder:
             return None
         root = self.node(doc["tree"], "", (), frozenset(self.tree_params), _kline(doc, "tree"))
         # definitions the tree never instantiates are still checked, so errors do not wait
-        # until someone uses them; required params cannot be judged there (no call site)
+        # until someone uses them: as if instantiated at the root, so the tree-level params
+        # are in scope (their conditions may read them); required params cannot be judged
+        # there (no call site), so every other key counts as provided
+        unused_scope = _AnyKey(self.tree_params)
         for name in self.defs:
             if name not in self.used:
                 self._skill(
@@ -84,7 +87,7 @@ class Builder:
                     _as_loc({"skill": name}, _kline(skills, name)),
                     f"skills/{name}",
                     (),
-                    _ANY_KEY,
+                    unused_scope,
                     _kline(skills, name),
                 )
         return root
@@ -586,17 +589,16 @@ class Builder:
 
 
 class _AnyKey(frozenset[str]):
-    """Stands for "every blackboard key may be provided" when a definition is checked
-    without a call site."""
+    """The scope of a definition checked without a call site: iterating it gives the keys
+    known to be in scope (the tree-level params, plus what enclosing definitions declare),
+    whose types conditions are checked against; membership says "every blackboard key may
+    be provided", so a required param is not reported missing."""
 
     def __contains__(self, key: object) -> bool:
         return True
 
     def __or__(self, other: Any) -> _AnyKey:
-        return self
-
-
-_ANY_KEY = _AnyKey()
+        return _AnyKey(frozenset(self).union(other))
 
 
 def _kline(m: Any, key: Any) -> int:

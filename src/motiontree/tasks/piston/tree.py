@@ -70,7 +70,6 @@ def insert_document(
     del kids[n:]
     if hasattr(kids, "item_lines"):  # keep the loader's line bookkeeping consistent
         kids.item_lines = kids.item_lines[:n]
-    _drop_unreachable_skills(doc)
     for key, value in (params or {}).items():
         decl = doc.get("params", {}).get(key)
         if decl is None:
@@ -82,38 +81,6 @@ def insert_document(
         else:
             doc["params"][key] = {"type": decl, "default": value}
     return doc
-
-
-def _referenced_skills(node: Any, out: set[str]) -> None:
-    """Collect the skill names a node spec instantiates (strings, ``{skill: X}``)."""
-    if isinstance(node, str):
-        out.add(node)
-    elif isinstance(node, dict):
-        if isinstance(node.get("skill"), str):
-            out.add(node["skill"])
-        for key in ("children", "child"):
-            kids = node.get(key)
-            for kid in kids if isinstance(kids, list) else [kids] if kids is not None else []:
-                _referenced_skills(kid, out)
-
-
-def _drop_unreachable_skills(doc: Any) -> None:
-    """Remove the definitions only the pruned branches used: the file stays the single
-    source, and the loader does not check definitions the experiment cannot run."""
-    skills = doc.get("skills") or {}
-    seen: set[str] = set()
-    todo: set[str] = set()
-    _referenced_skills(doc["tree"], todo)
-    while todo:
-        name = todo.pop()
-        if name in seen:
-            continue
-        seen.add(name)
-        found: set[str] = set()
-        _referenced_skills(skills.get(name), found)
-        todo |= found - seen
-    for name in [n for n in skills if n not in seen]:
-        del skills[name]
 
 
 def load_insert_tree(
