@@ -37,30 +37,38 @@ def scene() -> PistonScene:
     return PistonScene(robot="gantry")
 
 
-def test_wall_faces_are_tangent_to_the_bore_circle(scene: PistonScene) -> None:
+def _bore_piece_vertices(scene: PistonScene, i: int) -> np.ndarray:
+    """World vertices of bore piece ``i`` (MuJoCo re-centres meshes; geom pose undoes it).
+
+    Mesh vertices are stored as float32: 0.1 µm is the precision asked below (≪ clearance).
+    """
     m, d = scene.model, scene.data
-    mujoco.mj_forward(m, d)
+    g = m.geom(f"bore{i}").id
+    mesh = int(m.geom_dataid[g])
+    adr, num = int(m.mesh_vertadr[mesh]), int(m.mesh_vertnum[mesh])
+    local = np.asarray(m.mesh_vert[adr : adr + num], dtype=float)
+    return d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T
+
+
+def test_wall_faces_are_tangent_to_the_bore_circle(scene: PistonScene) -> None:
+    mujoco.mj_forward(scene.model, scene.data)
     axis = scene.true_target_position()
     p = scene.params
     for i in range(p.n_segments):
-        g = m.geom(f"wall{i}").id
-        radial = d.geom_xmat[g].reshape(3, 3)[:, 0]  # box local x is radial
-        inner = float((d.geom_xpos[g] - axis) @ radial) - m.geom_size[g][0]
-        assert inner == pytest.approx(p.bore_radius_m, abs=1e-9)
+        a = 2.0 * np.pi * i / p.n_segments
+        radial = np.array([np.cos(a), np.sin(a), 0.0])
+        inner = ((_bore_piece_vertices(scene, i) - axis) @ radial).min()
+        assert inner == pytest.approx(p.bore_radius_m, abs=1e-7)
 
 
 def test_chamfer_face_runs_from_bore_to_opening(scene: PistonScene) -> None:
-    m, d = scene.model, scene.data
-    mujoco.mj_forward(m, d)
+    mujoco.mj_forward(scene.model, scene.data)
     p = scene.params
-    g = m.geom("chamfer0").id  # at angle 0: radial = world x
-    rot = d.geom_xmat[g].reshape(3, 3)
-    normal = rot[:, 0]  # into the material
-    face_point = d.geom_xpos[g] - normal * m.geom_size[g][0]
-    axis = scene.true_target_position()
+    rel = _bore_piece_vertices(scene, 0) - scene.true_target_position()  # angle 0: r = x
     for r, z in ((p.bore_radius_m, -p.chamfer_height_m), (p.opening_radius_m, 0.0)):
-        point = axis + np.array([r, 0.0, z])
-        assert float((point - face_point) @ normal) == pytest.approx(0.0, abs=1e-9)
+        # the face's two edges at (r, z) are vertices of the piece, and nothing is above z = 0
+        assert np.min(np.hypot(rel[:, 0] - r, rel[:, 2] - z)) == pytest.approx(0.0, abs=1e-7)
+    assert rel[:, 2].max() == pytest.approx(0.0, abs=1e-7)
 
 
 def test_centred_head_fits_and_the_clearance_is_real(scene: PistonScene) -> None:

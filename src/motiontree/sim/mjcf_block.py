@@ -1,20 +1,31 @@
-"""MJCF of the motor block: a bore of convex boxes, a lead-in chamfer and the deck.
+"""MJCF of the motor block: a bore of convex segments with a lead-in chamfer, and the deck.
 
 MuJoCo collides meshes as their convex hulls, so a hollow cylinder cannot be one mesh.
-The bore is therefore a ring of ``n_segments`` boxes whose inner faces are tangent to the
+The bore is therefore a ring of ``n_segments`` pieces whose inner faces are tangent to the
 bore circle (the polygon's inscribed radius is exactly ``bore_radius_m``, so the tightest
-radial clearance is exactly ``radial_clearance_m``). A box extended sideways past its
+radial clearance is exactly ``radial_clearance_m``). Each segment is two convex pieces, in
+the block frame whose origin is the bore opening centre on the deck top:
+
+* bore piece (one mesh, placed ``n_segments`` times): wall and 45° lead-in chamfer in one
+  convex prism, cross-section (r, z) = (bore, -bore_depth) → (ring_outer, -bore_depth) →
+  (ring_outer, -h) → (bore + w, 0) → (bore, -h); the chamfer face runs from (bore, -h) to
+  (bore + w, 0), the slanted top from (bore + w, 0) to (ring_outer, -h) lies under the
+  deck ring, so nothing pokes above the deck
+* deck ring box: r ∈ [bore + w, ring_outer], z ∈ [-h, 0]
+
+plus four plates forming the rest of the square deck. A piece extended sideways past its
 polygon corner stays inside the neighbour's material (for a convex polygon a face's plane
-beyond its vertex lies outside the polygon), so the boxes may overlap freely.
+beyond its vertex lies outside it), so neighbours overlap without opening seams.
 
-Three rings, all in the block frame whose origin is the bore opening centre on the deck top:
-
-* wall: r ∈ [bore, ring_outer], z ∈ [-bore_depth, -chamfer_height]
-* chamfer: thin boxes whose inner face is the 45° lead-in from (bore, -h) to (bore + w, 0);
-  exactly as long as the face, so nothing pokes above the deck
-* deck ring: r ∈ [bore + w, ring_outer], z ∈ [-chamfer_height, 0]
-
-plus four plates forming the rest of the square deck.
+Why wall and chamfer are one prism (they were two boxes): the head, a cylinder, is collided
+with every piece near it by MuJoCo's general convex collider (there is no cylinder-box
+primitive), ~1 µs per pair whether they touch or not, and with the head in the opening
+nearly every piece passes the bounding-box tests: 128 pieces instead of 192 cut MuJoCo's
+collision time with the head in the bore by a third. The deck ring stays a separate piece
+on purpose: merged into the prism too (one piece per segment, half the cost again), the
+head rim over the deck/chamfer edge gets one contact normal (the minimal penetration,
+vertical) instead of one per face, the chamfer stops guiding the head early and Shake
+lost the bore from 3 mm in a harness test — a changed mechanism, so not done.
 """
 
 from __future__ import annotations
@@ -24,65 +35,70 @@ import math
 from motiontree.sim.params import PistonSceneParams
 
 BLOCK_CONTACT_CLASS = "block"
+BORE_SEGMENT_MESH = "bore_segment"
+SIDE_OVERLAP = 1.02
+"""Pieces are this much wider (in tan of the half angle) than their segment: no seams."""
 
 
 def _f(*values: float) -> str:
     return " ".join(f"{v:.12g}" for v in values)
 
 
-def _ring_box(
-    name: str,
-    angle: float,
-    r_mid: float,
-    z_mid: float,
-    half: tuple[float, float, float],
-    tilt: float = 0.0,
-) -> str:
-    """A box centred at radius ``r_mid`` and angle ``angle``; its local x is radial.
+def _yaw_quat(angle: float) -> tuple[float, float, float, float]:
+    return (math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2))
 
-    ``tilt`` rotates it about its tangential axis (local y) so its inner face can slope.
+
+def segment_cross_section(p: PistonSceneParams) -> list[tuple[float, float]]:
+    """The (r, z) pentagon of one bore piece (wall + chamfer), counter-clockwise."""
+    r_b, w, h = p.bore_radius_m, p.chamfer_width_m, p.chamfer_height_m
+    r_out, depth = p.ring_outer_radius_m, p.bore_depth_m
+    return [(r_b, -depth), (r_out, -depth), (r_out, -h), (r_b + w, 0.0), (r_b, -h)]
+
+
+def segment_vertices(p: PistonSceneParams) -> list[tuple[float, float, float]]:
+    """Vertices of the bore piece at angle 0 (local x radial, y tangential, z up).
+
+    Its side faces are radial planes, so the chamfer face (a trapezoid) stays planar.
     """
-    x, y = r_mid * math.cos(angle), r_mid * math.sin(angle)
-    # Compose: yaw by angle about z, then pitch by tilt about the new y axis.
-    cz, sz = math.cos(angle / 2), math.sin(angle / 2)
-    cy, sy = math.cos(tilt / 2), math.sin(tilt / 2)
-    quat = (cz * cy, -sz * sy, cz * sy, sz * cy)
+    tan_a = math.tan(math.pi / p.n_segments) * SIDE_OVERLAP
+    return [(r, s * r * tan_a, z) for r, z in segment_cross_section(p) for s in (-1.0, 1.0)]
+
+
+def block_asset_xml(p: PistonSceneParams) -> str:
+    """The ``<mesh>`` of the bore piece, for the scene's ``<asset>`` section."""
+    vertices = " ".join(_f(*v) for v in segment_vertices(p))
+    return f'<mesh name="{BORE_SEGMENT_MESH}" vertex="{vertices}"/>'
+
+
+def _deck_ring_box(name: str, angle: float, r_mid: float, half: tuple[float, ...]) -> str:
+    """A box centred at radius ``r_mid`` and angle ``angle``; its local x is radial."""
+    x, y, z = r_mid * math.cos(angle), r_mid * math.sin(angle), -half[2]
     return (
         f'<geom name="{name}" class="{BLOCK_CONTACT_CLASS}" type="box" '
-        f'pos="{_f(x, y, z_mid)}" quat="{_f(*quat)}" size="{_f(*half)}"/>'
+        f'pos="{_f(x, y, z)}" quat="{_f(*_yaw_quat(angle))}" size="{_f(*half)}"/>'
     )
 
 
 def block_body_xml(p: PistonSceneParams) -> str:
     """The ``<body name="block">`` element (static, no joint) placed at the nominal pose.
 
-    The experiment moves it to the true pose with :meth:`PistonScene.set_misalignment`.
+    Needs :func:`block_asset_xml` among the document's assets. The experiment moves the
+    block to the true pose with :meth:`PistonScene.set_misalignment`.
     """
     n = p.n_segments
-    half_angle = math.pi / n
     r_b, w, h = p.bore_radius_m, p.chamfer_width_m, p.chamfer_height_m
     r_out = p.ring_outer_radius_m
-    tan_a = math.tan(half_angle) * 1.02  # slight overlap so no seam is open
-    geoms: list[str] = []
-    wall_half = ((r_out - r_b) / 2, r_out * tan_a, (p.bore_depth_m - h) / 2)
+    tan_a = math.tan(math.pi / n) * SIDE_OVERLAP
     deck_half = ((r_out - r_b - w) / 2, r_out * tan_a, h / 2)
-    face_len = math.hypot(w, h)
-    cham_thick = max(0.002, 2.0 * face_len)
-    # Chamfer face: from (r_b, -h) to (r_b + w, 0); its outward (into-material) normal is
-    # (h, -w)/L in the (r, z) plane. The box centre sits half a thickness behind the face.
-    n_r, n_z = h / face_len, -w / face_len
-    c_r = r_b + w / 2 + n_r * cham_thick / 2
-    c_z = -h / 2 + n_z * cham_thick / 2
-    # Box local x is radial before tilt; tilting about local y by -(pi/2 - angle) puts
-    # local x along the face normal. tilt sign: positive pitch turns +x towards -z.
-    tilt = math.atan2(-n_z, n_r)
-    cham_half = (cham_thick / 2, (r_b + w) * tan_a, face_len / 2)
+    geoms: list[str] = []
     for i in range(n):
         a = 2.0 * math.pi * i / n
-        geoms.append(_ring_box(f"wall{i}", a, r_b + wall_half[0], -(h + wall_half[2]), wall_half))
-        geoms.append(_ring_box(f"deckring{i}", a, r_b + w + deck_half[0], -h / 2, deck_half))
-        geoms.append(_ring_box(f"chamfer{i}", a, c_r, c_z, cham_half, tilt))
-    s = r_out * math.cos(half_angle) / math.sqrt(2.0) * 0.999
+        geoms.append(
+            f'<geom name="bore{i}" class="{BLOCK_CONTACT_CLASS}" type="mesh" '
+            f'mesh="{BORE_SEGMENT_MESH}" quat="{_f(*_yaw_quat(a))}"/>'
+        )
+        geoms.append(_deck_ring_box(f"deckring{i}", a, r_b + w + deck_half[0], deck_half))
+    s = r_out * math.cos(math.pi / n) / math.sqrt(2.0) * 0.999
     d, t = p.deck_half_size_m, p.deck_thickness_m
     plates = [
         ((0.0, (s + d) / 2), (d, (d - s) / 2)),

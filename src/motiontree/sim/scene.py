@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from motiontree.sim.errors import ModelBuildError, SceneParameterError
-from motiontree.sim.mjcf_block import BLOCK_CONTACT_CLASS, _f, block_body_xml
+from motiontree.sim.mjcf_block import BLOCK_CONTACT_CLASS, _f, block_asset_xml, block_body_xml
 from motiontree.sim.mjcf_payload import PAYLOAD_CONTACT_CLASS, payload_xml
 from motiontree.sim.mjcf_robots import gantry_xml, iiwa_xml
 from motiontree.sim.params import PistonSceneParams, default_params
@@ -78,6 +78,9 @@ def scene_xml(params: PistonSceneParams, robot: RobotKind) -> str:
       <joint damping="0.2" armature="0.01" range="-0.5 0.5" limited="true"/>
     </default>
   </default>
+  <asset>
+    {block_asset_xml(params)}
+  </asset>
   <worldbody>
     <light pos="0.5 0 2" dir="0 0 -1"/>
     {block_body_xml(params)}
