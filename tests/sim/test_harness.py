@@ -102,3 +102,11 @@ def test_the_iiwa_shows_the_same_cases() -> None:
     wedged = _run("B", 3.0, rod=0.1, height=0.16, t=1.5, robot="iiwa")
     assert wedged.rod_wedged and not wedged.inserted
     assert -wedged.final.head_center_depth_m > 0.08
+
+
+def test_iiwa_at_its_one_ms_step_shows_the_chamfer_guide_and_the_rod_wedge() -> None:
+    aligned = _run("A", 0.8, robot="iiwa")
+    assert aligned.inserted
+    wedged = _run("B", 3.0, rod=0.1, height=0.16, t=2.0, robot="iiwa")
+    assert wedged.rod_wedged and not wedged.inserted
+    assert -wedged.final.head_center_depth_m > 0.08

@@ -7,6 +7,7 @@ import pytest
 
 from motiontree.robots.interface import Robot
 from motiontree.sim.errors import SceneParameterError
+from motiontree.sim.params import PistonSceneParams
 from motiontree.sim.piston_sim import PistonSim
 
 
@@ -28,9 +29,16 @@ def test_reset_moves_block_start_and_rod() -> None:
     np.testing.assert_allclose(truth.block_offset_m, [0.004, 0.0, 0.0])
 
 
-def test_gantry_defaults_to_one_physics_step_per_control_period() -> None:
+def test_both_robots_default_to_one_physics_step_per_control_period() -> None:
     assert PistonSim("gantry").physics_steps_per_control_step == 1
-    assert PistonSim("iiwa").physics_steps_per_control_step == 2
+    assert PistonSim("iiwa").physics_steps_per_control_step == 1
+
+
+def test_a_finer_physics_step_is_still_available() -> None:
+    sim = PistonSim("iiwa", PistonSceneParams(timestep_s=0.0005))
+    assert sim.physics_steps_per_control_step == 2
+    sim.robot.step(10)
+    assert sim.robot.state().time_s == pytest.approx(0.01)
 
 
 def test_unknown_robot_is_a_typed_error() -> None:

@@ -61,8 +61,10 @@ class PistonSceneParams:
     """
 
     # --- timing -------------------------------------------------------------------------
-    timestep_s: float = 0.0005
-    """Physics step; the robots' control period is 1 ms, so this must divide it."""
+    timestep_s: float = 0.001
+    """Physics step; the robots' control period is 1 ms, so this must divide it. One step
+    per control period for both robots (see :data:`DEFAULT_TIMESTEP_S`); 0.5 ms remains
+    available for fidelity checks."""
     control_dt_s: float = 0.001
     """Control period of the joint-torque controllers (1 kHz, as the KUKA FRI)."""
 
@@ -200,13 +202,18 @@ class PistonSceneParams:
         return round(self.control_dt_s / self.timestep_s)
 
 
-GANTRY_TIMESTEP_S = 0.001
-"""The gantry's default physics step: one step per control period keeps it >= 30x real
-time for sweeps; the iiwa keeps the finer 0.5 ms default for contact fidelity."""
+DEFAULT_TIMESTEP_S = 0.001
+"""Both robots' default physics step: one step per control period. The iiwa used 0.5 ms;
+at 1 ms (implicitfast, the same gains) it is as stable, rests at the same ~1 µm
+penetration, and the harness shows all of Fig. 7's mechanisms (A up to ~1.1-1.3 mm,
+Shake from 2-5 mm, rod wedge, retry) — at half the physics cost. What grows is the 1 kHz
+peak of impact transients (the head landing on the deck: ~1.1-1.9 kN sampled instead of
+~0.85-1.75 kN); the tick-rate force maxima stay ~80-100 N."""
+GANTRY_TIMESTEP_S = DEFAULT_TIMESTEP_S
+"""Kept for callers of the old name: the gantry's step (now the common default)."""
 
 
 def default_params(robot: str) -> PistonSceneParams:
-    """The default scene parameters for ``robot`` ("iiwa" or "gantry")."""
-    if robot == "gantry":
-        return PistonSceneParams(timestep_s=GANTRY_TIMESTEP_S)
-    return PistonSceneParams()
+    """The default scene parameters for ``robot`` ("iiwa" or "gantry"): the same for both."""
+    del robot  # both robots share the defaults; the scene validates the robot kind
+    return PistonSceneParams(timestep_s=DEFAULT_TIMESTEP_S)
