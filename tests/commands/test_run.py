@@ -40,8 +40,11 @@ def test_json_is_the_last_line_with_the_promised_keys(capsys: pytest.CaptureFixt
         "wall_time_s",
         "real_time_factor",
         "raw_step_ratio",
+        "outcome",
+        "safety_events",
     ):
         assert key in result
+    assert result["outcome"] == "ok" and result["safety_events"] == []
     assert result["success"] is True and "Push" in result["skills"]
     assert result["sim_time_s"] >= result["time_s"] > 0.0
 
@@ -74,3 +77,26 @@ def test_bad_input_is_exit_2_with_the_field_named(
 ) -> None:
     assert main([*FAST, *args]) == 2
     assert needle in capsys.readouterr().err
+
+
+def test_an_injected_fault_is_a_safety_stop_exit_3_with_the_cause(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from motiontree.record import read_samples
+
+    mcap = tmp_path / "nan.mcap"
+    args = [*FAST, "--fault", "wrench_nan", "--fault-at", "2.0", "--record", str(mcap), "--json"]
+    assert main(args) == 3
+    out, err = capsys.readouterr()
+    result = json.loads(out.strip().splitlines()[-1])
+    assert result["outcome"] == "stopped(non_finite_wrench)"
+    assert [e["kind"] for e in result["safety_events"]] == ["non_finite_wrench"]
+    assert set(result["safety_events"][0]) == {"t_s", "kind", "cause"}
+    assert "safety stop, stopped(non_finite_wrench)" in err and "NaN" in err
+    assert str(mcap) in err and "finished" in err
+    assert len(list(read_samples(mcap))) > 40  # readable; ticks of the hold included
+
+
+def test_a_bad_fault_time_is_exit_2_naming_the_field(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([*FAST, "--fault", "estop", "--fault-at", "nan"]) == 2
+    assert "fault_at_s" in capsys.readouterr().err

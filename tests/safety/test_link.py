@@ -43,3 +43,12 @@ def test_liveness_probe() -> None:
     assert link.alive()
     alive[0] = False
     assert not link.alive()
+
+
+def test_now_reads_the_controller_clock_the_link_stamps_with() -> None:
+    clock = Clock()
+    link = TreeLink(clock)
+    clock.t = 1.25
+    assert link.now() == 1.25
+    link.beat()
+    assert link.heartbeat_age_s(link.now()) == 0.0

@@ -331,3 +331,30 @@ def test_reset_refuses_a_robot_without_a_finite_pose() -> None:
     robot.position[:] = math.nan
     with pytest.raises(SafetyError, match="non-finite pose"):
         sup.reset()
+
+
+def test_the_longest_run_over_the_force_limit_is_kept() -> None:
+    sup, robot = make(force_limit_n=100.0, force_limit_samples=5)
+    for run_length in (2, 4, 1):  # impacts shorter than the 5-period window
+        robot.wrench[2] = 300.0
+        run(sup, robot, run_length)
+        robot.wrench[2] = 80.0
+        run(sup, robot, 3)
+    assert sup.outcome.ok and sup.max_over_force_periods == 4
+    robot.wrench[2] = 130.0  # a sustained overload
+    run(sup, robot, 5)
+    assert str(sup.outcome) == "stopped(force_limit)" and sup.max_over_force_periods == 5
+
+
+def test_torque_feedback_off_ignores_the_sensed_torque() -> None:
+    outputs = []
+    for feedback in (False, True):
+        robot = PointRobot()
+        robot.wrench[3:] = (0.0, 2.0, 0.0)
+        sup = Supervisor(robot, watch_tree=False, torque_feedback=feedback)
+        sup.set_config(MotionConfig(x_g=(0.5, 0.0, 0.3)))
+        run(sup, robot, 200)
+        assert sup.outcome.ok and sup.last_output is not None
+        outputs.append(sup.last_output.quaternion)
+    assert outputs[0] == pytest.approx((1.0, 0.0, 0.0, 0.0))  # the spring holds the attitude
+    assert abs(outputs[1][2]) > 1e-4  # the sensed torque turns the tool

@@ -1,7 +1,12 @@
 """``motiontree run piston``: one insertion trial in MuJoCo (experiment A, B or C).
 
 With ``--json`` the last line printed is one JSON object: success, time_s, max_force_n,
-skills, sim_time_s, wall_time_s, real_time_factor, raw_step_ratio, and more.
+skills, sim_time_s, wall_time_s, real_time_factor, raw_step_ratio, outcome ("ok" or
+"stopped(<kind>)"), safety_events ([{t_s, kind, cause}]), and more.
+
+The loop runs under the safety supervisor (docs/safety.md): Ctrl-C / SIGTERM is an e-stop
+(the robot holds, the recording is finished). ``--fault KIND --fault-at S`` injects a fault
+into the run. Exit status: 0 success, 1 failure, 2 bad input, 3 stopped by the safety layer.
 """
 
 from __future__ import annotations
@@ -93,29 +98,66 @@ def spec_from_args(args: argparse.Namespace) -> Any:
         tick_hz=args.tick_hz,
         tree_params=parse_params(args.param),
         scene=parse_params(args.scene),
+        fault=getattr(args, "fault", None),
+        fault_at_s=getattr(args, "fault_at", 1.0),
+    )
+
+
+def add_fault_arguments(p: argparse.ArgumentParser) -> None:
+    from motiontree.tasks.piston.faults import PISTON_FAULTS
+
+    p.add_argument(
+        "--fault",
+        choices=tuple(PISTON_FAULTS),
+        default=None,
+        help="inject this fault into the run (docs/safety.md, 'faults in a piston run')",
+    )
+    p.add_argument(
+        "--fault-at",
+        type=float,
+        default=1.0,
+        metavar="S",
+        help="simulated time of the fault, s (default 1)",
     )
 
 
 def register(subparsers: Any) -> None:
-    p = subparsers.add_parser("run", help="run one task trial in simulation", description=__doc__)
+    p = subparsers.add_parser(
+        "run",
+        help="run one task trial in simulation",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("task", choices=TASKS, help="the task (piston)")
     add_trial_arguments(p)
+    add_fault_arguments(p)
     p.add_argument("--plot", metavar="FILE.png", help="write a Fig. 8-style plot")
     p.add_argument("--record", metavar="FILE.mcap", help="write an MCAP recording")
     p.add_argument("--json", action="store_true", help="print the result as JSON last")
     p.set_defaults(func=handler)
 
 
+SAFETY_STOP = 3
+"""Exit status of a run the safety layer stopped (e-stop, fault)."""
+
+
 def handler(args: argparse.Namespace) -> int:
+    from motiontree.record import TerminationRequested
     from motiontree.tasks.piston.session import run_with_outputs
 
     try:
         spec = spec_from_args(args)
         spec.validate()
-        result, _ = run_with_outputs(spec, record_path=args.record, plot_path=args.plot)
+        result, _ = run_with_outputs(
+            spec, record_path=args.record, plot_path=args.plot, handle_signals=True
+        )
     except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree run: {e}", file=sys.stderr)
         return 2
+    except (TerminationRequested, KeyboardInterrupt) as e:
+        what = "interrupted" if isinstance(e, KeyboardInterrupt) else str(e) or "terminated"
+        print(f"motiontree run: {what}; outputs closed", file=sys.stderr)
+        return 130 if isinstance(e, KeyboardInterrupt) else 143
     s = result.summary()
     verdict = "SUCCESS" if result.success else "FAILURE"
     t = f"{result.time_s:.2f} s" if result.time_s is not None else "-"
@@ -131,4 +173,13 @@ def handler(args: argparse.Namespace) -> int:
     )
     if args.json:
         print(json.dumps(s))
+    if result.outcome != "ok":
+        first = result.safety_events[0] if result.safety_events else {"cause": "?", "t_s": t}
+        print(
+            f"motiontree run: safety stop, {result.outcome} at t={first['t_s']:.3f} s: "
+            f"{first['cause']} (robot held; "
+            f"{'recording ' + str(args.record) + ' finished' if args.record else 'no recording'})",
+            file=sys.stderr,
+        )
+        return SAFETY_STOP
     return 0 if result.success else 1

@@ -73,6 +73,10 @@ class TreeLink:
         self._liveness = probe
 
     # --- controller side --------------------------------------------------------------------
+    def now(self) -> float:
+        """The controller clock the link stamps with (s)."""
+        return self._clock()
+
     def alive(self) -> bool:
         """False only if a liveness probe is attached and says the tree is gone."""
         probe = self._liveness

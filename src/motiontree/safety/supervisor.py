@@ -140,6 +140,9 @@ class Supervisor:
         self._last_fresh_s = self.now()
         self._over_force = 0
         self._over_torque = 0
+        self.max_over_force_periods = 0
+        """Longest run of consecutive periods over the force limit so far (how near the
+        debounce window came to stopping: a run with a margin reads < force_limit_samples)."""
         self._anchor: Vec3 = self._trusted_p
         self._from: Vec3 = self._trusted_p
         self._hold_q: Quat = self._trusted_q
@@ -261,6 +264,8 @@ class Supervisor:
             self.max_force_n = f
         self._over_force = self._over_force + 1 if f > lim.force_limit_n else 0
         self._over_torque = self._over_torque + 1 if t > lim.torque_limit_nm else 0
+        if self._over_force > self.max_over_force_periods:
+            self.max_over_force_periods = self._over_force
         if self._over_force >= lim.force_limit_samples:
             self._fault(
                 now,

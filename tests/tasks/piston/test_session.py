@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from motiontree.tasks.piston.experiment import TrialSpec
+from motiontree.record.trace import TickSample
+from motiontree.tasks.piston.experiment import HOLD_AFTER_STOP_S, TrialSpec
 from motiontree.tasks.piston.session import run_with_outputs
 
 pytest.importorskip("mujoco")
@@ -22,3 +23,28 @@ def test_one_sample_per_tick_and_no_files_unless_asked(
     )
     assert [round(s.t_s, 6) for s in samples] == [round(0.05 * k, 6) for k in range(11)]
     assert not result.success and list(tmp_path.iterdir()) == []
+
+
+def test_ctrl_c_mid_run_is_an_estop_and_the_recording_is_finished(tmp_path: Path) -> None:
+    import signal
+
+    from motiontree.record import read_samples
+
+    def interrupt_at_1_s(sample: TickSample) -> None:
+        if abs(sample.t_s - 1.0) < 1e-6:
+            signal.raise_signal(signal.SIGINT)  # what Ctrl-C in the terminal does
+
+    previous = signal.getsignal(signal.SIGINT)
+    spec = TrialSpec(experiment="A", misalignment_mm=0.5, seed=2, robot="gantry", time_limit_s=5)
+    mcap = tmp_path / "run.mcap"
+    result, samples = run_with_outputs(
+        spec, record_path=mcap, raw_replay=False, handle_signals=True, on_sample=interrupt_at_1_s
+    )
+    assert signal.getsignal(signal.SIGINT) is previous  # handlers restored
+    assert result.outcome == "stopped(estop)"
+    assert result.safety_events[0]["cause"] == "emergency stop: SIGINT received"
+    assert 1.0 < result.safety_events[0]["t_s"] <= 1.002
+    assert result.sim_time_s == pytest.approx(1.05 + HOLD_AFTER_STOP_S, abs=1e-6)
+    recorded = list(read_samples(mcap))  # footer written: the file reads back whole
+    assert [s.t_s for s in recorded] == [s.t_s for s in samples]
+    assert recorded[-1].t_s == pytest.approx(result.sim_time_s)

@@ -9,9 +9,10 @@ See docs/piston.md. The simulator is imported only when a trial is built, so the
 primitives and the world model work without MuJoCo.
 """
 
-from motiontree.tasks.piston.controller import ControllerSide
 from motiontree.tasks.piston.errors import ExperimentSpecError, PistonTaskError, SkillConfigError
 from motiontree.tasks.piston.experiment import Trial, TrialResult, TrialSpec, run_trial
+from motiontree.tasks.piston.faults import PISTON_FAULTS
+from motiontree.tasks.piston.limits import piston_safety_limits
 from motiontree.tasks.piston.primitives import (
     ConfigMotion,
     ConfigSink,
@@ -31,10 +32,10 @@ from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
 __all__ = [
     "EXPERIMENTS",
     "INSERT_TREE_PATH",
+    "PISTON_FAULTS",
     "SKILL_NAMES",
     "ConfigMotion",
     "ConfigSink",
-    "ControllerSide",
     "ExperimentSpecError",
     "InsertGeometry",
     "MotionCtrl",
@@ -48,5 +49,6 @@ __all__ = [
     "insert_document",
     "load_insert_tree",
     "piston_registry",
+    "piston_safety_limits",
     "run_trial",
 ]

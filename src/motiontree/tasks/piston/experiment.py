@@ -26,8 +26,11 @@ from typing import Any
 import numpy as np
 
 from motiontree.motion import Platform
-from motiontree.tasks.piston.controller import ControllerSide
+from motiontree.robots.interface import Robot, RobotState
+from motiontree.safety import SENSOR_FAULTS, FaultyRobot, Supervisor, TreeGuard
 from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.tasks.piston.faults import FaultySink, check_fault, raise_estop, signals_to_estop
+from motiontree.tasks.piston.limits import piston_safety_limits
 from motiontree.tasks.piston.tree import SKILL_NAMES, check_experiment, load_insert_tree
 from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
 from motiontree.tree import Tree, TreeEvent
@@ -35,6 +38,8 @@ from motiontree.tree.status import RUNNING
 
 ROBOTS = ("iiwa", "gantry")
 SUCCESS_DEPTH_M = 0.020
+HOLD_AFTER_STOP_S = 0.5
+"""After a safety stop the run goes on this long in the safe hold (recorded), then ends."""
 
 
 @dataclass(frozen=True)
@@ -60,6 +65,10 @@ class TrialSpec:
     """Overrides of :class:`motiontree.sim.params.PistonSceneParams` fields (documented
     dimensions, e.g. ``{"chamfer_width_m": 0.0005}``) on top of the robot's defaults."""
     torque_feedback: bool = False
+    fault: str | None = None
+    """A fault to inject (:data:`motiontree.tasks.piston.faults.PISTON_FAULTS`), or None."""
+    fault_at_s: float = 1.0
+    """Simulated time of the injected fault, s."""
 
     def validate(self) -> None:
         check_experiment(self.experiment)
@@ -78,6 +87,9 @@ class TrialSpec:
         ]
         if self.direction_deg is not None and not math.isfinite(self.direction_deg):
             checks.append(("direction_deg", False, "must be finite"))
+        bad_fault = check_fault(self.fault, self.fault_at_s)
+        if bad_fault is not None:
+            checks.append((bad_fault[0], False, bad_fault[1]))
         for name, ok, reason in checks:
             if not ok:
                 raise ExperimentSpecError(name, reason)
@@ -110,6 +122,13 @@ class TrialResult:
     final_head_depth_m: float
     rod_block_contact: bool
     """The rod or big end touched the block at some tick."""
+    outcome: str = "ok"
+    """The safety layer's verdict: ``ok``, or ``stopped(<kind>)`` of the first fault."""
+    safety_events: list[dict[str, Any]] = field(default_factory=list)
+    """Every logged fault: ``{"t_s", "kind", "cause"}`` (controller clock)."""
+    max_over_force_periods: int = 0
+    """Longest run of consecutive 1 kHz periods over the force limit (the stop needs
+    :data:`~motiontree.tasks.piston.limits.DEBOUNCE_PERIODS`)."""
 
     def summary(self) -> dict[str, Any]:
         """The JSON object ``motiontree run --json`` prints."""
@@ -130,6 +149,8 @@ class TrialResult:
             if d[k] is not None:
                 d[k] = round(float(d[k]), 4)
         d["misalignment_m"] = [round(v, 6) for v in self.misalignment_m]
+        for e in d["safety_events"]:
+            e["t_s"] = round(float(e["t_s"]), 4)
         return d
 
 
@@ -141,7 +162,15 @@ SampleSink = Callable[[Any], None]
 
 
 class Trial:
-    """A built trial: scene, robot, controller, world model, tree. :meth:`run` runs it."""
+    """A built trial: scene, robot, safety supervisor, world model, tree; :meth:`run` runs it.
+
+    The closed loop is the safety layer's (docs/safety.md): MotionCtrl publishes to the
+    :class:`~motiontree.safety.Supervisor`'s :class:`~motiontree.safety.TreeLink`, the tree
+    is ticked through a :class:`~motiontree.safety.TreeGuard`, and every 1 kHz period is a
+    ``Supervisor.step`` (guards + MG + reference) and one robot step. ``sim_robot`` is the
+    simulated robot; ``robot`` is what the controller reads (the same object, or a
+    :class:`~motiontree.safety.FaultyRobot` over it when a sensor fault is injected).
+    """
 
     def __init__(self, spec: TrialSpec, *, scene_params: Any = None) -> None:
         spec.validate()
@@ -175,19 +204,35 @@ class Trial:
         tx, ty, tz = self.target_estimate
         start = np.array([tx + radius * math.cos(phi), ty + radius * math.sin(phi), tz + height])
         cls = IiwaSim if spec.robot == "iiwa" else GantrySim
-        self.robot = cls(self.scene, start_position=start)
-        self.robot.reset(start)
+        self.sim_robot = cls(self.scene, start_position=start)
+        self.sim_robot.reset(start)
+        self.robot: Robot = self.sim_robot
+        if spec.fault in SENSOR_FAULTS:
+            faulty = FaultyRobot(self.sim_robot)
+            faulty.inject(spec.fault, spec.fault_at_s)  # robot time = controller clock
+            self.robot = faulty
         self.geometry = InsertGeometry.from_scene(self.scene.params)
         self.task_world = TaskWorld(self.geometry, self.target_estimate)
-        self.controller = ControllerSide(
-            self.robot, Platform(), torque_feedback=spec.torque_feedback
+        self.supervisor = Supervisor(
+            self.robot,
+            Platform(),
+            piston_safety_limits(spec.tick_hz),
+            torque_feedback=spec.torque_feedback,
         )
-        params = {"sink": self.controller, **dict(spec.tree_params)}
+        link = self.supervisor.link
+        sink: Any = link
+        if spec.fault in ("primitive_raise", "force_spike"):
+            sink = FaultySink(link, spec.fault, spec.fault_at_s)
+        params = {"sink": sink, **dict(spec.tree_params)}
         self.tree: Tree = load_insert_tree(
             spec.experiment, world=self.task_world.world, params=params
         )
+        self.guard = TreeGuard(self.tree, link)
         self.activations: dict[str, int] = {}
         self.control_log: Any = None
+        self.control_steps = 0
+        self.stop_t_s: float | None = None
+        """Simulated time the safety stop was noticed at a tick (None: no stop)."""
         self.tree.add_listener(self._on_event)
 
     def _on_event(self, ev: TreeEvent) -> None:
@@ -207,16 +252,20 @@ class Trial:
         on_sample: SampleSink | None = None,
         raw_replay: bool = True,
         settle_after_success_s: float = 0.5,
+        handle_signals: bool = False,
     ) -> TrialResult:
-        """Tick until success (+ ``settle_after_success_s``) or the time limit.
+        """Tick until success (+ ``settle_after_success_s``), the time limit, or
+        :data:`HOLD_AFTER_STOP_S` after a safety stop.
 
         ``raw_replay`` measures ``raw_step_ratio`` by replaying the run's joint torques with
         raw ``mj_step`` afterwards (:mod:`motiontree.tasks.piston.replay`); it costs about
         the physics time of the run again, so sweeps turn it off (ratio reported as 0).
+        ``handle_signals`` (main thread only) turns SIGINT / SIGTERM / SIGUSR1 during the run
+        into an e-stop: the robot holds, the run ends normally and says ``stopped(estop)``.
         """
         from motiontree.tasks.piston.samples import make_sample
 
-        spec, robot, ctrl, tw = self.spec, self.robot, self.controller, self.task_world
+        spec, robot, sup = self.spec, self.robot, self.supervisor
         steps_per_tick = max(1, round(1.0 / (spec.tick_hz * robot.control_dt_s)))
         order: list[str] = []
         success_t: float | None = None
@@ -227,44 +276,102 @@ class Trial:
             from motiontree.tasks.piston.replay import ControlLog
 
             log = ControlLog(self.scene, round(spec.time_limit_s / robot.control_dt_s) + 1)
-            ctrl.on_step = log.log
         self.control_log = log
+        hook = log.log if log is not None else None
+        stall_at = spec.fault_at_s if spec.fault == "tree_stall" else math.inf
         wall0 = time.perf_counter()
         t = 0.0
-        while True:
-            s = robot.state()
-            t = float(s.time_s)
-            fnorm = s.force_norm_n
-            tick_fmax = max(tick_fmax, fnorm)
-            tw.sync(
-                position=s.position.tolist(), quaternion=s.quaternion.tolist(), force_norm_n=fnorm
-            )
-            self.tree.tick(t)
-            for name in self.activations:
-                if name not in order:
-                    order.append(name)
-            truth = self.scene.truth()
-            rod_contact = rod_contact or truth.rod_block_contact
-            if success_t is None and truth.head_depth_m >= SUCCESS_DEPTH_M:
-                success_t = t
-            if on_sample is not None:
-                on_sample(make_sample(self, s, truth))
-            if t >= spec.time_limit_s - 1e-9:
-                break
-            if success_t is not None and t - success_t >= settle_after_success_s:
-                break
-            ctrl.run(steps_per_tick)
+        with signals_to_estop(sup, handle_signals):
+            while True:
+                t, s, usable = self._sense()
+                good = s if usable else None
+                if good is not None:
+                    tick_fmax = max(tick_fmax, good.force_norm_n)
+                if sup.stopped and self.stop_t_s is None:
+                    self._stop(t)
+                if self.stop_t_s is None and good is not None and t < stall_at:
+                    self.task_world.sync(
+                        position=good.position.tolist(),
+                        quaternion=good.quaternion.tolist(),
+                        force_norm_n=good.force_norm_n,
+                    )
+                    self.guard.tick(t)
+                for name in self.activations:
+                    if name not in order:
+                        order.append(name)
+                truth = self.scene.truth()
+                rod_contact = rod_contact or truth.rod_block_contact
+                if success_t is None and truth.head_depth_m >= SUCCESS_DEPTH_M:
+                    success_t = t
+                if on_sample is not None and s is not None:
+                    on_sample(make_sample(self, s, truth))
+                if t >= spec.time_limit_s - 1e-9:
+                    break
+                if success_t is not None and t - success_t >= settle_after_success_s:
+                    break
+                if self.stop_t_s is not None and t - self.stop_t_s >= HOLD_AFTER_STOP_S - 1e-9:
+                    break
+                self._control(steps_per_tick, hook)
         wall = time.perf_counter() - wall0
-        ctrl.on_step = None
+        return self._result(t, wall, success_t, order, tick_fmax, rod_contact, log)
+
+    def _sense(self) -> tuple[float, RobotState | None, bool]:
+        """(simulated time, what the controller reads, whether the tree may use it) at a
+        tick. The reading is None when it raised; it is not usable when not finite — the
+        supervisor stops on it, the tree does not see it, the recording does."""
+        if self.robot is self.sim_robot:  # no injected sensor fault: one read
+            s = self.sim_robot.state()
+            return float(s.time_s), s, True
+        t = float(self.sim_robot.state().time_s)
+        try:
+            s = self.robot.state()
+        except Exception:  # a sensor_raise fault: the supervisor logs it
+            return t, None, False
+        values = s.position.tolist() + s.quaternion.tolist() + s.wrench.tolist()
+        return t, s, math.isfinite(sum(values))
+
+    def _stop(self, t: float) -> None:
+        """The supervisor stopped the robot: halt the tree (no more ticks, its primitives
+        end), keep recording the hold."""
+        self.stop_t_s = t
+        if not self.guard.failed:  # a failed guard has halted the tree already
+            self.tree.halt()
+
+    def _control(self, n_steps: int, hook: Callable[[], None] | None) -> None:
+        """``n_steps`` control periods: supervisor (guards + MG + reference), robot step."""
+        sup, robot = self.supervisor, self.robot
+        spec = self.spec
+        estop_at = spec.fault_at_s if spec.fault == "estop" else math.inf
+        for _ in range(n_steps):
+            if sup.now() >= estop_at and not sup.stopped:
+                raise_estop(sup)
+                estop_at = math.inf
+            sup.step()
+            robot.step(1)
+            if hook is not None:
+                hook()
+        self.control_steps += n_steps
+
+    def _result(
+        self,
+        t: float,
+        wall: float,
+        success_t: float | None,
+        order: list[str],
+        tick_fmax: float,
+        rod_contact: bool,
+        log: Any,
+    ) -> TrialResult:
+        sup = self.supervisor
         substeps = self.scene.params.substeps
-        loop_rate = ctrl.steps * substeps / wall if wall > 0 else 0.0
+        loop_rate = self.control_steps * substeps / wall if wall > 0 else 0.0
         raw = log.replay_steps_per_s() if log is not None else 0.0
         final = self.scene.truth()
         return TrialResult(
-            spec=asdict(spec),
+            spec=asdict(self.spec),
             success=success_t is not None,
             time_s=success_t,
-            max_force_n=ctrl.max_force_n,
+            max_force_n=sup.max_force_n,
             max_force_tick_n=tick_fmax,
             max_contact_force_n=final.max_contact_force_n,
             skills=order,
@@ -278,6 +385,9 @@ class Trial:
             misalignment_m=self.misalignment_m,
             final_head_depth_m=final.head_depth_m,
             rod_block_contact=rod_contact,
+            outcome=str(sup.outcome),
+            safety_events=[{"t_s": e.t_s, "kind": e.kind, "cause": e.cause} for e in sup.events],
+            max_over_force_periods=sup.max_over_force_periods,
         )
 
 

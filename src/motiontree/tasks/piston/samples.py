@@ -50,19 +50,21 @@ def _t3(v: Any) -> tuple[float, float, float]:
 
 def make_sample(trial: Trial, state: RobotState, truth: Truth) -> TickSample:
     """The sample of the tick just done."""
-    ctrl, tree = trial.controller, trial.tree
-    out = ctrl.last_output
+    sup, tree = trial.supervisor, trial.tree
+    link = sup.link
+    out = sup.last_output
     ref = out.position if out is not None else state.position.tolist()
     w = state.wrench.tolist()
     q = state.quaternion.tolist()
     err = truth.head_position - truth.target_position
+    sp = link.superposition
     return TickSample(
         t_s=float(state.time_s),
         statuses={p: s.name for p, s in tree.status_snapshot().items()},
         active=trial.active_skills(),
         blackboard=blackboard_json(tree.blackboard.data),
-        motion_config=ctrl.config.as_dict() if ctrl.config is not None else {},
-        conflicts=tuple(conflict_text(c) for c in ctrl.conflicts),
+        motion_config=link.config.as_dict() if link.config is not None else {},
+        conflicts=tuple(conflict_text(c) for c in sp.conflicts) if sp is not None else (),
         position=_t3(state.position.tolist()),
         quaternion=(float(q[0]), float(q[1]), float(q[2]), float(q[3])),
         wrench=(w[0], w[1], w[2], w[3], w[4], w[5]),

@@ -3,10 +3,20 @@
 Used by ``motiontree run piston`` and ``motiontree demo``. Samples are collected every tree
 tick; the recorder (when asked for) gets each one as it is made, so a crash loses at most
 the recorder's flush interval.
+
+With ``handle_signals`` (the CLI) Ctrl-C, SIGTERM or SIGUSR1 during the trial is an e-stop:
+the supervisor holds the robot, the run records the hold for
+:data:`~motiontree.tasks.piston.experiment.HOLD_AFTER_STOP_S` and ends with outcome
+``stopped(estop)``, and the recording is finished normally. A signal outside the trial
+(while the file is opened or the plot drawn) raises
+:class:`~motiontree.record.TerminationRequested` via ``terminate_gracefully``, and the
+recorder's context manager still writes the footer. A second Ctrl-C raises
+``KeyboardInterrupt`` (same clean close).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -21,12 +31,21 @@ def run_with_outputs(
     plot_path: str | Path | None = None,
     scene_params: Any = None,
     raw_replay: bool = True,
+    handle_signals: bool = False,
+    on_sample: Callable[[TickSample], None] | None = None,
 ) -> tuple[TrialResult, list[TickSample]]:
-    """Run ``spec``; write the recording / plot when paths are given."""
+    """Run ``spec``; write the recording / plot when paths are given. ``on_sample`` is
+    called with each sample after it is kept (and recorded)."""
     trial = Trial(spec, scene_params=scene_params)
     samples: list[TickSample] = []
     if record_path is None:
-        result = trial.run(on_sample=samples.append, raw_replay=raw_replay)
+
+        def keep(sample: TickSample) -> None:
+            samples.append(sample)
+            if on_sample is not None:
+                on_sample(sample)
+
+        result = trial.run(on_sample=keep, raw_replay=raw_replay, handle_signals=handle_signals)
     else:
         from motiontree.record import McapRecorder, terminate_gracefully
 
@@ -36,20 +55,24 @@ def run_with_outputs(
             "robot": spec.robot,
             "seed": str(spec.seed),
             "misalignment_mm": str(spec.misalignment_mm),
+            "fault": f"{spec.fault} at {spec.fault_at_s:g} s" if spec.fault else "none",
         }
         with terminate_gracefully(), McapRecorder(record_path, metadata=meta) as rec:
 
             def sink(sample: TickSample) -> None:
                 samples.append(sample)
                 rec.write(sample)
+                if on_sample is not None:
+                    on_sample(sample)
 
-            result = trial.run(on_sample=sink, raw_replay=raw_replay)
+            result = trial.run(on_sample=sink, raw_replay=raw_replay, handle_signals=handle_signals)
     if plot_path is not None:
         from motiontree.record import plot_fig8
 
         title = (
             f"experiment {spec.experiment}, {spec.misalignment_mm:g} mm, {spec.robot}, "
             f"seed {spec.seed}: {'success' if result.success else 'failure'}"
+            + ("" if result.outcome == "ok" else f", {result.outcome}")
         )
         threshold = float(trial.tree.blackboard.data.get("force_threshold_n") or 10.0)
         plot_fig8(samples, plot_path, title=title, force_limit_n=threshold)
