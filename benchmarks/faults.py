@@ -3,7 +3,8 @@
 Not a test. First the per-period cost of ``Supervisor.step`` (state checks + MG step +
 reference) against the bare loop it replaces (MG step + reference), both on a GantrySim
 pressing 80 N (physics excluded: ``robot.step`` is not timed), then every fault case of
-docs/safety.md via ``motiontree faults`` (one line per case), and as its LAST line
+docs/safety.md via ``motiontree faults --piston`` (one line per case: the drills, then every
+piston fault injected into a real insertion run), and as its LAST line
 ``faults_survived=<n>/<total>``. Arguments are passed on to ``motiontree faults``.
 """
 
@@ -76,4 +77,4 @@ if __name__ == "__main__":
         f"loop_step_bare_us={bare:.1f} loop_step_supervised_us={sup:.1f} "
         f"safety_overhead_us={sup - bare:.1f}"
     )
-    sys.exit(main(["faults", *sys.argv[1:]]))
+    sys.exit(main(["faults", "--piston", *sys.argv[1:]]))

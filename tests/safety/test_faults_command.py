@@ -33,3 +33,15 @@ def test_plan_covers_every_case_per_robot_and_both_scenarios_on_request() -> Non
     assert len(everything) == 17  # force_spike has no free-space variant
     assert ("gantry", "force_spike", None) in everything
     assert _plan(args(robot="iiwa", scenario="free", case=["force_spike"])) == []
+
+
+def test_piston_cases_run_after_the_drills_and_count(capsys: pytest.CaptureFixture[str]) -> None:
+    from motiontree.tasks.piston.faults import PISTON_FAULTS
+
+    status = main(["faults", "--robot", "gantry", "--case", "estop", "--piston"])
+    lines = capsys.readouterr().out.strip().splitlines()
+    n = 1 + len(PISTON_FAULTS)
+    assert status == 0 and lines[-1] == f"faults_survived={n}/{n}"
+    piston = [line for line in lines if line.startswith("piston:")]
+    assert [line.split()[0] for line in piston] == [f"piston:{k}" for k in PISTON_FAULTS]
+    assert all("survived=yes" in line and "robot=gantry" in line for line in piston)

@@ -358,3 +358,16 @@ def test_torque_feedback_off_ignores_the_sensed_torque() -> None:
         outputs.append(sup.last_output.quaternion)
     assert outputs[0] == pytest.approx((1.0, 0.0, 0.0, 0.0))  # the spring holds the attitude
     assert abs(outputs[1][2]) > 1e-4  # the sensed torque turns the tool
+
+
+def test_hold_anchor_is_the_last_trusted_position_once_stopped() -> None:
+    sup, robot = make()
+    run(sup, robot, 50)
+    assert sup.hold_anchor is None  # nothing stopped
+    trusted = tuple(robot.position)
+    sup.step()  # the last good sample: read at ``trusted``
+    robot.step(1)
+    robot.wrench[2] = math.nan
+    sup.step()
+    assert sup.stopped and sup.hold_anchor == pytest.approx(trusted)
+    assert tuple(robot.position) != pytest.approx(trusted)  # the robot had moved on since

@@ -5,6 +5,9 @@ generator under the safety Supervisor — pressing 80 N on the engine block's de
 freely — injects one fault (NaN/inf wrench, NaN pose, sensor dropout, a primitive raising,
 a stalled or dead tree, an e-stop by SIGUSR1, a force spike) and measures from the
 simulator's ground truth: stopped?, time to rest, max contact force, event logged.
+With ``--piston`` every piston fault (``motiontree run piston --fault KIND``) is also
+injected mid-push into a real insertion run (experiment A, 2.5 mm) and judged: the right
+stop, detected in time, push relieved, tool held within 2 mm of where it was.
 One line per case; the last line is ``faults_survived=<n>/<total>``.
 Exit status: 0 every case survived, 1 otherwise.
 """
@@ -34,6 +37,11 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--case", action="append", choices=sorted(CASES), help="only these cases")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--piston",
+        action="store_true",
+        help="also inject every piston fault into a real insertion run (per robot)",
+    )
     p.set_defaults(func=run)
 
 
@@ -64,5 +72,16 @@ def run(args: argparse.Namespace) -> int:
         total += 1
         survived += r.survived
         print(r.line(), flush=True)
+    if getattr(args, "piston", False):
+        from motiontree.tasks.piston.fault_runs import run_piston_fault
+        from motiontree.tasks.piston.faults import PISTON_FAULTS
+
+        robots = ("gantry", "iiwa") if args.robot == "both" else (args.robot,)
+        for robot in robots:
+            for kind in PISTON_FAULTS:
+                p = run_piston_fault(kind, robot=robot)
+                total += 1
+                survived += p.survived
+                print(p.line(), flush=True)
     print(f"faults_survived={survived}/{total}")
     return 0 if survived == total else 1

@@ -151,6 +151,12 @@ class Supervisor:
     def stopped(self) -> bool:
         return self.outcome.stopped
 
+    @property
+    def hold_anchor(self) -> Vec3 | None:
+        """Where the safe hold brings the robot to rest (the last trusted measured
+        position at the fault), or None while nothing is stopped."""
+        return self._anchor if self.stopped else None
+
     # --- inputs from outside ----------------------------------------------------------------
     def estop(self, cause: str = "emergency stop requested (API)") -> None:
         """Request an emergency stop; safe from any thread or a signal handler (one

@@ -1,18 +1,21 @@
 """The safety limits of a piston run: numbers measured on the task, not guessed.
 
 The insertion is a contact task with a swinging rod: when the head lands on the deck, the
-chamfer or the bore wall, the 1 kHz F/T reading shows 0.5–1.1 kN impact spikes (up to
-~1.1 kN measured on both robots) that last one or two control periods, and the torque
-reading likewise peaks at 15–48 N m for a single period. The push itself is 80 N
-(c_F3 = −80 N) with Shake's ±10 N circle on top (|F| ≈ 81 N). Measured over 13 seeded
-trials of A, B and C, 0–4.5 mm (gantry and iiwa): the sensed force never stayed above
-120 N for more than 3 consecutive periods, nor above 150 N for more than 2; the torque
-never stayed above 5 N m for more than 1 (docs/piston.md, "Safety limits").
+chamfer or the bore wall, the 1 kHz F/T reading shows impact spikes of 0.5–1.1 kN on the
+gantry and up to ~2.2 kN on the iiwa (since its physics steps at 1 ms) that last one to a
+few control periods, and the torque reading peaks at 15–48 N m for single periods. The
+push itself is 80 N (c_F3 = −80 N) with Shake's ±10 N circle on top (|F| ≈ 81 N).
+Measured over 13 gantry and 9 iiwa seeded trials of A, B and C, 0–4.5 mm, and the 45
+trials of ``table2 --trials 5 --robot gantry``: the sensed force never stayed above 120 N
+for more than 4 consecutive periods (gantry: 3; the table2 grid: 2); the torque never
+stayed above 5 N m for more than 1 (docs/piston.md, "Safety limits").
 
 So the run keeps the supervisor's force limit of 120 N — 40 N over the push, below the
 MG's F_max = 150 N so that a saturated MG pushing on something trips it — and widens only
-the debounce window, to 10 periods (10 ms): an impact spike rides through (3 ms measured,
-more than 3x margin), a sustained overload stops the robot within 10 ms. Torque likewise.
+the debounce window, to 10 periods (10 ms): an impact rides through (4 ms measured at
+worst, 2.5x margin), a sustained overload stops the robot within 10 ms. Torque likewise.
+``TrialResult.max_over_force_periods`` reports every run's longest run over the limit, so
+the margin is visible in every result.
 """
 
 from __future__ import annotations
