@@ -31,13 +31,15 @@ def _loop(sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int) -> fl
     dt = robot.control_dt_s
     w = 2.0 * math.pi * 0.5
     probe = RawStepProbe(sim, window_steps=steps)
+    cx, cy, cz = centre.tolist()
     for k in range(steps):
         robot.state()
         t = k * dt
         c, s = math.cos(w * t), math.sin(w * t)
-        ref = Reference(
-            position=centre + np.array([radius_m * (c - 1.0), radius_m * s, 0.0]),
-            linear_velocity=np.array([-radius_m * w * s, radius_m * w * c, 0.0]),
+        # the stand-in MG emits plain floats, as the real one does
+        ref = Reference.from_floats(
+            (cx + radius_m * (c - 1.0), cy + radius_m * s, cz),
+            linear_velocity=(-radius_m * w * s, radius_m * w * c, 0.0),
         )
         robot.command(ref)
         robot.step(1)

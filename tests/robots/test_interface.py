@@ -73,3 +73,35 @@ def test_default_orientation_and_twist_are_shared_read_only() -> None:
         ref.quaternion[0] = 0.0
     with pytest.raises(ValueError):
         ref.linear_velocity[0] = 1.0
+
+
+@given(
+    st.lists(finite, min_size=3, max_size=3),
+    st.lists(finite, min_size=4, max_size=4).filter(lambda q: sum(x * x for x in q) > 1e-6),
+    st.lists(finite, min_size=3, max_size=3),
+    st.lists(finite, min_size=3, max_size=3),
+)
+def test_from_floats_is_the_constructor_without_its_copies(
+    p: list[float], q: list[float], v: list[float], w: list[float]
+) -> None:
+    fast = Reference.from_floats(tuple(p), tuple(q), tuple(v), tuple(w))
+    slow = Reference(np.array(p), np.array(q), np.array(v), np.array(w))
+    for name in ("position", "quaternion", "linear_velocity", "angular_velocity"):
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"position": (0.0, 0.0)}, "position"),
+        ({"position": (0.0, math.nan, 0.0)}, "position"),
+        ({"position": (0.0, 0.0, 0.0), "quaternion": (0.0, 0.0, 0.0, 0.0)}, "quaternion"),
+        ({"position": (0.0, 0.0, 0.0), "linear_velocity": (math.inf, 0, 0)}, "linear_velocity"),
+        ({"position": (0.0, 0.0, 0.0), "angular_velocity": (0, 0)}, "angular_velocity"),
+        ({"position": (0.0, 0.0, 0.0), "angular_velocity": (0.0, "x", 0.0)}, "angular_velocity"),
+    ],
+)
+def test_from_floats_names_the_bad_field(kwargs: dict[str, object], field: str) -> None:
+    with pytest.raises(ReferenceError) as info:
+        Reference.from_floats(**kwargs)  # type: ignore[arg-type]
+    assert info.value.field == field
