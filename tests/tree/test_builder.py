@@ -107,3 +107,42 @@ def test_unused_definition_naming_an_undeclared_param_is_still_an_error() -> Non
     b.build(doc)
     [err] = b.errors
     assert (err.node_path, err.field) == ("skills/Spare", "pre") and "nope" in err.reason
+
+
+def test_unused_compound_definition_passes_its_params_to_its_children() -> None:
+    # Inner is only used inside Outer (itself unused): it is checked there, where Outer's
+    # ``sensor`` param is in scope, not on its own where it would be unknown
+    doc = {
+        "params": {"force_threshold_n": {"type": "float", "default": 10.0}},
+        "skills": {
+            "Inner": {
+                "primitive": "Counter",
+                "pre": {"property": ["sensor", "WrenchNorm", ">", "$force_threshold_n"]},
+            },
+            "Outer": {
+                "params": {"sensor": {"type": "object", "default": "src"}},
+                "processor": "Sequence",
+                "children": ["Inner"],
+            },
+        },
+        "tree": {"skill": "Counter"},
+    }
+    b = Builder("f.yaml", _lib(), None, conditions)
+    b.build(doc)
+    assert b.errors == []
+    doc["skills"]["Inner"]["pre"] = {"is_grounded": "nope"}  # type: ignore[index]
+    b = Builder("f.yaml", _lib(), None, conditions)
+    b.build(doc)
+    [err] = b.errors  # still checked, once, in its place inside Outer
+    assert err.node_path == "skills/Outer/Inner" and "nope" in err.reason
+
+
+def test_a_node_name_must_be_a_non_empty_string() -> None:
+    for bad in ({"a": "b"}, 3, ""):
+        b = Builder("f.yaml", _lib(), None, conditions)
+        b.build({"tree": {"skill": "Counter", "name": bad}})
+        [err] = b.errors
+        assert (err.node_path, err.field) == (
+            "Counter",
+            "name",
+        ) and "non-empty string" in err.reason

@@ -80,7 +80,13 @@ class Builder:
         # are in scope (their conditions may read them); required params cannot be judged
         # there (no call site), so every other key counts as provided
         unused_scope = _AnyKey(self.tree_params)
-        for name in self.defs:
+        unused = [n for n in self.defs if n not in self.used]
+        nested: set[str] = set()
+        for n in unused:
+            _skill_refs(self.defs[n], nested)
+        # outermost first: a definition used only inside another unused one is then checked
+        # in its place, with the enclosing definition's params in scope too
+        for name in [n for n in unused if n not in nested] + [n for n in unused if n in nested]:
             if name not in self.used:
                 self._skill(
                     name,
@@ -189,7 +195,16 @@ class Builder:
             return None
         form = forms[0]
         label = spec.get(form)
-        name = str(spec.get("name") or label)
+        given = spec.get("name")
+        if given is not None and not (isinstance(given, str) and given):
+            self.err(
+                f"a node name is a non-empty string, got {type(given).__name__} {given!r}",
+                line=_kline(spec, "name"),
+                path=f"{prefix}/{label}" if prefix else str(label),
+                field="name",
+            )
+            return None
+        name = str(given or label)
         path = f"{prefix}/{name}" if prefix else name
         if form == "skill":
             return self._skill(str(label), spec, path, stack, keys, line)
@@ -599,6 +614,20 @@ class _AnyKey(frozenset[str]):
 
     def __or__(self, other: Any) -> _AnyKey:
         return _AnyKey(frozenset(self).union(other))
+
+
+def _skill_refs(spec: Any, out: set[str]) -> None:
+    """Collect the skill names a definition's subtree instantiates by name."""
+    if isinstance(spec, str):
+        out.add(spec)
+    elif isinstance(spec, dict):
+        if isinstance(spec.get("skill"), str):
+            out.add(spec["skill"])
+        kids = spec.get("children")
+        for kid in kids if isinstance(kids, list) else []:
+            _skill_refs(kid, out)
+        if spec.get("child") is not None:
+            _skill_refs(spec["child"], out)
 
 
 def _kline(m: Any, key: Any) -> int:
