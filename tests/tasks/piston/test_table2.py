@@ -38,3 +38,20 @@ def test_marks_use_the_issue_thresholds() -> None:
     )
     assert [t.mark("A", b) for b in ("0-1", "1-2", "2-5")] == ["✓", "~", "✗"]
     assert "| A | ✓ 18/20 (90 %; paper ✓) | ~ 10/20 (50 %; paper ✗) |" in t.markdown()
+
+
+def test_safety_stops_are_counted_under_the_table() -> None:
+    t = Table2(
+        rates={"A": {"0-1": 1.0, "1-2": 0.5, "2-5": 0.0}},
+        counts={"A": {"0-1": (1, 1), "1-2": (1, 2), "2-5": (0, 1)}},
+        trials=[
+            {"outcome": "ok"},
+            {"outcome": "stopped(force_limit)"},
+            {"outcome": "ok"},
+            {"outcome": "ok"},
+        ],
+    )
+    assert [x["outcome"] for x in t.safety_stops()] == ["stopped(force_limit)"]
+    assert t.markdown().endswith("Safety stops: 1 of 4 trials (stopped(force_limit))")
+    t.trials = [{"outcome": "ok"}] * 4
+    assert t.safety_stops() == [] and t.markdown().endswith("Safety stops: 0 of 4 trials")

@@ -97,6 +97,11 @@ class Table2:
         r = self.rates[exp][bin_name]
         return "✓" if r >= 0.9 else "✗" if r <= 0.2 else "~"
 
+    def safety_stops(self) -> list[dict[str, Any]]:
+        """The trials the safety layer stopped (``outcome`` not ``ok``): with the piston
+        limits none should be; one here is a limit to revisit, not a task failure."""
+        return [t for t in self.trials if t.get("outcome", "ok") != "ok"]
+
     def markdown(self) -> str:
         head = "| Experiment | " + " | ".join(f"{b} mm" for b, _, _ in BINS_MM) + " |"
         rows = [head, "|---|" + "---|" * len(BINS_MM)]
@@ -109,6 +114,17 @@ class Table2:
                     f"{self.mark(exp, b)} {ok}/{n} ({100.0 * ok / n:.0f} %; paper {paper})"
                 )
             rows.append(f"| {exp} | " + " | ".join(cells) + " |")
+        stops = self.safety_stops()
+        if self.trials:
+            rows.append("")
+            rows.append(
+                f"Safety stops: {len(stops)} of {len(self.trials)} trials"
+                + (
+                    ""
+                    if not stops
+                    else " (" + ", ".join(sorted({str(t["outcome"]) for t in stops})) + ")"
+                )
+            )
         return "\n".join(rows)
 
 
