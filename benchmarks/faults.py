@@ -41,13 +41,9 @@ def bare_us(cfg: MotionConfig) -> float:
         t0 = time.perf_counter()
         s = robot.state()
         out = mg.step(cfg, s.wrench.tolist())
+        # the same Reference construction the supervisor uses, so the difference is the checks
         robot.command(
-            Reference(
-                np.asarray(out.position),
-                np.asarray(out.quaternion),
-                np.asarray(out.velocity),
-                np.asarray(out.angular_velocity),
-            )
+            Reference.from_floats(out.position, out.quaternion, out.velocity, out.angular_velocity)
         )
         spent += time.perf_counter() - t0
         robot.step(1)

@@ -29,8 +29,6 @@ import logging
 import math
 from collections.abc import Callable, Mapping
 
-import numpy as np
-
 from motiontree.motion import Fault, MGOutput, MotionConfig, MotionGenerator, Platform
 from motiontree.robots.interface import Reference, Robot, RobotState
 from motiontree.safety.errors import SafetyError
@@ -61,8 +59,9 @@ _ZERO3: Vec3 = (0.0, 0.0, 0.0)
 
 
 def _reference(p: Vec3, q: Quat, v: Vec3, w: Vec3) -> Reference:
-    # Reference validates and copies into arrays itself; asarray only satisfies the types
-    return Reference(np.asarray(p), np.asarray(q), np.asarray(v), np.asarray(w))
+    # the validated Reference straight from the MG's float tuples: one allocation instead
+    # of four array copies on this 1 kHz path (robots.interface, benchmarks/sim.py)
+    return Reference.from_floats(p, q, v, w)
 
 
 def _finite(values: list[float]) -> bool:
