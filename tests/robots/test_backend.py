@@ -8,7 +8,7 @@ import pytest
 
 from motiontree.robots.gantry import GantrySim
 from motiontree.robots.iiwa import IiwaSim
-from motiontree.robots.interface import Reference, Robot
+from motiontree.robots.interface import Reference, ReferenceError, Robot
 
 from ._physics import PUSH_N, robot_on_deck, step_response
 
@@ -80,3 +80,45 @@ def test_reset_restores_the_start(backend: type[Backend]) -> None:
     again = robot.state()
     assert again.time_s == 0.0
     np.testing.assert_allclose(again.position, first.position, atol=1e-6)
+
+
+def test_state_floats_are_state_bit_for_bit(backend: type[Backend]) -> None:
+    robot = backend()
+    robot.command(Reference(position=robot.state().position + np.array([0.01, -0.02, 0.03])))
+    for _ in range(5):
+        robot.step(7)
+        s = robot.state()
+        t, p, q, v, w = robot.state_floats()
+        assert t == s.time_s
+        assert p == s.position.tolist() and q == s.quaternion.tolist()
+        assert v == s.linear_velocity.tolist() + s.angular_velocity.tolist()
+        assert w == s.wrench.tolist() == robot.sensed_wrench().tolist()
+        assert q[0] >= 0.0
+
+
+def test_command_floats_tracks_as_command_does(backend: type[Backend]) -> None:
+    a, b = backend(), backend()
+    p = (a.state().position + np.array([0.02, 0.01, -0.03])).tolist()
+    q = (0.0, 1.0, 0.0, 0.0)  # not w >= 0 and not the start attitude: normalised as given
+    v, w = (0.01, 0.0, -0.02), (0.0, 0.05, 0.0)
+    a.command(Reference.from_floats(p, q, v, w))
+    b.command_floats(p, q, v, w)
+    ra, rb = a.last_reference, b.last_reference
+    for f in ("position", "quaternion", "linear_velocity", "angular_velocity"):
+        assert getattr(ra, f).tolist() == getattr(rb, f).tolist(), f
+    a.step(50)
+    b.step(50)
+    assert a.data.qpos.tolist() == b.data.qpos.tolist()
+    assert a.state_floats() == b.state_floats()
+
+
+def test_command_floats_rejects_what_from_floats_rejects(backend: type[Backend]) -> None:
+    robot = backend()
+    before = robot.last_reference
+    with pytest.raises(ReferenceError) as e:
+        robot.command_floats((0.5, 0.0, float("nan")), (1.0, 0.0, 0.0, 0.0), (0,) * 3, (0,) * 3)
+    assert e.value.field == "position"
+    with pytest.raises(ReferenceError) as e:
+        robot.command_floats((0.5, 0.0, 0.3), (0.0, 0.0, 0.0, 0.0), (0,) * 3, (0,) * 3)
+    assert e.value.field == "quaternion"
+    assert robot.last_reference is before  # a rejected command changes nothing

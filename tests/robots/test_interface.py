@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from motiontree.robots.interface import Reference, ReferenceError, RobotState
+from motiontree.robots.interface import Reference, ReferenceError, RobotState, reference_floats
 
 finite = st.floats(-10.0, 10.0, allow_nan=False)
 
@@ -105,3 +106,36 @@ def test_from_floats_names_the_bad_field(kwargs: dict[str, object], field: str) 
     with pytest.raises(ReferenceError) as info:
         Reference.from_floats(**kwargs)  # type: ignore[arg-type]
     assert info.value.field == field
+
+
+@given(
+    p=st.tuples(*[st.floats(-2.0, 2.0)] * 3),
+    q=st.tuples(*[st.floats(-1.0, 1.0)] * 4).filter(lambda q: sum(x * x for x in q) > 1e-6),
+    v=st.tuples(*[st.floats(-1.0, 1.0)] * 3),
+    w=st.tuples(*[st.floats(-1.0, 1.0)] * 3),
+)
+def test_reference_floats_are_the_from_floats_reference(
+    p: tuple[float, ...], q: tuple[float, ...], v: tuple[float, ...], w: tuple[float, ...]
+) -> None:
+    ref = Reference.from_floats(p, q, v, w)
+    vals = reference_floats(p, q, v, w)
+    assert len(vals) == 13
+    got = np.array(vals, dtype=float).tolist()
+    assert got[0:3] == ref.position.tolist() and got[3:7] == ref.quaternion.tolist()
+    assert got[7:10] == ref.linear_velocity.tolist()
+    assert got[10:13] == ref.angular_velocity.tolist()
+
+
+@pytest.mark.parametrize(
+    ("args", "field"),
+    [
+        (((0.0, 0.0), (1.0, 0.0, 0.0, 0.0), (0.0,) * 3, (0.0,) * 3), "position"),
+        (((0.0,) * 3, (1.0, 0.0, 0.0, 0.0), (0.0, math.inf, 0.0), (0.0,) * 3), "linear_velocity"),
+        (((0.0,) * 3, (1.0, 0.0, 0.0, 0.0), (0.0,) * 3, ("a", 0.0, 0.0)), "angular_velocity"),
+        (((0.0,) * 3, (0.0, 0.0, 0.0, 0.0), (0.0,) * 3, (0.0,) * 3), "quaternion"),
+    ],
+)
+def test_reference_floats_name_the_bad_field(args: tuple[Any, ...], field: str) -> None:
+    with pytest.raises(ReferenceError) as e:
+        reference_floats(*args)
+    assert e.value.field == field

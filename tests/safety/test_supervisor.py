@@ -371,3 +371,38 @@ def test_hold_anchor_is_the_last_trusted_position_once_stopped() -> None:
     sup.step()
     assert sup.stopped and sup.hold_anchor == pytest.approx(trusted)
     assert tuple(robot.position) != pytest.approx(trusted)  # the robot had moved on since
+
+
+def test_step_fast_is_step_bit_for_bit_on_a_simulated_robot() -> None:
+    from motiontree.robots.gantry import GantrySim
+
+    a, b = GantrySim(), GantrySim()
+    x, y, z = a.state().position.tolist()
+    goal = MotionConfig(x_g=(x + 0.02, y, z - 0.03))
+    sups = []
+    for robot in (a, b):
+        sup = Supervisor(robot, watch_tree=False)
+        sup.set_config(goal)
+        sups.append(sup)
+    for _ in range(300):
+        ref = sups[0].step()
+        sups[1].step_fast()
+        a.step(1)
+        b.step(1)
+    assert a.data.qpos.tolist() == b.data.qpos.tolist()
+    assert b.last_reference.position.tolist() == ref.position.tolist()
+    sa, sb = sups[0].last_state, sups[1].last_state  # the fast path builds it on demand
+    assert sa is not None and sb is not None
+    for f in ("position", "quaternion", "linear_velocity", "angular_velocity", "wrench"):
+        assert getattr(sa, f).tolist() == getattr(sb, f).tolist(), f
+    assert sups[0].max_force_n == sups[1].max_force_n and sups[1].outcome == sups[0].outcome
+
+
+def test_step_fast_commands_a_plain_robot_through_its_reference() -> None:
+    sup, robot = make()
+    for _ in range(50):
+        sup.step_fast()
+        robot.step(1)
+    assert len(robot.commands) == 50
+    assert robot.commands[-1].position.tolist() == list(sup.mg.position)
+    assert sup.last_state is not None and sup.last_state.time_s == pytest.approx(0.049)

@@ -11,11 +11,12 @@ the last completed step: a 1 ms sensor latency, as on a real arm.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import mujoco
 import numpy as np
 
-from motiontree.robots.interface import Reference, RobotState, Vec
+from motiontree.robots.interface import Reference, RobotState, StateFloats, Vec, reference_floats
 from motiontree.sim.errors import SimulationError
 from motiontree.sim.params import PistonSceneParams
 from motiontree.sim.scene import PistonScene, RobotKind
@@ -91,9 +92,11 @@ class SimRobotBase:
             if start_position is not None
             else self.default_start_position()
         )
-        self._ref_pos = np.zeros(3)
-        self._ref_quat = np.array([1.0, 0.0, 0.0, 0.0])
-        self._ref_twist = np.zeros(6)
+        # one 13-array (position, quaternion, twist) so command_floats fills it in one copy
+        self._ref_all = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        self._ref_pos = self._ref_all[0:3]
+        self._ref_quat = self._ref_all[3:7]
+        self._ref_twist = self._ref_all[7:13]
         self._cur_quat = np.zeros(4)
         self.command(Reference(position=self._start))
         self._bind_views()
@@ -152,11 +155,37 @@ class SimRobotBase:
 
     # --- the Robot protocol --------------------------------------------------------------
     def command(self, ref: Reference) -> None:
-        self._ref = ref
+        self._ref: Reference | None = ref
         self._ref_pos[:] = ref.position
         self._ref_quat[:] = ref.quaternion
         self._ref_twist[:3] = ref.linear_velocity
         self._ref_twist[3:] = ref.angular_velocity
+
+    def command_floats(
+        self,
+        position: Sequence[float],
+        quaternion: Sequence[float],
+        linear_velocity: Sequence[float],
+        angular_velocity: Sequence[float],
+    ) -> None:
+        """:meth:`command` straight from float sequences, without building a Reference.
+
+        The 1 kHz fast path of :class:`~motiontree.safety.Supervisor`: the same checks
+        and quaternion normalisation as :meth:`Reference.from_floats` (a bad value raises
+        the same :class:`~motiontree.robots.interface.ReferenceError`), then one copy into
+        the tracked reference. ``last_reference`` builds the Reference when asked.
+        """
+        vals = reference_floats(position, quaternion, linear_velocity, angular_velocity)
+        self._ref = None
+        self._ref_all[:] = vals
+
+    @property
+    def last_reference(self) -> Reference:
+        """The reference tracked now (as commanded, or built from the fast path's floats)."""
+        if self._ref is None:
+            a = self._ref_all.tolist()
+            self._ref = Reference.from_floats(a[0:3], a[3:7], a[7:10], a[10:13])
+        return self._ref
 
     def step(self, n: int = 1) -> None:
         """Advance ``n`` control periods: torques computed once per period (1 kHz) and held
@@ -193,12 +222,29 @@ class SimRobotBase:
             quaternion=quat,
             linear_velocity=sd[7:10],
             angular_velocity=sd[10:13],
-            wrench=self.sensed_wrench(),
+            wrench=np.array(self._wrench_floats()),
         )
+
+    def state_floats(self) -> StateFloats:
+        """:meth:`state` as plain floats: ``(time_s, position[3], quaternion[4],
+        twist[6], wrench[6])`` (fresh lists; twist is linear then angular velocity).
+
+        The same values as :meth:`state` bit for bit, without the six arrays and the
+        dataclass: the supervisor reads this at 1 kHz when the robot offers it.
+        """
+        sd = self._v_state.tolist()
+        q = sd[3:7]
+        if q[0] < 0.0:  # q and -q are the same rotation; report w >= 0
+            q = [-q[0], -q[1], -q[2], -q[3]]
+        return (self.data.time, sd[0:3], q, sd[7:13], self._wrench_floats())
 
     # --- the F/T sensor --------------------------------------------------------------------
     def sensed_wrench(self) -> Vec:
-        """Environment wrench on the tool at the tool point, world frame, weight removed.
+        """Environment wrench on the tool at the tool point, world frame, weight removed."""
+        return np.array(self._wrench_floats())
+
+    def _wrench_floats(self) -> list[float]:
+        """:meth:`sensed_wrench` as a fresh list of 6 floats.
 
         MuJoCo's force/torque sensor reads the force the parent (flange) exerts on the
         sensor's child subtree (gripper, piston, rod), in the site frame (hanging still it
@@ -236,16 +282,7 @@ class SimRobotBase:
         g_rigid, g_rod = (mg + mp) * GRAVITY_MPS2, mr * GRAVITY_MPS2
         wtx = -(cgy * g_rigid + cry * g_rod)
         wty = cgx * g_rigid + crx * g_rod
-        return np.array(
-            [
-                -Fx,
-                -Fy,
-                -Fz + g_rigid + g_rod,
-                -Tx - wtx,
-                -Ty - wty,
-                -Tz,
-            ]
-        )
+        return [-Fx, -Fy, -Fz + g_rigid + g_rod, -Tx - wtx, -Ty - wty, -Tz]
 
     # --- helpers for subclasses --------------------------------------------------------------
     def _pose_error(self) -> None:

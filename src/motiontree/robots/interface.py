@@ -133,38 +133,9 @@ class Reference:
         :class:`ReferenceError` (naming the field) for a wrong length or a non-finite
         value; the quaternion is normalised as in the constructor.
         """
-        try:
-            ok = (
-                len(position) == 3
-                and len(quaternion) == 4
-                and len(linear_velocity) == 3
-                and len(angular_velocity) == 3
-                and math.isfinite(
-                    sum(position) + sum(quaternion) + sum(linear_velocity) + sum(angular_velocity)
-                )
-            )
-        except TypeError:
-            ok = False
-        if not ok:  # name the culprit with the constructor's per-field checks
-            for name, value, n in (
-                ("position", position, 3),
-                ("quaternion", quaternion, 4),
-                ("linear_velocity", linear_velocity, 3),
-                ("angular_velocity", angular_velocity, 3),
-            ):
-                try:
-                    _vec(name, value, n)
-                except ReferenceError:
-                    raise
-                except (TypeError, ValueError) as e:
-                    raise ReferenceError(name, f"needs numbers: {e}") from None
-        w, x, y, z = quaternion
-        norm = math.sqrt(w * w + x * x + y * y + z * z)
-        if norm < 1e-9:
-            raise ReferenceError("quaternion", "has zero norm")
-        if abs(norm - 1.0) > 1e-12:  # as the constructor: a unit quaternion is kept as is
-            w, x, y, z = w / norm, x / norm, y / norm, z / norm
-        arr = np.array((*position, w, x, y, z, *linear_velocity, *angular_velocity), dtype=float)
+        arr = np.array(
+            reference_floats(position, quaternion, linear_velocity, angular_velocity), dtype=float
+        )
         ref = object.__new__(cls)
         # a frozen dataclass: its own __init__ would re-validate; these are the same fields
         object.__setattr__(ref, "position", arr[0:3])
@@ -182,6 +153,56 @@ class Reference:
         if abs(norm - 1.0) > 1e-12:
             q /= norm
         object.__setattr__(self, "quaternion", q)
+
+
+StateFloats = tuple[float, list[float], list[float], list[float], list[float]]
+"""``(time_s, position[3], quaternion[4], twist[6], wrench[6])``: a state as plain floats
+(the fast path of backends that offer ``state_floats()``)."""
+
+
+def reference_floats(
+    position: Sequence[float],
+    quaternion: Sequence[float],
+    linear_velocity: Sequence[float],
+    angular_velocity: Sequence[float],
+) -> tuple[float, ...]:
+    """The 13 floats (position, unit quaternion, linear, angular velocity) of the
+    :class:`Reference` these would build, checked as :meth:`Reference.from_floats` checks
+    them: a wrong length or non-finite value raises :class:`ReferenceError` naming the
+    field; the quaternion is normalised unless already unit to 1e-12.
+    """
+    try:
+        ok = (
+            len(position) == 3
+            and len(quaternion) == 4
+            and len(linear_velocity) == 3
+            and len(angular_velocity) == 3
+            and math.isfinite(
+                sum(position) + sum(quaternion) + sum(linear_velocity) + sum(angular_velocity)
+            )
+        )
+    except TypeError:
+        ok = False
+    if not ok:  # name the culprit with the constructor's per-field checks
+        for name, value, n in (
+            ("position", position, 3),
+            ("quaternion", quaternion, 4),
+            ("linear_velocity", linear_velocity, 3),
+            ("angular_velocity", angular_velocity, 3),
+        ):
+            try:
+                _vec(name, value, n)
+            except ReferenceError:
+                raise
+            except (TypeError, ValueError) as e:
+                raise ReferenceError(name, f"needs numbers: {e}") from None
+    w, x, y, z = quaternion
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    if norm < 1e-9:
+        raise ReferenceError("quaternion", "has zero norm")
+    if abs(norm - 1.0) > 1e-12:  # as the constructor: a unit quaternion is kept as is
+        w, x, y, z = w / norm, x / norm, y / norm, z / norm
+    return (*position, w, x, y, z, *linear_velocity, *angular_velocity)
 
 
 @runtime_checkable

@@ -29,8 +29,10 @@ import logging
 import math
 from collections.abc import Callable, Mapping
 
+import numpy as np
+
 from motiontree.motion import Fault, MGOutput, MotionConfig, MotionGenerator, Platform
-from motiontree.robots.interface import Reference, Robot, RobotState
+from motiontree.robots.interface import Reference, Robot, RobotState, StateFloats
 from motiontree.safety.errors import SafetyError
 from motiontree.safety.events import (
     ESTOP,
@@ -102,7 +104,12 @@ class Supervisor:
         self.link = TreeLink(self.now)
         self.events: list[SafetyEvent] = []
         self.last_output: MGOutput | None = None
-        self.last_state: RobotState | None = None
+        self._last_state: RobotState | StateFloats | None = None
+        # the backend's float fast paths (SimRobotBase); None: the Robot protocol only
+        self._state_floats: Callable[[], StateFloats] | None = getattr(robot, "state_floats", None)
+        self._command_floats: Callable[[Vec3, Quat, Vec3, Vec3], None] | None = getattr(
+            robot, "command_floats", None
+        )
         self.max_force_n = 0.0
         self._estop: str | None = None
         self.reset()
@@ -147,6 +154,24 @@ class Supervisor:
         self._hold_q: Quat = self._trusted_q
 
     @property
+    def last_state(self) -> RobotState | None:
+        """The state read in the last period (None when reading it raised)."""
+        s = self._last_state
+        if s is not None and not isinstance(s, RobotState):
+            # read through the fast path: build the state once, on demand
+            t, p, q, v, w = s
+            s = RobotState(
+                time_s=t,
+                position=np.array(p),
+                quaternion=np.array(q),
+                linear_velocity=np.array(v[0:3]),
+                angular_velocity=np.array(v[3:6]),
+                wrench=np.array(w),
+            )
+            self._last_state = s
+        return s
+
+    @property
     def stopped(self) -> bool:
         return self.outcome.stopped
 
@@ -170,10 +195,28 @@ class Supervisor:
     def step(self) -> Reference:
         """One control period: read and check the state, step the MG or hold, command the
         robot. Returns the reference commanded. Never raises for a bad sensor sample."""
+        ref = _reference(*self._period())
+        self.robot.command(ref)
+        return ref
+
+    def step_fast(self) -> None:
+        """:meth:`step` without returning the Reference: the same checks, MG step and
+        command, but a robot offering ``command_floats`` gets the reference as floats
+        (validated there as :meth:`Reference.from_floats` would). The 1 kHz loop's call."""
+        p, q, v, w = self._period()
+        cmd = self._command_floats
+        if cmd is not None:
+            cmd(p, q, v, w)
+        else:
+            self.robot.command(_reference(p, q, v, w))
+
+    def _period(self) -> tuple[Vec3, Quat, Vec3, Vec3]:
+        """Read, check, MG step or hold: the reference (p, q, v, ω) to command."""
         self._steps += 1
         now = self.now()
+        read = self._state_floats
         try:
-            s: RobotState | None = self.robot.state()
+            s: RobotState | StateFloats | None = self.robot.state() if read is None else read()
         except Exception as e:  # a driver error is a missing sample
             s = None
             if not self.stopped:
@@ -183,29 +226,25 @@ class Supervisor:
                     f"reading the robot state raised {type(e).__name__}: {e}",
                     {"error": type(e).__name__},
                 )
-        self.last_state = s
-        if not self.stopped:
+        self._last_state = s
+        if not self.outcome.stopped:
             self._check(now, s)
-        if self.stopped:
+        if self.outcome.stopped:
             if self._estop is not None and ESTOP not in self._kinds_logged:
                 self._fault(now, ESTOP, self._estop, {})  # logged even during a hold
-            ref = self._hold_reference(now)
-        else:
-            cfg = self.link.config if self._config is None else self._config
-            out = self.mg.step(cfg or self.base_config, self._wrench)
-            self.last_output = out
-            if out.fault is not None:  # the MG's own screen (unsafe config, bad wrench)
-                self._fault(
-                    now,
-                    MG_FAULT,
-                    f"motion generator: {out.fault.code}: {out.fault.reason}",
-                    {"code": out.fault.code},
-                )
-                ref = self._hold_reference(now)
-            else:
-                ref = _reference(out.position, out.quaternion, out.velocity, out.angular_velocity)
-        self.robot.command(ref)
-        return ref
+            return self._hold_floats(now)
+        cfg = self.link.config if self._config is None else self._config
+        out = self.mg.step(cfg or self.base_config, self._wrench)
+        self.last_output = out
+        if out.fault is not None:  # the MG's own screen (unsafe config, bad wrench)
+            self._fault(
+                now,
+                MG_FAULT,
+                f"motion generator: {out.fault.code}: {out.fault.reason}",
+                {"code": out.fault.code},
+            )
+            return self._hold_floats(now)
+        return out.position, out.quaternion, out.velocity, out.angular_velocity
 
     def run(self, n_steps: int) -> None:
         """``n_steps`` × (:meth:`step`, ``robot.step(1)``): for loops without a tree."""
@@ -214,21 +253,38 @@ class Supervisor:
             self.robot.step(1)
 
     # --- checks ------------------------------------------------------------------------------
-    def _check(self, now: float, s: RobotState | None) -> None:
+    def _check(self, now: float, s: RobotState | StateFloats | None) -> None:
         # sensors first, so the trusted pose is this period's even when the e-stop or the
         # tree is what stops the robot
-        if s is not None and self._check_state(now, s):
-            return
+        if s is not None:
+            if isinstance(s, RobotState):
+                t_s, p, q = s.time_s, s.position.tolist(), s.quaternion.tolist()
+                v = s.linear_velocity.tolist() + s.angular_velocity.tolist()
+                w = s.wrench.tolist()
+            else:  # the fast path's fresh lists
+                t_s, p, q, v, w = s
+            if self._check_state(now, t_s, p, q, v, w):
+                return
         if self._estop is not None:
             self._fault(now, ESTOP, self._estop, {})
             return
         if self.watch_tree:
             self._check_tree(now)
 
-    def _check_state(self, now: float, s: RobotState) -> bool:
-        """True if the sample caused a fault; a good sample becomes the trusted one."""
+    def _check_state(
+        self,
+        now: float,
+        t_s: float,
+        p: list[float],
+        q: list[float],
+        v: list[float],
+        w: list[float],
+    ) -> bool:
+        """True if the sample caused a fault; a good sample becomes the trusted one.
+
+        ``w`` becomes the MG's wrench input (it is a fresh list, modified in place)."""
         lim = self.limits
-        if not s.time_s > self._last_sample_t:  # also catches a NaN timestamp
+        if not t_s > self._last_sample_t:  # also catches a NaN timestamp
             age = now - self._last_fresh_s
             if age > lim.stale_after_s:
                 self._fault(
@@ -236,11 +292,9 @@ class Supervisor:
                     STALE_SENSOR,
                     f"no fresh robot state for {age * 1e3:.1f} ms "
                     f"(limit {lim.stale_after_s * 1e3:.1f} ms)",
-                    {"age_s": age, "limit_s": lim.stale_after_s, "sample_time_s": float(s.time_s)},
+                    {"age_s": age, "limit_s": lim.stale_after_s, "sample_time_s": float(t_s)},
                 )
             return False  # run on the last good sample until the deadline
-        p, q = s.position.tolist(), s.quaternion.tolist()
-        v = s.linear_velocity.tolist() + s.angular_velocity.tolist()
         if not _finite(p + q + v):
             self._fault(
                 now,
@@ -249,7 +303,6 @@ class Supervisor:
                 {"position": p, "quaternion": q},
             )
             return True
-        w = s.wrench.tolist()
         if not _finite(w):
             what = "NaN" if any(x != x for x in w) else "inf"
             self._fault(
@@ -259,7 +312,7 @@ class Supervisor:
                 {"wrench": w, "value": what},
             )
             return True
-        self._last_sample_t = float(s.time_s)
+        self._last_sample_t = float(t_s)
         self._last_fresh_s = now
         self._trusted_p = (p[0], p[1], p[2])
         self._trusted_q = (q[0], q[1], q[2], q[3])
@@ -331,10 +384,10 @@ class Supervisor:
         self._anchor = self._trusted_p
         self._hold_q = self.mg.quaternion
 
-    def _hold_reference(self, now: float) -> Reference:
+    def _hold_floats(self, now: float) -> tuple[Vec3, Quat, Vec3, Vec3]:
         t0 = self.fault_t_s if self.fault_t_s is not None else now
         a = math.exp(-max(0.0, now - t0) / self.limits.relief_time_constant_s)
         fx, fy, fz = self._from
         ax, ay, az = self._anchor
         p = (ax + (fx - ax) * a, ay + (fy - ay) * a, az + (fz - az) * a)
-        return _reference(p, self._hold_q, _ZERO3, _ZERO3)
+        return p, self._hold_q, _ZERO3, _ZERO3

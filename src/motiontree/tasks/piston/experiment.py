@@ -341,15 +341,27 @@ class Trial:
         """``n_steps`` control periods: supervisor (guards + MG + reference), robot step."""
         sup, robot = self.supervisor, self.robot
         spec = self.spec
-        estop_at = spec.fault_at_s if spec.fault == "estop" else math.inf
-        for _ in range(n_steps):
-            if sup.now() >= estop_at and not sup.stopped:
-                raise_estop(sup)
-                estop_at = math.inf
-            sup.step()
-            robot.step(1)
+        if spec.fault == "estop":
+            estop_at = spec.fault_at_s
+            for _ in range(n_steps):
+                if sup.now() >= estop_at and not sup.stopped:
+                    raise_estop(sup)
+                    estop_at = math.inf
+                sup.step_fast()
+                robot.step(1)
+                if hook is not None:
+                    hook()
+        else:  # the same loop without the e-stop drill's clock check (hoisted: 1 kHz)
+            step, robot_step = sup.step_fast, robot.step
             if hook is not None:
-                hook()
+                for _ in range(n_steps):
+                    step()
+                    robot_step(1)
+                    hook()
+            else:
+                for _ in range(n_steps):
+                    step()
+                    robot_step(1)
         self.control_steps += n_steps
 
     def _result(
