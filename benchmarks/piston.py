@@ -7,16 +7,27 @@ and prints the real-time factor (simulated s / wall s of the loop), ``raw_step_r
 (physics steps per wall second in the loop / raw ``mj_step`` per second of the same scene
 at its start state) and the wall time per trial. ``--table2`` also times
 ``motiontree table2 --trials 20 --workers 2`` on the gantry (the issue's 5 minute budget).
+``--breakdown`` prints the per-period µs of each piece of the 1 kHz path (timeit at the
+state of a trial after 0.5 s: free flight), and of the whole loop of a trial split into
+the 1 kHz control and the 20 Hz tick side (tree, world sync, truth, sensing).
 
-Run: ``.venv/bin/python benchmarks/piston.py [--table2] [--robots iiwa gantry]``
+Run: ``.venv/bin/python benchmarks/piston.py [--table2] [--breakdown] [--robots iiwa gantry]``
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
 import time
+import timeit
+from collections import Counter
+from collections.abc import Callable
+from typing import Any
 
-from motiontree.tasks.piston.experiment import TrialSpec, run_trial
+import mujoco
+
+from motiontree.robots.interface import Reference
+from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
 from motiontree.tasks.piston.table2 import run_table2
 
 TARGETS = {"iiwa": 10.0, "gantry": 30.0}
@@ -44,13 +55,95 @@ def bench_robot(robot: str) -> None:
         )
 
 
+def _us(fn: Callable[[], Any], number: int = 5000) -> float:
+    """Best of 5 × ``number`` calls, µs per call (the best: least disturbed by the others'
+    jobs on the shared cores)."""
+    return min(timeit.repeat(fn, number=number, repeat=5)) / number * 1e6
+
+
+def breakdown(robot: str) -> None:
+    """Per-period µs of the pieces of the 1 kHz path, and of the whole loop of two trials."""
+    logging.disable(logging.CRITICAL)  # a stalled tree below would log its safety stop
+    tr = Trial(
+        TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=0.5)
+    )
+    tr.run(raw_replay=False)
+    sup, r = tr.supervisor, tr.sim_robot
+    out = sup.last_output
+    assert out is not None
+    cfg = sup.link.config or sup.base_config
+    wrench = list(sup._wrench)
+    p, q, v, w = out.position, out.quaternion, out.velocity, out.angular_velocity
+    fast = r.state_floats()
+    parts = {
+        "state() [public]": _us(r.state),
+        "state_floats()": _us(r.state_floats),
+        "supervisor checks": _us(lambda: sup._check(sup.now(), (*fast[:4], list(fast[4])))),
+        "MG step": _us(lambda: sup.mg.step(cfg, wrench)),
+        "Reference+command [public]": _us(lambda: r.command(Reference.from_floats(p, q, v, w))),
+        "command_floats()": _us(lambda: r.command_floats(p, q, v, w)),
+        "control law": _us(r._apply_control),
+        "truth record": _us(tr.scene.record_step),
+    }
+    # whole calls; the tree is not ticked here, so its deadline is off while timing
+    sup.watch_tree = False
+    parts["robot.step(1) whole"] = _us(lambda: r.step(1), 2000)
+    parts["one period: step_fast + robot.step"] = _us(lambda: (sup.step_fast(), r.step(1)), 2000)
+    assert not sup.stopped, "the timed periods must run the MG, not the safe hold"
+    m, d = r.model, r.data
+    parts["MuJoCo mj_step2+mj_step1"] = _us(
+        lambda: (mujoco.mj_step2(m, d), mujoco.mj_step1(m, d)), 2000
+    )
+    sup.watch_tree = True
+    print(f"{robot}: " + ", ".join(f"{k} {t:.2f}" for k, t in parts.items()) + " (us/period)")
+    for label, spec in (
+        (
+            "free 1 s",
+            TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=1.0),
+        ),
+        ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot)),
+    ):
+        tr = Trial(spec)
+        spent: Counter[str] = Counter()
+        for obj, name, key in (
+            (tr, "_control", "1 kHz control"),
+            (tr.guard, "tick", "tree tick"),
+            (tr.task_world, "sync", "world sync"),
+            (tr.scene, "truth", "truth"),
+            (tr, "_sense", "sense"),
+        ):
+            setattr(obj, name, _timed(getattr(obj, name), spent, key))
+        res = tr.run(raw_replay=False)
+        n = tr.control_steps
+        print(
+            f"{robot} {label}: loop {res.wall_time_s / n * 1e6:.1f} us/period = "
+            + ", ".join(f"{k} {t / n * 1e6:.2f}" for k, t in spent.items())
+        )
+    logging.disable(logging.NOTSET)
+
+
+def _timed(fn: Callable[..., Any], spent: Counter[str], key: str) -> Callable[..., Any]:
+    def timed(*args: Any, **kwargs: Any) -> Any:
+        t0 = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            spent[key] += time.perf_counter() - t0
+
+    return timed
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--robots", nargs="+", default=["gantry", "iiwa"])
     p.add_argument("--table2", action="store_true", help="also time table2 (20 x 9 trials)")
+    p.add_argument("--breakdown", action="store_true", help="per-period us of each piece")
     args = p.parse_args()
     for robot in args.robots:
         bench_robot(robot)
+    if args.breakdown:
+        for robot in args.robots:
+            breakdown(robot)
     if args.table2:
         t0 = time.perf_counter()
         table = run_table2(trials=20, workers=2, robot="gantry", seed=0)
