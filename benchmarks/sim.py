@@ -3,16 +3,19 @@
 For each robot and each phase (free motion; head pressed on the deck), it runs the 1 kHz
 loop a controller runs — build a :class:`Reference` (a stand-in for the MG: a 5 cm circle
 at 0.5 Hz), ``command``, ``step``, ``state`` — and compares the physics steps per second
-of that loop with raw ``mj_step`` calls replaying the same trajectory.
+of that loop with raw ``mj_step`` calls replaying the same trajectory. ``--fast`` runs the
+same loop through the float fast path the supervisor uses (``state_floats`` and
+``command_floats``: no RobotState, no Reference; the same values bit for bit).
 
 Targets (issue 4): iiwa loop >= 10x real time, gantry >= 30x, ratio >= 0.5. The MG step
 adds ~10 µs per period on top of what is measured here.
 
-Run: ``.venv/bin/python benchmarks/sim.py``; the last line is ``iiwa_rtf=<float>``.
+Run: ``.venv/bin/python benchmarks/sim.py [--fast]``; the last line is ``iiwa_rtf=<float>``.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 
 import numpy as np
@@ -25,23 +28,30 @@ from motiontree.sim.scene import RobotKind
 STEPS = 4000
 
 
-def _loop(sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int) -> float | None:
+def _loop(
+    sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int, fast: bool = False
+) -> float | None:
     """Run the full state/command/step loop for ``steps`` periods; return raw_step_ratio."""
     robot = sim.robot
     dt = robot.control_dt_s
     w = 2.0 * math.pi * 0.5
     probe = RawStepProbe(sim, window_steps=steps)
     cx, cy, cz = centre.tolist()
+    upright, still = (1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
     for k in range(steps):
-        robot.state()
+        if fast:
+            robot.state_floats()
+        else:
+            robot.state()
         t = k * dt
         c, s = math.cos(w * t), math.sin(w * t)
         # the stand-in MG emits plain floats, as the real one does
-        ref = Reference.from_floats(
-            (cx + radius_m * (c - 1.0), cy + radius_m * s, cz),
-            linear_velocity=(-radius_m * w * s, radius_m * w * c, 0.0),
-        )
-        robot.command(ref)
+        p = (cx + radius_m * (c - 1.0), cy + radius_m * s, cz)
+        v = (-radius_m * w * s, radius_m * w * c, 0.0)
+        if fast:
+            robot.command_floats(p, upright, v, still)
+        else:
+            robot.command(Reference.from_floats(p, linear_velocity=v))
         robot.step(1)
         probe.log()
     global _LAST_PROBE
@@ -52,7 +62,7 @@ def _loop(sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int) -> fl
 _LAST_PROBE: RawStepProbe | None = None
 
 
-def measure(kind: RobotKind, phase: str) -> dict[str, float]:
+def measure(kind: RobotKind, phase: str, fast: bool = False) -> dict[str, float]:
     if phase == "free":
         sim = PistonSim(kind)
         centre = sim.robot.state().position
@@ -66,7 +76,7 @@ def measure(kind: RobotKind, phase: str) -> dict[str, float]:
         sim.robot.command(Reference(position=centre))
         sim.robot.step(300)
         radius = 0.0
-    ratio = _loop(sim, centre, radius, STEPS)
+    ratio = _loop(sim, centre, radius, STEPS, fast)
     assert _LAST_PROBE is not None and ratio is not None
     wall = float(_LAST_PROBE.loop_wall_s or 0.0)
     sub = sim.physics_steps_per_control_step
@@ -80,11 +90,14 @@ def measure(kind: RobotKind, phase: str) -> dict[str, float]:
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--fast", action="store_true", help="state_floats / command_floats")
+    fast = ap.parse_args().fast
     results: dict[tuple[str, str], dict[str, float]] = {}
     kinds: tuple[RobotKind, ...] = ("iiwa", "gantry")
     for kind in kinds:
         for phase in ("free", "contact"):
-            r = measure(kind, phase)
+            r = measure(kind, phase, fast)
             results[(kind, phase)] = r
             print(
                 f"{kind:6s} {phase:7s}: rtf {r['rtf']:6.1f}x  "
