@@ -21,43 +21,16 @@ import shutil
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from motiontree.tree.examples import EXAMPLE_YAML
+
 HERE = Path(__file__).resolve().parent
 SEED = 20260601
 
 # --------------------------------------------------------------------------- tree files
-SKILLS = """skills:
-  Done:
-    primitive: Contribute
-    params: {motion: stop, finish: true}
-    pre:
-      - {allen: [gripper, during, target, x]}
-      - {distance: [gripper, target, z, "<=", 0.0]}
-  Push:
-    primitive: Contribute
-    params: {motion: push}
-    pre: {allen: [gripper, during, target, x]}
-  Align:
-    primitive: Contribute
-    params: {motion: align}
-  Branch1:
-    params:
-      gripper: {type: object, default: gripper}
-      target: {type: object, default: hole}
-    processor: Selector
-    children: [Done, Push, Align]
-"""
-PARAMS = """params:
-  contributions: {type: list, description: motion contributions of this tick}
-  align_step_m: {type: float, default: 0.02}
-"""
-TREE = """tree:
-  processor: ParallelFf
-  name: Insert
-  children:
-    - skill: Branch1
-    - skill: MotionCtrl
-      remap: {step_m: align_step_m}
-"""
+# The valid base every tree case breaks: the tree example's file, cut into its sections.
+PARAMS = EXAMPLE_YAML[: EXAMPLE_YAML.index("skills:\n")]
+SKILLS = EXAMPLE_YAML[EXAMPLE_YAML.index("skills:\n") : EXAMPLE_YAML.index("tree:\n")]
+TREE = EXAMPLE_YAML[EXAMPLE_YAML.index("tree:\n") :]
 VALID_TREE = PARAMS + SKILLS + TREE
 ALIGN = "skills:\n  Align: {primitive: Contribute, params: {motion: align}}\n"
 
