@@ -1,4 +1,4 @@
-"""MuJoCo's collision cost per step for head/bore representations (branch speed-head).
+"""MuJoCo's collision cost per step for head/bore representations.
 
 Not a test, and nothing here ships: it measures whether a different collision
 representation of the piston head (and of the bore) would make the gantry trial reach
