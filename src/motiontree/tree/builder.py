@@ -103,14 +103,7 @@ class Builder:
         if not isinstance(d, dict):
             self.err("a skill definition is a mapping", line=line, path=path)
             return
-        for k in d:
-            if k not in DEF_KEYS:
-                self.err(
-                    f"unknown key; expected one of {sorted(DEF_KEYS)}",
-                    line=_kline(d, k),
-                    path=path,
-                    field=str(k),
-                )
+        self._check_keys(d, DEF_KEYS, path)
         if "primitive" in d and ("processor" in d or "children" in d):
             self.err(
                 "a primitive has no processor or children",
