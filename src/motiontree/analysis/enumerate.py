@@ -293,26 +293,17 @@ class Enumerator:
                 return list(f)
             # the window may have passed: the child is halted, FAILURE, nothing active
             return _dedupe([*c, (F, EMPTY_SET, EMPTY_CONJ, False)])
-        if isinstance(proc, d.Retry):
-            # after a failure the child restarts fresh on the next tick
+        if isinstance(proc, d.Retry | d.Repeat):
+            # Retry restarts its child fresh on the next tick after a FAILURE, Repeat after a
+            # SUCCESS; the last allowed run (or a continuing one) answers that status itself
+            again, runs = (F, proc.attempts) if isinstance(proc, d.Retry) else (S, proc.count)
             src = f if fresh else _dedupe([*f, *c])
             for s, a, cj, st in src:
-                if s is F:
-                    if proc.attempts > 1:
+                if s is again:
+                    if runs > 1:
                         out.append((R, a, cj, st))
-                    if proc.attempts == 1 or not fresh:
-                        out.append((F, a, cj, st))
-                else:
-                    out.append((s, a, cj, st))
-            return _dedupe(out)
-        if isinstance(proc, d.Repeat):
-            src = f if fresh else _dedupe([*f, *c])
-            for s, a, cj, st in src:
-                if s is S:
-                    if proc.count > 1:
-                        out.append((R, a, cj, st))
-                    if proc.count == 1 or not fresh:
-                        out.append((S, a, cj, st))
+                    if runs == 1 or not fresh:
+                        out.append((again, a, cj, st))
                 else:
                     out.append((s, a, cj, st))
             return _dedupe(out)
