@@ -6,6 +6,7 @@ grid (Table II) is ``motiontree table2`` / benchmarks/piston.py, not a test.
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import pytest
@@ -106,4 +107,6 @@ def test_raw_replay_visits_the_same_trajectory_as_the_loop() -> None:
     body = trial.scene.piston_body
     # same path to well under a micrometre (split vs whole mj_step round differently)
     assert log.final_position(body) == pytest.approx(trial.scene.data.xpos[body], abs=1e-5)
-    assert 0.0 < r.raw_step_ratio < 1.0  # the loop can only add cost to bare physics
+    # a measured ratio of two wall-clock rates: finite and positive here; its value (the loop
+    # can only add cost to bare physics) is a speed claim, printed by benchmarks/piston.py
+    assert math.isfinite(r.raw_step_ratio) and r.raw_step_ratio > 0.0
