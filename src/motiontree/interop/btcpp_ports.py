@@ -1,0 +1,99 @@
+"""Reading a BT.CPP element's attributes for the importer: ``json:`` values, the
+``_mt_params`` declarations, the ``_mt_pre`` / ``_mt_post`` / ``_mt_hold`` conditions and
+the check that every other attribute is a known port; each problem is an
+:class:`InteropError` naming the file, line, element and attribute."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from motiontree.interop.btcpp_ids import IGNORED, MT_ATTRS, SCRIPT_ATTRS
+from motiontree.interop.errors import InteropError
+from motiontree.interop.xml import Elem
+from motiontree.tree import ParamSpec, Registry
+
+
+class PortReader:
+    """The importer's state (file, registry, the document's trees) and attribute reading."""
+
+    def __init__(self, file: str, registry: Registry) -> None:
+        self.file = file
+        self.registry = registry
+        self.trees: dict[str, Elem] = {}
+
+    def err(self, el: Elem, reason: str, path: str = "", field: str = "") -> InteropError:
+        return InteropError(
+            reason, file=self.file, line=el.line, element=el.tag, node_path=path, field=field
+        )
+
+    def json_attr(self, el: Elem, name: str, path: str) -> Any:
+        text = el.attrs[name]
+        if not text.startswith("json:"):
+            raise self.err(el, "expected a 'json:' value", path, name)
+        try:
+            return json.loads(text[5:])
+        except json.JSONDecodeError as e:
+            raise self.err(el, f"bad json: {e.msg}", path, name) from None
+
+    def specs(self, el: Elem, path: str) -> list[ParamSpec]:
+        if "_mt_params" not in el.attrs:
+            return []
+        decls = self.json_attr(el, "_mt_params", path)
+        if not isinstance(decls, dict):
+            raise self.err(el, "expected a mapping name -> declaration", path, "_mt_params")
+        out = []
+        for name, decl in decls.items():
+            try:
+                if not isinstance(decl, dict):
+                    raise ValueError("a declaration is a mapping")
+                out.append(
+                    ParamSpec(
+                        str(name),
+                        str(decl.get("type", "any")),
+                        default=decl.get("default"),
+                        required=bool(decl.get("required", False)),
+                        description=str(decl.get("description", "")),
+                        object_class=decl.get("class"),
+                    )
+                )
+            except ValueError as e:
+                raise self.err(el, str(e), path, f"_mt_params.{name}") from None
+        return out
+
+    def conditions(self, el: Elem, path: str, visible: set[str]) -> dict[str, list[Any]]:
+        from motiontree.world.conditions import condition_from_spec
+
+        out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
+        for f in out:
+            attr = f"_mt_{f}"
+            if attr not in el.attrs:
+                continue
+            specs = self.json_attr(el, attr, path)
+            if not isinstance(specs, list):
+                specs = [specs]
+            for spec in specs:
+                try:
+                    cond = condition_from_spec(spec)
+                except Exception as e:
+                    raise self.err(el, str(getattr(e, "reason", e)), path, attr) from None
+                unknown = sorted(cond.param_names() - visible)
+                if unknown:
+                    raise self.err(el, f"condition names unknown param(s) {unknown}", path, attr)
+                out[f].append(cond)
+        return out
+
+    def check_attrs(self, el: Elem, path: str, allowed: set[str]) -> None:
+        for a in el.attrs:
+            if a in SCRIPT_ATTRS:
+                raise self.err(
+                    el,
+                    f"BT.CPP script attribute {a} is not supported (motiontree "
+                    "conditions are world conditions, see docs/interop.md)",
+                    path,
+                    a,
+                )
+            if a not in allowed and a not in IGNORED and a not in MT_ATTRS:
+                raise self.err(
+                    el, f"unknown port {a!r}; expected one of {sorted(allowed)}", path, a
+                )

@@ -1,0 +1,76 @@
+"""Mapping BT.CPP elements onto our nodes per kind: compounds, Parallel, decorators, leaves."""
+
+from __future__ import annotations
+
+import pytest
+
+from analysis.prims import registry
+from motiontree.interop import InteropError, load_btcpp_text
+from motiontree.interop.btcpp_nodes import NodeMapper
+from motiontree.interop.xml import Elem
+from motiontree.tree import Node, ParallelFfStar, ParallelFs, Repeat, Timeout
+
+
+class _Leaves(NodeMapper):
+    """A mapper whose only node kind is a leaf (the importer adds the others)."""
+
+    def node(self, el: Elem, prefix: str, keys: set[str], stack: tuple[str, ...]) -> Node:
+        return self.leaf(el, el.tag, el.tag, f"{prefix}/{el.tag}", keys)
+
+
+def _load(body: str) -> Node:
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="M">{body}</BehaviorTree></root>'
+    return load_btcpp_text(xml, registry(), file="t.xml").root
+
+
+def test_parallel_counts_choose_the_processor() -> None:
+    m = _Leaves("t.xml", registry())
+    assert isinstance(m.parallel(Elem("Parallel", {}, 1), "p", 3), ParallelFfStar)
+    el = Elem("Parallel", {"success_count": "3", "failure_count": "1"}, 1)
+    assert isinstance(m.parallel(el, "p", 3), ParallelFfStar)
+    el = Elem("Parallel", {"success_count": "1", "failure_count": "1"}, 1)
+    assert isinstance(m.parallel(el, "p", 1), ParallelFs)
+    with pytest.raises(InteropError, match="must be an integer"):
+        m.parallel(Elem("Parallel", {"failure_count": "x"}, 1), "p", 2)
+
+
+def test_leaf_ports_become_values_and_remaps() -> None:
+    m = _Leaves("t.xml", registry())
+    leaf = m.leaf(Elem("Wait", {"duration_s": "{d}"}, 1), "Wait", "w", "w", set())
+    assert leaf.consts == {} and leaf.blackboard_key("duration_s") == "d"
+    leaf = m.leaf(Elem("Wait", {"duration_s": "1.5"}, 1), "Wait", "w", "w", set())
+    assert leaf.consts == {"duration_s": 1.5}
+    with pytest.raises(InteropError, match="missing required port 'fields'"):
+        m.leaf(Elem("Motion", {}, 1), "Motion", "m", "m", set())
+
+
+def test_children_counts() -> None:
+    m = _Leaves("t.xml", registry())
+    with pytest.raises(InteropError, match="needs at least one child"):
+        m.children(Elem("Sequence", {}, 1), "p", set(), ())
+    el = Elem("Inverter", {}, 1, [Elem("Wait", {}, 2), Elem("Wait", {}, 3)])
+    assert len(m.children(el, "p", set(), ())) == 2
+    with pytest.raises(InteropError, match="exactly one child, got 2"):
+        m.children(el, "p", set(), (), exactly_one=True)
+
+
+def test_decorator_arguments() -> None:
+    root = _load('<Timeout msec="1500"><Wait/></Timeout>')
+    assert isinstance(root.processor, Timeout) and root.processor.timeout_s == 1.5  # type: ignore[attr-defined]
+    root = _load('<Repeat num_cycles="4"><Wait/></Repeat>')
+    assert isinstance(root.processor, Repeat)  # type: ignore[attr-defined]
+    with pytest.raises(InteropError, match="Repeat needs num_cycles"):
+        _load("<Repeat><Wait/></Repeat>")
+    with pytest.raises(InteropError, match="bad num_attempts 'many'"):
+        _load('<RetryUntilSuccessful num_attempts="many"><Wait/></RetryUntilSuccessful>')
+
+
+def test_compound_values_must_map_declared_params() -> None:
+    body = (
+        '<Sequence _mt_params=\'json:{"d": {"type": "float"}}\' _mt_values=\'json:{"e": 1}\'>'
+        "<Wait/></Sequence>"
+    )
+    with pytest.raises(InteropError, match=r"must map declared params \['d'\]"):
+        _load(body)
+    with pytest.raises(InteropError, match="expected float"):
+        _load(body.replace('"e": 1', '"d": "x"'))
