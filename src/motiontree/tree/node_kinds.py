@@ -95,15 +95,7 @@ class NodeKinds(ParamBinding, ConditionBuilding):
             self._check_keys(spec, INSTANCE_KEYS | {"skill"}, path)
         pname, factory = self._processor_factory(d, path)
         specs = {s.name: s for s in spec_list}
-        values = self._values(
-            specs,
-            spec.get("params") if d is not spec else None,
-            path,
-            key_line(spec, "params"),
-            "params",
-        )
-        remap = self._remap(specs, spec, path) if d is not spec else {}
-        self._finish_params(specs, values, remap, path, line, keys)
+        values, remap = self._compound_params(d, spec, specs, path, line, keys)
         conds = self._conds([d, spec] if d is not spec else [d], specs, values, path, keys)
         children = self._children(
             d.get("children"),
@@ -130,6 +122,27 @@ class NodeKinds(ParamBinding, ConditionBuilding):
             specs=spec_list,
             skill_type=str(d.get("type", name)),
         )
+
+    def _compound_params(
+        self,
+        d: Spec,
+        spec: Spec,
+        specs: dict[str, ParamSpec],
+        path: str,
+        line: int,
+        keys: frozenset[str],
+    ) -> tuple[dict[str, Any], dict[str, str]]:
+        """The values and remap of a compound's call site (an inline compound has none)."""
+        values = self._values(
+            specs,
+            spec.get("params") if d is not spec else None,
+            path,
+            key_line(spec, "params"),
+            "params",
+        )
+        remap = self._remap(specs, spec, path) if d is not spec else {}
+        self._finish_params(specs, values, remap, path, line, keys)
+        return values, remap
 
     def _children(
         self, items: Any, path: str, stack: tuple[str, ...], keys: frozenset[str], line: int
