@@ -8,7 +8,7 @@ from typing import Literal
 
 from motiontree.motion.config import MotionConfig, Sinusoid
 from motiontree.motion.errors import UnsafeMotionConfig
-from motiontree.motion.platform import Platform, derive
+from motiontree.motion.platform import Derived, Platform, derive
 
 Severity = Literal["error", "warning"]
 
@@ -40,6 +40,31 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
     zero stiffness on an axis with a constant force/torque (the reference drifts at
     c/b until contact — intended for guarded motion, dangerous otherwise).
     """
+    issues = _limit_issues(config)
+    if issues:
+        # Without positive limits the derived bounds are meaningless.
+        return issues
+    d = derive(config, platform)
+    issues.extend(_weight_issues(config, d))
+    translation = _Family(
+        "k", "F", config.k, config.c_F, d.stiffness_bound_n_per_m, d.force_max_n, "N/m", "N"
+    )
+    rotation = _Family(
+        "kappa",
+        "T",
+        config.kappa,
+        config.c_T,
+        d.stiffness_bound_nm_per_rad,
+        d.torque_max_nm,
+        "N·m/rad",
+        "N·m",
+    )
+    _axis_checks(issues, translation, config.force_excitation)
+    _axis_checks(issues, rotation, config.torque_excitation)
+    return issues
+
+
+def _limit_issues(config: MotionConfig) -> list[Issue]:
     issues: list[Issue] = []
     for name in ("v_max", "omega_max", "a_max", "alpha_max"):
         value = getattr(config, name)
@@ -54,131 +79,129 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
                     bound=0.0,
                 )
             )
-    if issues:
-        return issues
-    d = derive(config, platform)
-    weight = math.sqrt(sum(f * f for f in config.F_w))
-    if weight > d.force_max_n:
-        # F_w bypasses the saturation of eq. (3): beyond F_max only the a_max clamp holds it
-        issues.append(
-            Issue(
-                "warning",
-                "weight_beyond_limit",
-                "F_w",
-                f"|F_w| = {weight:.6g} N exceeds F_max = {d.force_max_n:.6g} N",
-                value=weight,
-                bound=d.force_max_n,
-            )
-        )
-    _axis_checks(
-        issues,
-        "k",
-        "F",
-        config.k,
-        config.c_F,
-        config.force_excitation,
-        d.stiffness_bound_n_per_m,
-        d.force_max_n,
-        "N/m",
-        "N",
-    )
-    _axis_checks(
-        issues,
-        "kappa",
-        "T",
-        config.kappa,
-        config.c_T,
-        config.torque_excitation,
-        d.stiffness_bound_nm_per_rad,
-        d.torque_max_nm,
-        "N·m/rad",
-        "N·m",
-    )
     return issues
 
 
-def _axis_checks(
-    issues: list[Issue],
-    stiff: str,
-    kind: str,
-    gains: tuple[float, float, float],
-    constants: tuple[float, float, float],
-    terms: tuple[Sinusoid, ...],
-    bound: float,
-    limit: float,
-    stiff_unit: str,
-    unit: str,
-) -> None:
-    peaks = [abs(c) for c in constants]
+def _weight_issues(config: MotionConfig, d: Derived) -> list[Issue]:
+    weight = math.sqrt(sum(f * f for f in config.F_w))
+    if weight <= d.force_max_n:
+        return []
+    # F_w bypasses the saturation of eq. (3): beyond F_max only the a_max clamp holds it
+    return [
+        Issue(
+            "warning",
+            "weight_beyond_limit",
+            "F_w",
+            f"|F_w| = {weight:.6g} N exceeds F_max = {d.force_max_n:.6g} N",
+            value=weight,
+            bound=d.force_max_n,
+        )
+    ]
+
+
+@dataclass(frozen=True, slots=True)
+class _Family:
+    """The three axes of one kind: translation (k, c_F, F_max) or rotation (κ, c_T, T_max)."""
+
+    stiff: str
+    kind: str
+    gains: tuple[float, float, float]
+    constants: tuple[float, float, float]
+    bound: float
+    limit: float
+    stiff_unit: str
+    unit: str
+
+
+def _axis_checks(issues: list[Issue], fam: _Family, terms: tuple[Sinusoid, ...]) -> None:
+    peaks = [abs(c) for c in fam.constants]
     for t in terms:
         peaks[t.axis - 1] += t.amplitude
     for i in range(3):
-        axis = i + 1
-        if gains[i] >= bound:
-            issues.append(
-                Issue(
-                    "error",
-                    "underdamped",
-                    f"{stiff}_{axis}",
-                    f"{stiff}_{axis} = {gains[i]:.6g} {stiff_unit} is under-damped: must be "
-                    f"< {bound:.6g} {stiff_unit} (b²/4m)",
-                    axis,
-                    gains[i],
-                    bound,
-                )
-            )
-        if abs(constants[i]) > limit:
-            issues.append(
-                Issue(
-                    "error",
-                    "constant_beyond_limit",
-                    f"c_{kind}{axis}",
-                    f"|c_{kind}{axis}| = {abs(constants[i]):.6g} {unit} exceeds the saturation "
-                    f"{limit:.6g} {unit}; raise a_max/alpha_max",
-                    axis,
-                    constants[i],
-                    limit,
-                )
-            )
-        elif peaks[i] > limit:
-            issues.append(
-                Issue(
-                    "warning",
-                    "excitation_beyond_limit",
-                    f"A_{kind}{axis}",
-                    f"peak excitation {peaks[i]:.6g} {unit} on axis {axis} exceeds "
-                    f"{limit:.6g} {unit}: it will be clipped",
-                    axis,
-                    peaks[i],
-                    limit,
-                )
-            )
-        if gains[i] == 0.0 and constants[i] != 0.0:
-            issues.append(
-                Issue(
-                    "warning",
-                    "drift",
-                    f"{stiff}_{axis}",
-                    f"{stiff}_{axis} = 0 with c_{kind}{axis} = {constants[i]:.6g} {unit}: the "
-                    f"reference drifts until contact",
-                    axis,
-                    constants[i],
-                    0.0,
-                )
-            )
+        issues.extend(_axis_issues(fam, i + 1, peaks[i]))
     norm = math.sqrt(sum(p * p for p in peaks))
-    if norm > limit and all(p <= limit for p in peaks):
+    if norm > fam.limit and all(p <= fam.limit for p in peaks):
         issues.append(
             Issue(
                 "warning",
                 "excitation_beyond_limit",
-                f"A_{kind}",
-                f"combined peak excitation {norm:.6g} {unit} exceeds {limit:.6g} {unit}",
+                f"A_{fam.kind}",
+                f"combined peak excitation {norm:.6g} {fam.unit} exceeds "
+                f"{fam.limit:.6g} {fam.unit}",
                 None,
                 norm,
-                limit,
+                fam.limit,
             )
         )
+
+
+def _axis_issues(fam: _Family, axis: int, peak: float) -> list[Issue]:
+    """The issues of one axis, in a stable order: damping, force/torque, drift."""
+    gain, constant = fam.gains[axis - 1], fam.constants[axis - 1]
+    issues: list[Issue] = []
+    if gain >= fam.bound:
+        issues.append(_underdamped(fam, axis, gain))
+    if abs(constant) > fam.limit:
+        issues.append(_constant_beyond_limit(fam, axis, constant))
+    elif peak > fam.limit:
+        issues.append(_excitation_beyond_limit(fam, axis, peak))
+    if gain == 0.0 and constant != 0.0:
+        issues.append(_drift(fam, axis, constant))
+    return issues
+
+
+def _underdamped(fam: _Family, axis: int, gain: float) -> Issue:
+    name, unit = f"{fam.stiff}_{axis}", fam.stiff_unit
+    return Issue(
+        "error",
+        "underdamped",
+        name,
+        f"{name} = {gain:.6g} {unit} is under-damped: must be < {fam.bound:.6g} {unit} (b²/4m)",
+        axis,
+        gain,
+        fam.bound,
+    )
+
+
+def _constant_beyond_limit(fam: _Family, axis: int, constant: float) -> Issue:
+    name, unit = f"c_{fam.kind}{axis}", fam.unit
+    return Issue(
+        "error",
+        "constant_beyond_limit",
+        name,
+        f"|{name}| = {abs(constant):.6g} {unit} exceeds the saturation "
+        f"{fam.limit:.6g} {unit}; raise a_max/alpha_max",
+        axis,
+        constant,
+        fam.limit,
+    )
+
+
+def _excitation_beyond_limit(fam: _Family, axis: int, peak: float) -> Issue:
+    unit = fam.unit
+    return Issue(
+        "warning",
+        "excitation_beyond_limit",
+        f"A_{fam.kind}{axis}",
+        f"peak excitation {peak:.6g} {unit} on axis {axis} exceeds "
+        f"{fam.limit:.6g} {unit}: it will be clipped",
+        axis,
+        peak,
+        fam.limit,
+    )
+
+
+def _drift(fam: _Family, axis: int, constant: float) -> Issue:
+    return Issue(
+        "warning",
+        "drift",
+        f"{fam.stiff}_{axis}",
+        f"{fam.stiff}_{axis} = 0 with c_{fam.kind}{axis} = {constant:.6g} {fam.unit}: the "
+        f"reference drifts until contact",
+        axis,
+        constant,
+        0.0,
+    )
 
 
 def errors(issues: list[Issue]) -> list[Issue]:
