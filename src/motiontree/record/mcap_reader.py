@@ -150,72 +150,93 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
     message that passed its chunk's CRC yet is not a valid sample.
     """
     where = Path(path)
-    channels: dict[int, str] = {}
-    metadata: dict[str, str] = {}
-    samples: list[TickSample] = []
-    group: dict[str, dict[str, Any]] = {}
-    group_key: tuple[int, int] | None = None
-    messages = partial = bad_chunks = orphans = 0
-    footer, reason = False, "file ends without an MCAP footer"
-
-    def close_group() -> None:
-        nonlocal partial
-        if group_key is None:
-            return
-        if all(t in group for t in TOPICS):
-            samples.append(messages_to_sample(group, f"{where}#{len(samples) + partial}"))
-        else:
-            partial += 1
-
+    gathered = _Gathered(where)
     for record in _records(where):
+        gathered.take(record)
+    gathered.close_group()
+    return gathered.recording()
+
+
+class _Gathered:
+    """What :func:`read_recording` has recovered so far, fed one record at a time.
+
+    The messages of one sample share ``(sequence, log_time)``; a sample is complete once
+    every topic of :data:`TOPICS` arrived before the key changes.
+    """
+
+    def __init__(self, where: Path) -> None:
+        self.where = where
+        self.channels: dict[int, str] = {}
+        self.metadata: dict[str, str] = {}
+        self.samples: list[TickSample] = []
+        self.group: dict[str, dict[str, Any]] = {}
+        self.group_key: tuple[int, int] | None = None
+        self.messages = self.partial = self.bad_chunks = self.orphans = 0
+        self.footer, self.reason = False, "file ends without an MCAP footer"
+
+    def take(self, record: Any) -> None:
         if isinstance(record, _Truncated):
-            reason = record.reason
+            self.reason = record.reason
         elif isinstance(record, _BadChunk):
-            bad_chunks += 1
-            _LOG.warning("recording %s: skipped a damaged chunk (%s)", where, record.reason)
+            self.bad_chunks += 1
+            _LOG.warning("recording %s: skipped a damaged chunk (%s)", self.where, record.reason)
         elif isinstance(record, Channel):
-            channels[record.id] = record.topic
+            self.channels[record.id] = record.topic
         elif isinstance(record, Metadata) and record.name == METADATA_NAME:
-            metadata.update(record.metadata)
+            self.metadata.update(record.metadata)
         elif isinstance(record, Message):
-            topic = channels.get(record.channel_id)
-            if topic is None:
-                orphans += 1
-                continue
-            messages += 1
-            key = (record.sequence, record.log_time)
-            if key != group_key:
-                close_group()
-                group, group_key = {}, key
-            group[topic] = _decode(record.data, f"{where}@{record.log_time}", topic)
+            self._take_message(record)
         elif isinstance(record, Footer):
-            footer, reason = True, ""
-    close_group()
-    complete = footer and bad_chunks == 0 and orphans == 0 and partial == 0
-    if not complete:
-        reason = reason or "damaged chunks were skipped"
-        _LOG.warning(
-            "recording %s is incomplete (%s): recovered %d samples (%d messages); dropped %d "
-            "partial samples, %d damaged chunks, %d messages of unknown channels",
-            where,
-            reason,
-            len(samples),
-            messages,
-            partial,
-            bad_chunks,
-            orphans,
+            self.footer, self.reason = True, ""
+
+    def _take_message(self, record: Message) -> None:
+        topic = self.channels.get(record.channel_id)
+        if topic is None:
+            self.orphans += 1
+            return
+        self.messages += 1
+        key = (record.sequence, record.log_time)
+        if key != self.group_key:
+            self.close_group()
+            self.group, self.group_key = {}, key
+        self.group[topic] = _decode(record.data, f"{self.where}@{record.log_time}", topic)
+
+    def close_group(self) -> None:
+        if self.group_key is None:
+            return
+        if all(t in self.group for t in TOPICS):
+            source = f"{self.where}#{len(self.samples) + self.partial}"
+            self.samples.append(messages_to_sample(self.group, source))
+        else:
+            self.partial += 1
+
+    def recording(self) -> Recording:
+        complete = self.footer and self.bad_chunks == 0 and self.orphans == 0 and self.partial == 0
+        reason = self.reason
+        if not complete:
+            reason = reason or "damaged chunks were skipped"
+            _LOG.warning(
+                "recording %s is incomplete (%s): recovered %d samples (%d messages); dropped "
+                "%d partial samples, %d damaged chunks, %d messages of unknown channels",
+                self.where,
+                reason,
+                len(self.samples),
+                self.messages,
+                self.partial,
+                self.bad_chunks,
+                self.orphans,
+            )
+        return Recording(
+            path=str(self.where),
+            samples=self.samples,
+            metadata=self.metadata,
+            complete=complete,
+            messages_read=self.messages,
+            partial_samples=self.partial,
+            reason=reason,
+            bad_chunks=self.bad_chunks,
+            orphan_messages=self.orphans,
         )
-    return Recording(
-        path=str(where),
-        samples=samples,
-        metadata=metadata,
-        complete=complete,
-        messages_read=messages,
-        partial_samples=partial,
-        reason=reason,
-        bad_chunks=bad_chunks,
-        orphan_messages=orphans,
-    )
 
 
 def read_samples(path: str | os.PathLike[str]) -> list[TickSample]:
