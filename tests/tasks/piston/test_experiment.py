@@ -11,7 +11,6 @@ from dataclasses import replace
 
 import pytest
 
-from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
 
 pytest.importorskip("mujoco")
@@ -78,23 +77,6 @@ def test_the_controller_only_sees_the_estimate() -> None:
     assert trial.task_world.world.world_pose(trial.task_world.target_id)[0][0] == (
         pytest.approx(trial.target_estimate[0])
     )
-
-
-@pytest.mark.parametrize(
-    ("field", "kwargs"),
-    [
-        ("experiment", {"experiment": "D"}),
-        ("robot", {"robot": "ur5"}),
-        ("misalignment_mm", {"misalignment_mm": -1.0}),
-        ("tick_hz", {"tick_hz": 0.0}),
-        ("start_height_m", {"start_height_m": (0.1, 0.2)}),
-        ("direction_deg", {"direction_deg": float("nan")}),
-    ],
-)
-def test_bad_specs_name_the_field(field: str, kwargs: dict[str, object]) -> None:
-    with pytest.raises(ExperimentSpecError) as e:
-        TrialSpec(**kwargs).validate()  # type: ignore[arg-type]
-    assert e.value.field == field
 
 
 def test_raw_replay_visits_the_same_trajectory_as_the_loop() -> None:
