@@ -105,18 +105,9 @@ class McapRecorder:
     ) -> None:
         self.path = Path(path)
         where = str(self.path)
-        if not (isinstance(flush_interval_s, int | float) and 0.0 < flush_interval_s <= 1.0):
-            raise SampleFormatError(where, "flush_interval_s", "must be in (0, 1] s")
-        if max_chunk_bytes <= 0:
-            raise SampleFormatError(where, "max_chunk_bytes", "must be > 0")
-        kinds = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4}
-        kinds["none"] = CompressionType.NONE
-        if compression not in kinds:
-            raise SampleFormatError(where, "compression", f"expected one of {sorted(kinds)}")
-        meta = dict(metadata or {})
-        for key, value in meta.items():
-            if not isinstance(key, str) or not isinstance(value, str):
-                raise SampleFormatError(where, f"metadata[{key!r}]", "keys and values must be str")
+        kind, meta = _checked_options(
+            where, flush_interval_s, max_chunk_bytes, compression, metadata
+        )
         self.flush_interval_s = float(flush_interval_s)
         self.max_chunk_bytes = max_chunk_bytes
         self._clock = wall_clock
@@ -128,13 +119,22 @@ class McapRecorder:
         self._pending_bytes = 0
         self._oldest_pending_wall_s: float | None = None
         self.flush_count = 0
+        self._open(kind, meta)
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        if background_flush:
+            self._thread = threading.Thread(
+                target=self._flush_loop, name=f"mcap-flush:{self.path.name}", daemon=True
+            )
+            self._thread.start()
+
+    def _open(self, compression: CompressionType, meta: dict[str, str]) -> None:
+        """Create the file and write its header, metadata, schemas and channels durably."""
         try:
             self._stream: IO[bytes] = open(self.path, "wb")  # noqa: SIM115 - closed in close()
         except OSError as exc:
-            raise RecordingFileError(where, f"cannot create: {exc.strerror}") from exc
-        self._writer = Writer(
-            self._stream, chunk_size=_WRITER_CHUNK_BYTES, compression=kinds[compression]
-        )
+            raise RecordingFileError(str(self.path), f"cannot create: {exc.strerror}") from exc
+        self._writer = Writer(self._stream, chunk_size=_WRITER_CHUNK_BYTES, compression=compression)
         self._writer.start(profile="", library=f"motiontree {motiontree.__version__}")
         if meta:
             self._writer.add_metadata(METADATA_NAME, meta)
@@ -150,13 +150,6 @@ class McapRecorder:
         # leaves a valid (empty) MCAP rather than a zero-byte file.
         self._stream.flush()
         self._fsync(self._stream.fileno())
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
-        if background_flush:
-            self._thread = threading.Thread(
-                target=self._flush_loop, name=f"mcap-flush:{self.path.name}", daemon=True
-            )
-            self._thread.start()
 
     @property
     def samples_written(self) -> int:
@@ -275,3 +268,26 @@ class McapRecorder:
             except (OSError, ValueError) as exc:  # RecordingFileError is an OSError
                 _LOG.error("recording %s: background flush failed: %s", self.path, exc)
                 return
+
+
+def _checked_options(
+    where: str,
+    flush_interval_s: float,
+    max_chunk_bytes: int,
+    compression: str,
+    metadata: Mapping[str, str] | None,
+) -> tuple[CompressionType, dict[str, str]]:
+    """Validate :class:`McapRecorder`'s options; return the compression and the metadata."""
+    if not (isinstance(flush_interval_s, int | float) and 0.0 < flush_interval_s <= 1.0):
+        raise SampleFormatError(where, "flush_interval_s", "must be in (0, 1] s")
+    if max_chunk_bytes <= 0:
+        raise SampleFormatError(where, "max_chunk_bytes", "must be > 0")
+    kinds = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4}
+    kinds["none"] = CompressionType.NONE
+    if compression not in kinds:
+        raise SampleFormatError(where, "compression", f"expected one of {sorted(kinds)}")
+    meta = dict(metadata or {})
+    for key, value in meta.items():
+        if not isinstance(key, str) or not isinstance(value, str):
+            raise SampleFormatError(where, f"metadata[{key!r}]", "keys and values must be str")
+    return kinds[compression], meta
