@@ -48,3 +48,31 @@ def test_ctrl_c_mid_run_is_an_estop_and_the_recording_is_finished(tmp_path: Path
     recorded = list(read_samples(mcap))  # footer written: the file reads back whole
     assert [s.t_s for s in recorded] == [s.t_s for s in samples]
     assert recorded[-1].t_s == pytest.approx(result.sim_time_s)
+
+
+def test_the_recording_metadata_says_what_was_run() -> None:
+    from motiontree.tasks.piston.session import _recording_metadata
+
+    spec = TrialSpec(experiment="C", misalignment_mm=2.5, seed=3, robot="iiwa")
+    meta = _recording_metadata(spec)
+    assert meta == {
+        "task": "piston",
+        "experiment": "C",
+        "robot": "iiwa",
+        "seed": "3",
+        "misalignment_mm": "2.5",
+        "fault": "none",
+    }
+    faulty = TrialSpec(fault="estop", fault_at_s=1.5)
+    assert _recording_metadata(faulty)["fault"] == "estop at 1.5 s"
+
+
+def test_a_plot_is_written_when_asked(tmp_path: Path) -> None:
+    pytest.importorskip("matplotlib")
+    plot = tmp_path / "fig8.png"
+    _, samples = run_with_outputs(
+        TrialSpec(experiment="A", misalignment_mm=0.5, seed=2, robot="gantry", time_limit_s=0.3),
+        plot_path=plot,
+        raw_replay=False,
+    )
+    assert len(samples) == 7 and plot.stat().st_size > 0
