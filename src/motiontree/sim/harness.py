@@ -97,98 +97,138 @@ class ScriptedInsertion:
         self.robot.reset(start, rod_angle_rad=rod_angle_rad)
 
     def run(self) -> ScriptResult:
-        sp, robot, scene = self.script, self.robot, self.scene
+        """Run the script until the piston is in or the time limit is up."""
+        robot = self.robot
         dt = robot.control_dt_s
-        x = robot.state().position.copy()
-        v = np.zeros(3)
-        goal = self.goal
-        phase, wait_until, retries, shook = "align", 0.0, 0, False
-        rod_wedged = head_on_deck = False
-        first_rod: float | None = None
-        first_head: float | None = None
-        trace: dict[str, list[float]] = {
-            k: [] for k in ("t", "x", "y", "z", "fz", "fnorm", "rod_angle", "phase")
-        }
-        phases = {"align": 0.0, "push": 1.0, "lift": 2.0}
-        n_steps = round(sp.time_limit_s / dt)
+        st = _ScriptState(x=robot.state().position.copy(), v=np.zeros(3))
+        n_steps = round(self.script.time_limit_s / dt)
         for k in range(n_steps):
             s = robot.state()
             t = s.time_s
             fd = s.wrench[:3]
             fnorm = float(np.linalg.norm(fd))
-            height = float(s.position[2] - goal[2])
-            # --- the scripted branches (Fig. 6) --------------------------------------------
-            if phase == "align" and np.all(np.abs(x[:2] - goal[:2]) < sp.align_tolerance_m):
-                phase = "push"
-            rod_hit = fnorm > sp.force_threshold_n and height > sp.check_collision_above_m
-            if phase == "push" and rod_hit and sp.check_collision:
-                phase, wait_until, retries = "lift", t + sp.wait_s, retries + 1
-            if phase == "lift" and t >= wait_until:
-                phase = "align"
-            shaking = (
-                sp.shake
-                and phase == "push"
-                and fnorm > sp.force_threshold_n
-                and height < sp.shake_below_m
-            )
-            shook = shook or shaking
-            # --- eq. (4)/(5): attractor, push, excitation; eq. (3) saturation ---------------
-            kxy = sp.align_stiffness_n_per_m
-            fc = np.array([-kxy * (x[0] - goal[0]), -kxy * (x[1] - goal[1]), 0.0])
-            if phase == "push":
-                fc[2] = -sp.push_force_n
-            elif phase == "lift":
-                fc[2] = -sp.lift_stiffness_n_per_m * (x[2] - (goal[2] + sp.lift_m))
-            if shaking:
-                w = 2.0 * math.pi * sp.shake_frequency_hz * t
-                fc[0] += sp.shake_amplitude_n * math.sin(w)
-                fc[1] += sp.shake_amplitude_n * math.sin(w + math.pi / 2)
-            norm = float(np.linalg.norm(fc))
-            if norm > sp.force_max_n:
-                fc *= sp.force_max_n / norm
-            # --- eq. (1)/(2): m v̇ + b v = F̄_c + F_d -----------------------------------------
-            b = np.array([sp.damping_xy_ns_per_m, sp.damping_xy_ns_per_m, sp.damping_z_ns_per_m])
-            v += dt * (fc + fd - b * v) / sp.mass_kg
-            speed = float(np.linalg.norm(v))
-            if speed > sp.velocity_max_mps:
-                v *= sp.velocity_max_mps / speed
-            x += v * dt
-            robot.command(Reference(position=x, linear_velocity=v))
+            height = float(s.position[2] - self.goal[2])
+            shaking = self._branch(st, t, fnorm, height)
+            fc = self._control_force(st, t, shaking)
+            self._integrate(st, fc, fd, dt)
+            robot.command(Reference(position=st.x, linear_velocity=st.v))
             robot.step(1)
-            if k % 10 == 0:
-                tr = scene.truth()
-                if tr.rod_block_contact and first_rod is None:
-                    first_rod = tr.head_center_depth_m * -1.0
-                if tr.head_bore_contact and first_head is None:
-                    first_head = tr.head_center_depth_m * -1.0
-                if tr.rod_block_contact and -tr.head_center_depth_m > sp.check_collision_above_m:
-                    # A positive pin angle moves the big end towards −x (piston upright).
-                    outward = float(tr.big_end_offset_m[0] * -tr.rod_angle_rad) > 0.0
-                    rod_wedged = rod_wedged or (outward and tr.rod_force_n > 5.0)
-                if tr.head_bore_contact and tr.head_force_n > 30.0 and tr.head_depth_m < 0.001:
-                    head_on_deck = True
-                for key, val in (
-                    ("t", t), ("x", s.position[0]), ("y", s.position[1]),
-                    ("z", s.position[2]), ("fz", fd[2]), ("fnorm", fnorm),
-                    ("rod_angle", tr.rod_angle_rad), ("phase", phases[phase]),
-                ):  # fmt: skip
-                    trace[key].append(float(val))
-                if tr.inserted:
-                    break
-        final = scene.truth()
+            if k % 10 == 0 and self._observe(st, t, s.position, fd, fnorm):
+                break
+        return self._result(st)
+
+    def _branch(self, st: _ScriptState, t: float, fnorm: float, height: float) -> bool:
+        """The scripted branches (Fig. 6): move between align, push and lift; whether to
+        shake this period."""
+        sp, goal = self.script, self.goal
+        if st.phase == "align" and np.all(np.abs(st.x[:2] - goal[:2]) < sp.align_tolerance_m):
+            st.phase = "push"
+        rod_hit = fnorm > sp.force_threshold_n and height > sp.check_collision_above_m
+        if st.phase == "push" and rod_hit and sp.check_collision:
+            st.phase, st.wait_until, st.retries = "lift", t + sp.wait_s, st.retries + 1
+        if st.phase == "lift" and t >= st.wait_until:
+            st.phase = "align"
+        shaking = (
+            sp.shake
+            and st.phase == "push"
+            and fnorm > sp.force_threshold_n
+            and height < sp.shake_below_m
+        )
+        st.shook = st.shook or shaking
+        return shaking
+
+    def _control_force(self, st: _ScriptState, t: float, shaking: bool) -> np.ndarray:
+        """eq. (4)/(5): attractor, push, excitation; eq. (3) saturation."""
+        sp, goal, x = self.script, self.goal, st.x
+        kxy = sp.align_stiffness_n_per_m
+        fc = np.array([-kxy * (x[0] - goal[0]), -kxy * (x[1] - goal[1]), 0.0])
+        if st.phase == "push":
+            fc[2] = -sp.push_force_n
+        elif st.phase == "lift":
+            fc[2] = -sp.lift_stiffness_n_per_m * (x[2] - (goal[2] + sp.lift_m))
+        if shaking:
+            w = 2.0 * math.pi * sp.shake_frequency_hz * t
+            fc[0] += sp.shake_amplitude_n * math.sin(w)
+            fc[1] += sp.shake_amplitude_n * math.sin(w + math.pi / 2)
+        norm = float(np.linalg.norm(fc))
+        if norm > sp.force_max_n:
+            fc *= sp.force_max_n / norm
+        return fc
+
+    def _integrate(self, st: _ScriptState, fc: np.ndarray, fd: np.ndarray, dt: float) -> None:
+        """eq. (1)/(2): m v̇ + b v = F̄_c + F_d, v saturated at v_max; in place on st.v, st.x."""
+        sp, v = self.script, st.v
+        b = np.array([sp.damping_xy_ns_per_m, sp.damping_xy_ns_per_m, sp.damping_z_ns_per_m])
+        v += dt * (fc + fd - b * v) / sp.mass_kg
+        speed = float(np.linalg.norm(v))
+        if speed > sp.velocity_max_mps:
+            v *= sp.velocity_max_mps / speed
+        st.x += v * dt
+
+    def _observe(
+        self, st: _ScriptState, t: float, position: np.ndarray, fd: np.ndarray, fnorm: float
+    ) -> bool:
+        """Every 10th period: note the first contacts and the wedge / on-deck states from
+        the truth, append to the trace. Whether the piston is in."""
+        sp, tr = self.script, self.scene.truth()
+        if tr.rod_block_contact and st.first_rod is None:
+            st.first_rod = tr.head_center_depth_m * -1.0
+        if tr.head_bore_contact and st.first_head is None:
+            st.first_head = tr.head_center_depth_m * -1.0
+        if tr.rod_block_contact and -tr.head_center_depth_m > sp.check_collision_above_m:
+            # A positive pin angle moves the big end towards −x (piston upright).
+            outward = float(tr.big_end_offset_m[0] * -tr.rod_angle_rad) > 0.0
+            st.rod_wedged = st.rod_wedged or (outward and tr.rod_force_n > 5.0)
+        if tr.head_bore_contact and tr.head_force_n > 30.0 and tr.head_depth_m < 0.001:
+            st.head_on_deck = True
+        for key, val in (
+            ("t", t), ("x", position[0]), ("y", position[1]),
+            ("z", position[2]), ("fz", fd[2]), ("fnorm", fnorm),
+            ("rod_angle", tr.rod_angle_rad), ("phase", _PHASE_CODES[st.phase]),
+        ):  # fmt: skip
+            st.trace[key].append(float(val))
+        return bool(tr.inserted)
+
+    def _result(self, st: _ScriptState) -> ScriptResult:
+        final = self.scene.truth()
         return ScriptResult(
             inserted=final.inserted,
             time_s=final.time_s,
             max_force_n=final.max_contact_force_n,
-            retries=retries,
-            shook=shook,
-            rod_wedged=rod_wedged,
-            head_on_deck=head_on_deck,
-            first_rod_contact_height_m=first_rod,
-            first_head_contact_height_m=first_head,
+            retries=st.retries,
+            shook=st.shook,
+            rod_wedged=st.rod_wedged,
+            head_on_deck=st.head_on_deck,
+            first_rod_contact_height_m=st.first_rod,
+            first_head_contact_height_m=st.first_head,
             final=final,
-            trace=trace,
+            trace=st.trace,
         )
+
+
+_PHASE_CODES = {"align": 0.0, "push": 1.0, "lift": 2.0}
+"""The trace's numeric code of each phase."""
+
+
+@dataclass
+class _ScriptState:
+    """The script's state during one run: its MG (x, v), branch, and what it has seen."""
+
+    x: np.ndarray
+    v: np.ndarray
+    phase: str = "align"
+    wait_until: float = 0.0
+    retries: int = 0
+    shook: bool = False
+    rod_wedged: bool = False
+    head_on_deck: bool = False
+    first_rod: float | None = None
+    first_head: float | None = None
+    trace: dict[str, list[float]] = field(
+        default_factory=lambda: {
+            k: [] for k in ("t", "x", "y", "z", "fz", "fnorm", "rod_angle", "phase")
+        }
+    )
 
 
 def shake_radius_m(
