@@ -247,8 +247,19 @@ def _validate(
         for i, child in enumerate(cond.children):
             _validate(child, f"{here}[{i}]", params, world, defaults)
         return
-    args = spec[kind] if isinstance(spec[kind], list) else [spec[kind]]
+    listed = isinstance(spec[kind], list)
+    args = spec[kind] if listed else [spec[kind]]
     onto = world.ontology if world is not None else None
+    _check_thresholds(cond, here, params)
+    for i in _object_slots(cond):
+        where = f"{here}[{i}]" if listed else here
+        _check_object_param(cond, args[i], where, here, params, world, defaults)
+    if isinstance(cond, c.IsType) and onto is not None and not onto.has_class(cond.type_name):
+        raise ConditionSpecError(f"{here}[1]", f"unknown ontology class {cond.type_name!r}")
+
+
+def _check_thresholds(cond: c.Condition, here: str, params: Mapping[str, str]) -> None:
+    """A ``$param`` threshold of ``property`` / ``distance`` must be a declared parameter."""
     thresholds = {3: cond.value} if isinstance(cond, c.PropertyCompare) else {}
     if isinstance(cond, c.DistanceCompare):
         thresholds = {4: cond.value}
@@ -257,35 +268,35 @@ def _validate(
             raise ConditionSpecError(
                 f"{here}[{i}]", f"unknown parameter {value.name!r} in threshold"
             )
-    object_slots = _object_slots(cond)
-    for i in object_slots:
-        name = args[i]
-        where = f"{here}[{i}]" if isinstance(spec[kind], list) else here
-        if name not in params:
-            raise ConditionSpecError(
-                where, f"unknown parameter {name!r}; declared: {sorted(params)}"
-            )
-        if onto is not None and not onto.has_class(params[name]):
-            raise ConditionSpecError(
-                where, f"parameter {name!r} is declared {params[name]!r}, not an ontology class"
-            )
-        if world is not None and name in defaults:
-            label = defaults[name]
-            if not world.has_label(label):
-                raise ConditionSpecError(
-                    where, f"default object {label!r} of {name!r} is not in the world"
-                )
-            obj = world.by_label(label)
-            if isinstance(cond, c.PropertyCompare) and cond.key not in obj.properties:
-                raise ConditionSpecError(
-                    f"{here}[1]", f"object {label!r} has no property {cond.key!r}"
-                )
-            if isinstance(cond, c.AllenCondition) and SIZE not in obj.properties:
-                raise ConditionSpecError(
-                    where, f"object {label!r} has no 'size' for an Allen relation"
-                )
-    if isinstance(cond, c.IsType) and onto is not None and not onto.has_class(cond.type_name):
-        raise ConditionSpecError(f"{here}[1]", f"unknown ontology class {cond.type_name!r}")
+
+
+def _check_object_param(
+    cond: c.Condition,
+    name: str,
+    where: str,
+    here: str,
+    params: Mapping[str, str],
+    world: WorldModel | None,
+    defaults: Mapping[str, str],
+) -> None:
+    """An object parameter is declared, with an ontology class, and its default fits."""
+    if name not in params:
+        raise ConditionSpecError(where, f"unknown parameter {name!r}; declared: {sorted(params)}")
+    onto = world.ontology if world is not None else None
+    if onto is not None and not onto.has_class(params[name]):
+        raise ConditionSpecError(
+            where, f"parameter {name!r} is declared {params[name]!r}, not an ontology class"
+        )
+    if world is None or name not in defaults:
+        return
+    label = defaults[name]
+    if not world.has_label(label):
+        raise ConditionSpecError(where, f"default object {label!r} of {name!r} is not in the world")
+    obj = world.by_label(label)
+    if isinstance(cond, c.PropertyCompare) and cond.key not in obj.properties:
+        raise ConditionSpecError(f"{here}[1]", f"object {label!r} has no property {cond.key!r}")
+    if isinstance(cond, c.AllenCondition) and SIZE not in obj.properties:
+        raise ConditionSpecError(where, f"object {label!r} has no 'size' for an Allen relation")
 
 
 def _object_slots(cond: c.Condition) -> tuple[int, ...]:
