@@ -54,17 +54,36 @@ def build_piston_world(
     tx, ty, tz = target_world_position_m()
     if gripper_position_m is None:
         gripper_position_m = (tx, ty, tz + 0.2 + PISTON_BELOW_GRIPPER_M)
+    # Ids follow insertion order: the robot's subtree first (0-4), then the table's (5-7).
+    _add_robot(wm, gripper_position_m, wrench_norm_n)
+    _add_table(wm)
+    return wm
 
-    def add(type_: str, label: str, parent: int | None, relation: str, **props: object) -> int:
-        obj = WorldObject(wm.next_id(), type_, label, dict(props))
-        return wm.add(obj, parent, relation).id
 
-    robot = add("Robot", "robot", None, "contain", position=(0.0, 0.0, 0.0), size=ROBOT_BASE_SIZE_M)
-    gripper = add(
-        "Gripper", "gripper", robot, "hasA", position=tuple(gripper_position_m), size=GRIPPER_SIZE_M
+def _add(
+    wm: WorldModel, type_: str, label: str, parent: int | None, relation: str, **props: object
+) -> int:
+    obj = WorldObject(wm.next_id(), type_, label, dict(props))
+    return wm.add(obj, parent, relation).id
+
+
+def _add_robot(wm: WorldModel, gripper_position_m: Sequence[float], wrench_norm_n: float) -> None:
+    """Robot, gripper, force sensor, and the piston with its rod held in the gripper."""
+    robot = _add(
+        wm, "Robot", "robot", None, "contain", position=(0.0, 0.0, 0.0), size=ROBOT_BASE_SIZE_M
     )
-    add("Sensor", "ft_sensor", robot, "hasA", WrenchNorm=float(wrench_norm_n))
-    piston = add(
+    gripper = _add(
+        wm,
+        "Gripper",
+        "gripper",
+        robot,
+        "hasA",
+        position=tuple(gripper_position_m),
+        size=GRIPPER_SIZE_M,
+    )
+    _add(wm, "Sensor", "ft_sensor", robot, "hasA", WrenchNorm=float(wrench_norm_n))
+    piston = _add(
+        wm,
         "Piston",
         "piston",
         gripper,
@@ -72,7 +91,8 @@ def build_piston_world(
         position=(0.0, 0.0, -PISTON_BELOW_GRIPPER_M),
         size=PISTON_HEAD_SIZE_M,
     )
-    add(
+    _add(
+        wm,
         "ConnectingRod",
         "rod",
         piston,
@@ -80,8 +100,15 @@ def build_piston_world(
         position=(0.0, 0.0, -(PISTON_HEAD_SIZE_M[2] / 2 + ROD_SIZE_M[2] / 2)),
         size=ROD_SIZE_M,
     )
-    table = add("Fixture", "table", None, "contain", position=TABLE_POSITION_M, size=TABLE_SIZE_M)
-    block = add(
+
+
+def _add_table(wm: WorldModel) -> None:
+    """Table, the motor block on it, and the bore (``target``) in the block."""
+    table = _add(
+        wm, "Fixture", "table", None, "contain", position=TABLE_POSITION_M, size=TABLE_SIZE_M
+    )
+    block = _add(
+        wm,
         "MotorBlock",
         "motor_block",
         table,
@@ -89,7 +116,8 @@ def build_piston_world(
         position=(0.0, 0.0, TABLE_SIZE_M[2] / 2 + MOTOR_BLOCK_SIZE_M[2] / 2),
         size=MOTOR_BLOCK_SIZE_M,
     )
-    add(
+    _add(
+        wm,
         "Cylinder",
         "target",
         block,
@@ -97,4 +125,3 @@ def build_piston_world(
         position=(0.0, 0.0, MOTOR_BLOCK_SIZE_M[2] / 2 - BORE_DEPTH_M / 2),
         size=(BORE_DIAMETER_M, BORE_DIAMETER_M, BORE_DEPTH_M),
     )
-    return wm
