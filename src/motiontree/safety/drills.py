@@ -232,32 +232,21 @@ def run_drill(
 
 
 def _run(d: _Drill, runner: TreeRunner, expected: str) -> DrillResult:
+    """The drill's 1 kHz loop: tick the tree every 50 ms, inject at ``inject_t_s``, and
+    watch the true speed and the holding force after the stop."""
     sup, sim, dt = d.sup, d.sim, d.sim.control_dt_s
-    at_s = d.sim_t0_s + d.inject_t_s  # injections run on robot time
-    if d.case in ("wrench_nan", "wrench_inf", "pose_nan"):
-        d.robot.inject(d.case, at_s)
-    elif d.case == "sensor_dropout":
-        d.robot.inject("dropout", at_s)
+    _arm_sensor_fault(d)
     tree_every = round(TREE_PERIOD_S / dt)
     n_total = round((d.inject_t_s + AFTER_S) / dt)
     lockstep = True
     injected = False
-    max_force = hold_force = 0.0
+    hold_force = 0.0
     last_moving_t = -math.inf
     for n in range(n_total):
         now = sup.now()
         if not injected and now >= d.inject_t_s:
             injected = True
-            d.scene.reset_truth_stats()
-            if d.case == "estop":
-                import signal
-
-                from motiontree.safety.signals import stop_on_signals
-
-                with stop_on_signals(sup):
-                    signal.raise_signal(signal.SIGUSR1)  # what `kill -USR1 <pid>` does
-            if d.case == "tree_stall":
-                lockstep = False  # the stalled tick never returns: from now on never wait
+            lockstep = _inject(d)
         if n % tree_every == 0:
             runner.request_tick(now)
             if lockstep:
@@ -271,13 +260,41 @@ def _run(d: _Drill, runner: TreeRunner, expected: str) -> DrillResult:
                 last_moving_t = now
         if sup.stopped and sup.fault_t_s is not None and hold_force == 0.0:
             hold_force = d.scene.truth().head_force_n
+    return _result(d, expected, last_moving_t, hold_force)
+
+
+def _arm_sensor_fault(d: _Drill) -> None:
+    """Arm the sensor-side cases on the robot (they fire on robot time, at the inject time)."""
+    at_s = d.sim_t0_s + d.inject_t_s
+    if d.case in ("wrench_nan", "wrench_inf", "pose_nan"):
+        d.robot.inject(d.case, at_s)
+    elif d.case == "sensor_dropout":
+        d.robot.inject("dropout", at_s)
+
+
+def _inject(d: _Drill) -> bool:
+    """At the inject time: restart the truth statistics, raise the e-stop signal (estop
+    case). Whether the loop keeps waiting for each tick (not once the tree stalls)."""
+    d.scene.reset_truth_stats()
+    if d.case == "estop":
+        import signal
+
+        from motiontree.safety.signals import stop_on_signals
+
+        with stop_on_signals(d.sup):
+            signal.raise_signal(signal.SIGUSR1)  # what `kill -USR1 <pid>` does
+    # the stalled tick never returns: from now on never wait
+    return d.case != "tree_stall"
+
+
+def _result(d: _Drill, expected: str, last_moving_t: float, hold_force: float) -> DrillResult:
+    """What the drill measured, from the simulator's truth and the supervisor's log."""
+    sup, sim = d.sup, d.sim
     t = d.scene.truth()
-    max_force = t.max_contact_force_n
     fault_t = sup.fault_t_s
     detect = (fault_t - d.inject_t_s) if fault_t is not None else math.inf
     rest = max(0.0, last_moving_t - fault_t) if fault_t is not None else math.inf
     events = [e for e in sup.events if e.kind == expected]
-    bound = _force_bound(d)
     return DrillResult(
         case=d.case,
         robot=sim_kind(d),
@@ -290,8 +307,8 @@ def _run(d: _Drill, runner: TreeRunner, expected: str) -> DrillResult:
         inject_t_s=d.inject_t_s,
         detect_delay_s=detect,
         time_to_rest_s=rest,
-        max_force_n=max_force,
-        force_bound_n=bound,
+        max_force_n=t.max_contact_force_n,
+        force_bound_n=_force_bound(d),
         final_force_n=max(t.head_force_n, t.rod_force_n, t.gripper_force_n),
         hold_force_n=hold_force,
         final_speed_m_per_s=float(np.linalg.norm(sim.state().linear_velocity)),
