@@ -12,9 +12,7 @@ version, which is what keeps condition evaluation cheap at controller rates.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -30,68 +28,31 @@ from motiontree.world.poses import (
     world_aabb_half_extents,
 )
 
+# The object and its property conventions live in world_object; re-exported so that
+# ``from motiontree.world.model import WorldObject`` keeps working.
+from motiontree.world.world_object import (
+    ABSTRACT_ID,
+    GEOMETRY_KEYS,
+    ORIENTATION,
+    POSITION,
+    SIZE,
+    WorldObject,
+    normalize_property,
+)
+
+__all__ = [
+    "ABSTRACT_ID",
+    "GEOMETRY_KEYS",
+    "ORIENTATION",
+    "POSITION",
+    "SIZE",
+    "TREE_RELATIONS",
+    "WorldModel",
+    "WorldObject",
+    "normalize_property",
+]
+
 TREE_RELATIONS: frozenset[str] = frozenset({"contain", "hasA"})
-POSITION = "position"
-ORIENTATION = "orientation"
-SIZE = "size"
-GEOMETRY_KEYS: frozenset[str] = frozenset({POSITION, ORIENTATION, SIZE})
-ABSTRACT_ID = -1
-
-
-@dataclass
-class WorldObject:
-    """One object of the scene: what it is (``type``), what it is called (``label``),
-    and what is known about it (``properties``).
-
-    ``id`` is ``-1`` for an abstract object (a skill parameter not yet grounded) and
-    ``>= 0`` once it is an instance in a :class:`WorldModel`. Well-known properties:
-    ``position`` (3 floats, m, relative to the parent), ``orientation`` (unit quaternion
-    ``w, x, y, z``, relative to the parent) and ``size`` (3 floats, m, full box extents in
-    the object's own frame, the box centred on the object's origin). Any other key is free
-    (``WrenchNorm``, ``Colour``, …).
-
-    >>> WorldObject(-1, "Piston", "piston", {"size": (0.074, 0.074, 0.06)}).is_grounded
-    False
-    """
-
-    id: int
-    type: str
-    label: str
-    properties: dict[str, Any] = field(default_factory=dict)
-
-    @property
-    def is_grounded(self) -> bool:
-        """Whether the object is an instance (``id >= 0``), the paper's ``isGrounded``."""
-        return self.id >= 0
-
-
-def normalize_property(key: str, value: Any, subject: int | str | None = None) -> Any:
-    """Validate a well-known geometric property and return it as a tuple of floats.
-
-    Orientations are renormalised (simulators hand out slightly non-unit quaternions);
-    other keys pass through unchanged.
-    """
-    if key not in GEOMETRY_KEYS:
-        return value
-    n = 4 if key == ORIENTATION else 3
-    try:
-        vals = tuple(float(v) for v in value)
-    except (TypeError, ValueError):
-        raise WorldModelError(
-            f"must be {n} numbers, got {value!r}", subject=subject, field=key
-        ) from None
-    if len(vals) != n or not all(math.isfinite(v) for v in vals):
-        raise WorldModelError(
-            f"must be {n} finite numbers, got {value!r}", subject=subject, field=key
-        )
-    if key == SIZE and min(vals) < 0.0:
-        raise WorldModelError(f"extents must be >= 0 m, got {value!r}", subject=subject, field=key)
-    if key == ORIENTATION:
-        norm = math.sqrt(sum(v * v for v in vals))
-        if norm < 1e-9:
-            raise WorldModelError("quaternion has zero norm", subject=subject, field=key)
-        vals = tuple(v / norm for v in vals)
-    return vals
 
 
 class WorldModel:
