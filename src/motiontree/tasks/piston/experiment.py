@@ -21,7 +21,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -37,6 +37,9 @@ from motiontree.tasks.piston.trial_spec import ROBOTS, TrialSpec
 from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
 from motiontree.tree import Tree, TreeEvent
 from motiontree.tree.status import RUNNING
+
+if TYPE_CHECKING:
+    from motiontree.sim.truth import Truth
 
 __all__ = [
     "HOLD_AFTER_STOP_S",
@@ -60,6 +63,7 @@ def misalignment_vector(magnitude_m: float, direction_rad: float) -> tuple[float
 
 
 SampleSink = Callable[[Any], None]
+_Emit = Callable[[RobotState, "Truth"], None]
 
 
 def _scene_params(spec: TrialSpec, scene_params: Any) -> Any:
@@ -202,12 +206,13 @@ class Trial:
         tally = _Tally()
         log = self._open_control_log(raw_replay)
         hook = log.log if log is not None else None
+        emit = self._sample_emitter(on_sample)
         stall_at = spec.fault_at_s if spec.fault == "tree_stall" else math.inf
         wall0 = time.perf_counter()
         t = 0.0
         with signals_to_estop(sup, handle_signals):
             while True:
-                t = self._tick(tally, stall_at, on_sample)
+                t = self._tick(tally, stall_at, emit)
                 if self._finished(t, tally, settle_after_success_s):
                     break
                 self._control(steps_per_tick, hook)
@@ -225,11 +230,23 @@ class Trial:
         self.control_log = log
         return log
 
-    def _tick(self, tally: _Tally, stall_at: float, on_sample: SampleSink | None) -> float:
-        """One tree tick: sense, notice a safety stop, tick the tree (unless stopped,
-        stalled or blind), score from the truth, record the sample. Returns the time."""
+    def _sample_emitter(self, on_sample: SampleSink | None) -> _Emit | None:
+        """What gives ``on_sample`` a TickSample per tick (None without ``on_sample``).
+
+        Built before the loop's clock starts: the sample module's first import (~40 ms,
+        it loads the recorder) must not count as loop time."""
+        if on_sample is None:
+            return None
         from motiontree.tasks.piston.samples import make_sample
 
+        def emit(s: RobotState, truth: Truth) -> None:
+            on_sample(make_sample(self, s, truth))
+
+        return emit
+
+    def _tick(self, tally: _Tally, stall_at: float, emit: _Emit | None) -> float:
+        """One tree tick: sense, notice a safety stop, tick the tree (unless stopped,
+        stalled or blind), score from the truth, emit the sample. Returns the time."""
         t, s, usable = self._sense()
         good = s if usable else None
         if good is not None:
@@ -250,8 +267,8 @@ class Trial:
         tally.rod_contact = tally.rod_contact or truth.rod_block_contact
         if tally.success_t is None and truth.head_depth_m >= SUCCESS_DEPTH_M:
             tally.success_t = t
-        if on_sample is not None and s is not None:
-            on_sample(make_sample(self, s, truth))
+        if emit is not None and s is not None:
+            emit(s, truth)
         return t
 
     def _finished(self, t: float, tally: _Tally, settle_after_success_s: float) -> bool:
