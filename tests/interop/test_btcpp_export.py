@@ -82,6 +82,18 @@ def test_processor_mapping(proc: Processor, tag: str, attrs: dict[str, str]) -> 
         assert el.get(k) == v
 
 
+def test_a_tree_id_that_names_a_node_gets_tree_appended() -> None:
+    """BT.CPP refuses a BehaviorTree ID naming a node (checked in test_btcpp_runtime.py)."""
+    for root, tree_id in (
+        (Motion("Motion"), "MotionTree"),
+        (Skill("Sequence", SerialStar(), children=[Motion()]), "SequenceTree"),
+        (Skill("ParallelFf", SerialStar(), children=[Motion()]), "ParallelFfTree"),
+        (Skill("Insert", SerialStar(), children=[Motion()]), "Insert"),
+    ):
+        bt = parse(export_btcpp(Tree(root))).find("BehaviorTree")
+        assert bt is not None and bt.get("ID") == tree_id
+
+
 def test_piston_tree_exports(tmp_path: Path) -> None:
     path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
     if not path.exists():

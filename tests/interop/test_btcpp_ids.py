@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from motiontree.interop.btcpp_ids import (
+    BTCPP_NODE_IDS,
     DECORATOR_IDS,
     EXPLICIT,
     IGNORED,
@@ -10,6 +11,7 @@ from motiontree.interop.btcpp_ids import (
     SCRIPT_ATTRS,
     SEQUENTIAL,
     SUPPORTED,
+    TICKS_DIFFERENTLY,
     UNSUPPORTED_BUILTINS,
 )
 from motiontree.tree import Selector, SelectorStar, Sequence, SerialStar
@@ -34,3 +36,8 @@ def test_attribute_classes_are_disjoint() -> None:
     groups = [set(SCRIPT_ATTRS), set(MT_ATTRS), set(IGNORED)]
     assert sum(map(len, groups)) == len(set().union(*groups))
     assert all(a.startswith("_mt_") for a in MT_ATTRS)
+
+
+def test_node_ids_and_the_differences_are_of_supported_nodes() -> None:
+    assert {"Sequence", "Parallel", "SubTree", "Sleep"} <= BTCPP_NODE_IDS
+    assert set(TICKS_DIFFERENTLY) <= set(SUPPORTED)

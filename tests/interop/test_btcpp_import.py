@@ -36,6 +36,11 @@ from motiontree.tree import (
 from motiontree.world.allen import AllenRelation
 from motiontree.world.conditions import AllenCondition, DistanceCompare, Not, PropertyCompare
 
+#: SequenceWithMemory, RetryUntilSuccessful / Repeat with counts > 1 warn on import that they
+#: tick differently from BT.CPP (test_btcpp_nodes.py, test_btcpp_runtime.py); here only the
+#: mapping's structure is checked
+pytestmark = pytest.mark.filterwarnings("ignore::motiontree.interop.InteropWarning")
+
 STANDARD = """<?xml version="1.0"?>
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import warnings
+
 import pytest
 
 from analysis.prims import registry
-from motiontree.interop import InteropError, load_btcpp_text
+from motiontree.interop import InteropError, InteropWarning, load_btcpp_text
 from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.xml import Elem
 from motiontree.tree import Node, ParallelFfStar, ParallelFs, Repeat, Timeout
@@ -57,12 +59,25 @@ def test_children_counts() -> None:
 def test_decorator_arguments() -> None:
     root = _load('<Timeout msec="1500"><Wait/></Timeout>')
     assert isinstance(root.processor, Timeout) and root.processor.timeout_s == 1.5  # type: ignore[attr-defined]
-    root = _load('<Repeat num_cycles="4"><Wait/></Repeat>')
+    with pytest.warns(InteropWarning, match="num_cycles > 1"):
+        root = _load('<Repeat num_cycles="4"><Wait/></Repeat>')
     assert isinstance(root.processor, Repeat)  # type: ignore[attr-defined]
     with pytest.raises(InteropError, match="Repeat needs num_cycles"):
         _load("<Repeat><Wait/></Repeat>")
     with pytest.raises(InteropError, match="bad num_attempts 'many'"):
         _load('<RetryUntilSuccessful num_attempts="many"><Wait/></RetryUntilSuccessful>')
+
+
+def test_mappings_that_tick_differently_warn_with_their_location() -> None:
+    """Checked against the real BT.CPP (tests/interop/test_btcpp_runtime.py)."""
+    with pytest.warns(InteropWarning, match=r"^t\.xml:1: node SequenceWithMemory: <Seq"):
+        _load("<SequenceWithMemory><Wait/></SequenceWithMemory>")
+    with pytest.warns(InteropWarning, match="num_attempts > 1 is imported as Retry"):
+        _load('<RetryUntilSuccessful num_attempts="2"><Wait/></RetryUntilSuccessful>')
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", InteropWarning)  # count 1: the same in both runtimes
+        _load('<RetryUntilSuccessful num_attempts="1"><Wait/></RetryUntilSuccessful>')
+        _load('<Repeat num_cycles="1"><Wait/></Repeat>')
 
 
 def test_compound_values_must_map_declared_params() -> None:

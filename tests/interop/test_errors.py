@@ -1,6 +1,6 @@
 """InteropError is a TreeDefinitionError naming element, line and port."""
 
-from motiontree.interop.errors import InteropError
+from motiontree.interop.errors import InteropError, InteropWarning
 from motiontree.tree import TreeDefinitionError
 
 
@@ -11,3 +11,7 @@ def test_one_line_with_element() -> None:
     assert isinstance(e, TreeDefinitionError)
     assert str(e) == "t.xml:4: node M/Wait: field x: <Wait> unknown port 'x'"
     assert e.element == "Wait"
+
+
+def test_the_warning_is_a_user_warning() -> None:
+    assert issubclass(InteropWarning, UserWarning)

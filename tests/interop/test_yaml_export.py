@@ -37,6 +37,7 @@ def again(tree: Tree) -> Tree:
     return load_tree_text(tree_to_yaml(tree, registry=registry()), registry())
 
 
+@pytest.mark.filterwarnings("ignore::motiontree.interop.InteropWarning")  # its XML has them
 def test_insert_shaped_tree_and_imported_xml_round_trip() -> None:
     tree = load_tree_text(INSERT_YAML, registry())
     assert signature(again(tree)) == signature(tree)

@@ -12,7 +12,14 @@ See ``docs/interop.md`` for the mapping of processors, decorators, ports and con
 
 from motiontree.interop.btcpp_export import export_btcpp
 from motiontree.interop.btcpp_import import load_btcpp, load_btcpp_text
-from motiontree.interop.errors import InteropError
+from motiontree.interop.errors import InteropError, InteropWarning
 from motiontree.interop.yaml_export import tree_to_yaml
 
-__all__ = ["InteropError", "export_btcpp", "load_btcpp", "load_btcpp_text", "tree_to_yaml"]
+__all__ = [
+    "InteropError",
+    "InteropWarning",
+    "export_btcpp",
+    "load_btcpp",
+    "load_btcpp_text",
+    "tree_to_yaml",
+]

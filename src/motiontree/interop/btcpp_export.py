@@ -18,6 +18,7 @@ import json
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
+from motiontree.interop.btcpp_ids import BTCPP_NODE_IDS
 from motiontree.interop.values import encode
 from motiontree.tree import Node, ParamSpec, Registry, Tree
 from motiontree.tree import decorators as d
@@ -179,21 +180,32 @@ def _esc(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
+def _tree_id(name: str, leaf_ids: set[str]) -> str:
+    """The root's name, unless it is a node ID: BT.CPP refuses a BehaviorTree ID that
+    names a registered node ("must not use the name of a registered Node"), e.g. a tree
+    whose root is a leaf ``Wait`` or a skill named ``Sequence``."""
+    taken = leaf_ids | BTCPP_NODE_IDS | set(CUSTOM_CONTROLS)
+    while name in taken:
+        name += "Tree"
+    return name
+
+
 def export_btcpp(tree: Tree, *, registry: Registry | None = None) -> str:
-    """The tree as BehaviorTree.CPP v4 XML text (one ``BehaviorTree``, the root's name as
-    its ID, a ``TreeNodesModel`` declaring every leaf and custom control with its ports).
+    """The tree as BehaviorTree.CPP v4 XML text: one ``BehaviorTree`` whose ID is the
+    root's name (with ``Tree`` appended while that names a node ID, which BT.CPP refuses)
+    and a ``TreeNodesModel`` declaring every leaf and custom control with its ports.
 
     ``registry`` maps primitive classes back to the IDs they are registered under (default:
     the class name). Raises ``ValueError`` for a processor without a BT.CPP mapping.
     """
     ex = _Exporter(tree, registry)
-    tree_id = tree.root.name
     params = ""
     if tree.params:
         params = (
             f" _mt_params={quoteattr(_json({n: spec_json(s) for n, s in tree.params.items()}))}"
         )
     ex.node(tree.root, 2)
+    tree_id = _tree_id(tree.root.name, set(ex.leaves))
     head = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<root BTCPP_format="4" main_tree_to_execute={quoteattr(tree_id)}>',

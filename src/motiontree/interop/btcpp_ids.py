@@ -9,11 +9,25 @@ from motiontree.tree.processors import Processor
 
 SEQUENTIAL: dict[str, type[Processor]] = {
     "Sequence": SerialStar,  # BT.CPP Sequence resumes at the running child: our SerialStar
-    "SequenceWithMemory": SerialStar,  # also keeps its index after a failure (docs)
+    "SequenceWithMemory": SerialStar,  # nearest only: TICKS_DIFFERENTLY
     "ReactiveSequence": Sequence,
     "Fallback": SelectorStar,
     "ReactiveFallback": Selector,
     "ParallelFf": ParallelFf,
+}
+#: BT.CPP nodes whose nearest processor ticks differently (checked against the real
+#: runtime, tests/interop/test_btcpp_runtime.py): importing them warns with this difference
+TICKS_DIFFERENTLY = {
+    "SequenceWithMemory": "is imported as SerialStar, which restarts at the first child after "
+    "a failure or a halt and goes on to the next child in the same tick; BT.CPP resumes at "
+    "the failed or halted child and returns RUNNING after a child that started and "
+    "succeeded in one tick (docs/interop.md)",
+    "RetryUntilSuccessful": "num_attempts > 1 is imported as Retry, which restarts a failed "
+    "child on the next tick; BT.CPP restarts a child that was RUNNING before it failed in "
+    "the same tick (docs/interop.md)",
+    "Repeat": "num_cycles > 1 is imported as Repeat, which restarts a succeeded child on the "
+    "next tick; BT.CPP restarts a child that was RUNNING before it succeeded in the same "
+    "tick (docs/interop.md)",
 }
 DECORATOR_IDS = ("Inverter", "ForceSuccess", "RetryUntilSuccessful", "Repeat", "Timeout")
 EXPLICIT = ("Action", "Condition", "Control", "Decorator")
@@ -67,6 +81,8 @@ SUPPORTED = (
     "Timeout",
     "SubTree",
 )
+#: every node ID BT.CPP v4 registers itself (a BehaviorTree ID must not be one of them)
+BTCPP_NODE_IDS = frozenset(SUPPORTED) | UNSUPPORTED_BUILTINS
 #: BT.CPP scripted pre/post conditions: we cannot evaluate BT.CPP scripts
 SCRIPT_ATTRS = (
     "_skipIf",

@@ -8,7 +8,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import Any
 
-from motiontree.interop.btcpp_ids import SEQUENTIAL
+from motiontree.interop.btcpp_ids import SEQUENTIAL, TICKS_DIFFERENTLY
 from motiontree.interop.btcpp_ports import PortReader
 from motiontree.interop.values import decode, is_remap
 from motiontree.interop.xml import Elem
@@ -74,6 +74,8 @@ class NodeMapper(PortReader, ABC):
         self.check_attrs(el, path, allowed)
         parts = self.compound_parts(el, path, keys)
         kids = self.children(el, path, parts.pop("keys"), stack)
+        if tag in TICKS_DIFFERENTLY:
+            self.warn(el, TICKS_DIFFERENTLY[tag], path)
         if tag == "Procedure":
             return Procedure(name, kids, skill_type=parts["skill_type"] or name)
         proc = self.parallel(el, path, len(kids)) if tag == "Parallel" else SEQUENTIAL[tag]()
@@ -131,6 +133,8 @@ class NodeMapper(PortReader, ABC):
                 )
             except ValueError as e:
                 raise self.err(el, f"bad {arg} {text!r}: {e}", path, arg) from None
+            if tag in TICKS_DIFFERENTLY and v > 1:
+                self.warn(el, TICKS_DIFFERENTLY[tag], path)
         parts = self.compound_parts(el, path, keys)
         kids = self.children(el, path, parts.pop("keys"), stack, exactly_one=True)
         return Skill(name, proc, children=kids, **parts)

@@ -6,10 +6,11 @@ the check that every other attribute is a known port; each problem is an
 from __future__ import annotations
 
 import json
+import warnings
 from typing import Any
 
 from motiontree.interop.btcpp_ids import IGNORED, MT_ATTRS, SCRIPT_ATTRS
-from motiontree.interop.errors import InteropError
+from motiontree.interop.errors import InteropError, InteropWarning
 from motiontree.interop.xml import Elem
 from motiontree.tree import ParamSpec, Registry
 
@@ -26,6 +27,12 @@ class PortReader:
         return InteropError(
             reason, file=self.file, line=el.line, element=el.tag, node_path=path, field=field
         )
+
+    def warn(self, el: Elem, reason: str, path: str = "") -> None:
+        """Warn (:class:`InteropWarning`) that ``el`` was mapped onto a processor that
+        ticks differently from BT.CPP's node; the message locates it like an error."""
+        where = f"{self.file}:{el.line}: " + (f"node {path}: " if path else "")
+        warnings.warn(f"{where}<{el.tag}> {reason}", InteropWarning, stacklevel=2)
 
     def json_attr(self, el: Elem, name: str, path: str) -> Any:
         text = el.attrs[name]

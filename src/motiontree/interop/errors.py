@@ -1,4 +1,4 @@
-"""The typed error of the BehaviorTree.CPP importer."""
+"""The typed error and warning of the BehaviorTree.CPP importer."""
 
 from __future__ import annotations
 
@@ -27,3 +27,9 @@ class InteropError(TreeDefinitionError):
         self.element = element
         where = f"<{element}> " if element else ""
         super().__init__(f"{where}{reason}", file=file, line=line, node_path=node_path, field=field)
+
+
+class InteropWarning(UserWarning):
+    """A BT.CPP construct was imported onto the nearest motiontree processor, which ticks
+    differently (``docs/interop.md``, "Checked against BT.CPP itself"); the message names
+    the file, line, element and the difference."""
