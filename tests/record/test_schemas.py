@@ -87,6 +87,19 @@ def test_topics_and_foxglove_pose_layout() -> None:
     assert messages[TOPIC_STATE]["wrench"]["force"] == {"x": 0.0, "y": 0.0, "z": 0.0}
 
 
+def test_foxglove_timestamp_nsec_stays_below_one_second() -> None:
+    # Foxglove's Time needs 0 <= nsec < 1e9; a time accumulated tick by tick can sit a hair
+    # below a whole second (0.001 added 2000 times is 1.9999999999998905).
+    t_s = 0.0
+    for _ in range(2000):
+        t_s += 0.001
+    assert t_s < 2.0
+    stamp = sample_to_messages(TickSample(t_s=t_s))[TOPIC_TOOL_POSE]["timestamp"]
+    assert 0 <= stamp["nsec"] < 1_000_000_000
+    # the same instant as the message's log_time (round(t_s * 1e9) ns)
+    assert stamp["sec"] * 1_000_000_000 + stamp["nsec"] == round(t_s * 1e9)
+
+
 def test_numpy_values_in_free_form_mappings_are_encoded() -> None:
     sample = TickSample(
         t_s=0.0, blackboard={"k": np.array([1.0, np.nan])}, motion_config={"v": np.float32(2.5)}

@@ -213,7 +213,9 @@ def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
     orientation = {"x": x, "y": y, "z": z, "w": w}
     position = _xyz_msg(sample.position)
     t_s = sample.t_s
-    sec = int(t_s)
+    # Split the log time (ns), not t_s itself: a t_s a hair below a whole second would
+    # otherwise round to nsec = 1e9, which Foxglove's Time (0 <= nsec < 1e9) rejects.
+    sec, nsec = divmod(round(t_s * 1e9), 1_000_000_000)
     return {
         TOPIC_STATUS: {
             "t_s": t_s,
@@ -235,7 +237,7 @@ def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
         },
         TOPIC_TRUTH: {"t_s": t_s, "ground_truth": True, "truth": sample.truth},
         TOPIC_TOOL_POSE: {
-            "timestamp": {"sec": sec, "nsec": round((t_s - sec) * 1e9)},
+            "timestamp": {"sec": sec, "nsec": nsec},
             "frame_id": "world",
             "pose": {"position": position, "orientation": orientation},
         },
