@@ -96,3 +96,10 @@ def test_render_errors_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     )
     assert main(["render", t, "-o", str(tmp_path / "x.bmp"), *LIB]) == 2
     assert main(["render", str(tmp_path / "missing.yaml"), "-o", "x.dot", *LIB]) == 2
+
+
+def test_unwritable_output_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # "2 ... the picture cannot be produced": a missing output folder is not a traceback
+    out = tmp_path / "no" / "such" / "dir" / "x.dot"
+    assert main(["render", tree_file(tmp_path), "-o", str(out), *LIB]) == 2
+    assert "x.dot" in capsys.readouterr().err

@@ -151,7 +151,8 @@ def render_tree(
     title: str | None = None,
 ) -> Path:
     """Write the picture to ``out``; the format is its suffix (``.dot``/``.gv`` source,
-    ``.svg``/``.png``/``.pdf`` through the ``dot`` program)."""
+    ``.svg``/``.png``/``.pdf`` through the ``dot`` program). :class:`RenderError` when the
+    format is unknown, ``dot`` is missing or fails, or ``out`` cannot be written."""
     path = Path(out)
     fmt = path.suffix.lstrip(".").lower()
     if fmt not in FORMATS:
@@ -161,7 +162,7 @@ def render_tree(
         )
     g = tree_graph(tree, statuses=statuses, title=title)
     if fmt in ("dot", "gv"):
-        path.write_text(g.source, encoding="utf-8")
+        _write(path, g.source.encode("utf-8"))
         return path
     try:
         data = g.pipe(format=fmt)
@@ -173,5 +174,13 @@ def render_tree(
         ) from None
     except graphviz.CalledProcessError as e:
         raise RenderError(f"{path}: dot failed: {e.stderr!r}") from None
-    path.write_bytes(data)
+    _write(path, data)
     return path
+
+
+def _write(path: Path, data: bytes) -> None:
+    # a missing folder or a read-only file is bad input, reported like the others
+    try:
+        path.write_bytes(data)
+    except OSError as e:
+        raise RenderError(f"{path}: cannot write: {e.strerror or e}") from None
