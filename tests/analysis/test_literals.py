@@ -91,3 +91,17 @@ def test_huge_normal_forms_fall_back_to_one_opaque_atom() -> None:
     assert MAX_DNF_TERMS < 2**10
     (conj,) = g().ground(big, node())
     assert isinstance(next(iter(conj)), Atom)
+
+
+def test_allen_with_zero_tolerance_is_not_merged_with_the_default_tolerance() -> None:
+    # a = [0, 1], b = [1 - 5e-10, 2]: "a overlaps b" at tolerance 0 and "a meets b" at the
+    # default 1e-9 both hold, so the pair of conditions must not be refuted
+    from motiontree.world.allen import allen_relation
+
+    assert allen_relation(0.0, 1.0, 1.0 - 5e-10, 2.0, 0.0) is AllenRelation.OVERLAPS
+    assert allen_relation(0.0, 1.0, 1.0 - 5e-10, 2.0) is AllenRelation.MEETS
+    exact = g().ground(
+        AllenCondition("piston", AllenRelation.OVERLAPS, "x", "target", tolerance_m=0.0), node()
+    )
+    default = g().ground(AllenCondition("piston", AllenRelation.MEETS, "x", "target"), node())
+    assert consistent(exact[0] | default[0])

@@ -227,7 +227,9 @@ class Grounder:
             rel = cond.relation
             if repr(b) < repr(a):
                 a, b, rel = b, a, rel.inverse
-            key = (a, b, cond.axis, cond.tolerance_m if cond.tolerance_m else ALLEN_TOLERANCE_M)
+            # 0 is a valid tolerance (exact endpoints), not "unset": keep it in the key
+            tol = ALLEN_TOLERANCE_M if cond.tolerance_m is None else float(cond.tolerance_m)
+            key = (a, b, cond.axis, tol)
             return [frozenset({Allen(key, rel)})]
         return self._opaque(cond, node)
 
