@@ -100,3 +100,12 @@ def test_an_injected_fault_is_a_safety_stop_exit_3_with_the_cause(
 def test_a_bad_fault_time_is_exit_2_naming_the_field(capsys: pytest.CaptureFixture[str]) -> None:
     assert main([*FAST, "--fault", "estop", "--fault-at", "nan"]) == 2
     assert "fault_at_s" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("option", ["--record", "--plot"])
+def test_an_unwritable_output_is_exit_2_naming_the_file(
+    option: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "missing" / ("x.mcap" if option == "--record" else "x.png")
+    assert main([*FAST, option, str(out)]) == 2
+    assert str(out) in capsys.readouterr().err

@@ -154,6 +154,9 @@ def handler(args: argparse.Namespace) -> int:
     except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree run: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # --record / --plot cannot be written (RecordingFileError included)
+        print(f"motiontree run: cannot write an output: {e}", file=sys.stderr)
+        return 2
     except (TerminationRequested, KeyboardInterrupt) as e:
         what = "interrupted" if isinstance(e, KeyboardInterrupt) else str(e) or "terminated"
         print(f"motiontree run: {what}; outputs closed", file=sys.stderr)
