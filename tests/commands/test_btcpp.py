@@ -51,3 +51,16 @@ def test_import_converts_to_yaml(tmp_path: Path) -> None:
     assert main(["btcpp", "import", str(xml), "-o", str(out), *LIB]) == 0
     assert main(["check", str(out), *LIB]) == 0
     assert main(["btcpp", "import", str(xml), "-o", str(tmp_path / "x.txt"), *LIB]) == 2
+
+
+def test_an_unwritable_output_is_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    src = tmp_path / "insert.yaml"
+    src.write_text(INSERT_YAML)
+    xml = tmp_path / "insert.xml"
+    assert main(["btcpp", "export", str(src), "-o", str(xml), *LIB]) == 0
+    capsys.readouterr()
+    missing = tmp_path / "missing"
+    assert main(["btcpp", "export", str(src), "-o", str(missing / "x.xml"), *LIB]) == 2
+    assert "x.xml" in capsys.readouterr().err
+    assert main(["btcpp", "import", str(xml), "-o", str(missing / "x.yaml"), *LIB]) == 2
+    assert "x.yaml" in capsys.readouterr().err

@@ -54,12 +54,21 @@ def _registry(libraries: list[str] | None, tree: Tree) -> Registry | None:
     return None
 
 
-def _write(text: str, output: str | None) -> None:
+def _write(text: str, output: str | None, command: str) -> int:
+    """Write ``text`` to ``output`` (stdout when ``None``); the exit status."""
     if output is None:
         sys.stdout.write(text)
-    else:
+        return 0
+    try:
         Path(output).write_text(text, encoding="utf-8")
-        print(f"wrote {output}")
+    except OSError as e:  # a missing folder, a read-only file: invalid input, exit 2
+        print(
+            f"motiontree btcpp {command}: {output}: cannot write: {e.strerror or e}",
+            file=sys.stderr,
+        )
+        return 2
+    print(f"wrote {output}")
+    return 0
 
 
 def run_export(args: argparse.Namespace) -> int:
@@ -69,8 +78,7 @@ def run_export(args: argparse.Namespace) -> int:
     except (TreeDefinitionError, LibraryError, ValueError) as e:
         print(f"motiontree btcpp export: {e}", file=sys.stderr)
         return 2
-    _write(text, args.output)
-    return 0
+    return _write(text, args.output, "export")
 
 
 def run_import(args: argparse.Namespace) -> int:
@@ -92,8 +100,7 @@ def run_import(args: argparse.Namespace) -> int:
         print(f"motiontree btcpp import: {e}", file=sys.stderr)
         return 2
     if args.output:
-        _write(text, args.output)
-        return 0
+        return _write(text, args.output, "import")
     for info in tree.info():
         depth = info.path.count("/")
         what = info.processor or info.kind
