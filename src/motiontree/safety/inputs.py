@@ -86,7 +86,9 @@ def load_motion_file(path: str | Path) -> MotionContribution:
         doc = load_yaml(_text(p))
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
-        line = f" (line {mark.line + 1})" if mark is not None else ""
+        # DuplicateKeyError carries its 1-based line itself, without a mark
+        number = mark.line + 1 if mark is not None else getattr(e, "line", None)
+        line = f" (line {number})" if number is not None else ""
         reason = getattr(e, "problem", None) or str(e)
         raise MotionConfigError("<file>", "-", f"YAML syntax{line}: {reason}", file=file) from None
     if not isinstance(doc, dict):
