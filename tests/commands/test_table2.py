@@ -61,3 +61,10 @@ def test_bad_counts_are_exit_2(capsys: pytest.CaptureFixture[str], tmp_path: Pat
     assert "trials" in capsys.readouterr().err
     assert main(["table2", "--workers", "0", "--out", str(tmp_path), "--no-progress"]) == 2
     assert "workers" in capsys.readouterr().err
+
+
+def test_bad_tree_param_is_exit_2(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    # the same bad --param is exit 2 for `motiontree run` (tests/commands/test_run.py)
+    args = ["table2", "--trials", "1", "--workers", "1", "--out", str(tmp_path)]
+    assert main([*args, "--no-progress", "--param", "bogus=1"]) == 2
+    assert "unknown tree param 'bogus'" in capsys.readouterr().err

@@ -17,6 +17,7 @@ from typing import Any
 from motiontree.commands.run import add_param_argument, parse_params
 from motiontree.sim.errors import SimulationError
 from motiontree.tasks.piston.errors import PistonTaskError
+from motiontree.tree import TreeDefinitionError
 
 
 def register(subparsers: Any) -> None:
@@ -60,7 +61,7 @@ def handler(args: argparse.Namespace) -> int:
             tree_params=parse_params(args.param),
             scene=parse_params(args.scene),
         )
-    except (PistonTaskError, SimulationError) as e:
+    except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
     out = Path(args.out)
