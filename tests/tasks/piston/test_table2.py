@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.table2 import BINS_MM, Table2, bin_of, trial_specs
+from motiontree.tasks.piston.table2 import BINS_MM, Table2, bin_of, run_table2, trial_specs
+from motiontree.tree import TreeDefinitionError
 
 
 def test_a_b_c_see_identical_situations_and_magnitudes_fall_in_their_bin() -> None:
@@ -55,3 +56,21 @@ def test_safety_stops_are_counted_under_the_table() -> None:
     assert t.markdown().endswith("Safety stops: 1 of 4 trials (stopped(force_limit))")
     t.trials = [{"outcome": "ok"}] * 4
     assert t.safety_stops() == [] and t.markdown().endswith("Safety stops: 0 of 4 trials")
+
+
+@pytest.mark.parametrize(
+    ("overrides", "error", "needle"),
+    [
+        ({"tree_params": {"bogus": 1}}, TreeDefinitionError, "unknown tree param 'bogus'"),
+        ({"tree_params": {"force_threshold_n": "x"}}, TreeDefinitionError, "is not a float"),
+        ({"scene": {"bogus_m": 1.0}}, ExperimentSpecError, "unknown scene parameter"),
+    ],
+)
+def test_a_bad_override_fails_before_the_pool_with_its_own_error(
+    overrides: dict[str, dict[str, object]], error: type[Exception], needle: str
+) -> None:
+    # a worker's exception does not survive the trip back intact (a garbled message, or
+    # BrokenProcessPool), so the grid checks its overrides in this process first
+    with pytest.raises(error, match=needle) as info:
+        run_table2(trials=1, workers=2, **overrides)  # type: ignore[arg-type]
+    assert "<python>" not in str(info.value)  # not re-wrapped on the way back from a worker

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.experiment import TrialSpec, run_trial
+from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
 from motiontree.tasks.piston.tree import EXPERIMENTS
 
 BINS_MM: tuple[tuple[str, float, float], ...] = (
@@ -128,6 +128,18 @@ class Table2:
         return "\n".join(rows)
 
 
+def _check_overrides(specs: Sequence[TrialSpec]) -> None:
+    """Build (not run) the first trial of each experiment here, so a bad tree param or
+    scene override raises its own error in this process before any worker starts: an
+    exception raised in a worker does not always survive the trip back (its message
+    re-wrapped, or ``BrokenProcessPool``). About 10 ms per experiment."""
+    seen: set[str] = set()
+    for spec in specs:
+        if spec.experiment not in seen:
+            seen.add(spec.experiment)
+            Trial(spec)
+
+
 def _run_summary(spec: TrialSpec) -> dict[str, Any]:
     return run_trial(spec, raw_replay=False).summary()
 
@@ -156,6 +168,7 @@ def run_table2(
         tree_params=tree_params,
         scene=scene,
     )
+    _check_overrides(specs)
     t0 = time.perf_counter()
     results: list[dict[str, Any]]
     if workers == 1:
