@@ -399,3 +399,11 @@ def test_per_step_dt_changes_the_period_and_keeps_the_clock_continuous() -> None
     assert mg.dt_s == 0.002
     with pytest.raises(ValueError, match="dt_s"):
         mg.step(MotionConfig(), ZERO, dt_s=math.nan)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_reset_rejects_a_non_finite_clock(bad: float) -> None:
+    # a NaN clock would make every sinusoid NaN: the MG must never output NaN
+    mg = MotionGenerator(PLATFORM, DT)
+    with pytest.raises(ValueError, match="t_s"):
+        mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0), t_s=bad)

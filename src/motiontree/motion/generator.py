@@ -12,7 +12,14 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from motiontree.motion.check import check_config, errors
-from motiontree.motion.config import MotionConfig, Quat, Vec3, as_quaternion, as_vector
+from motiontree.motion.config import (
+    MotionConfig,
+    Quat,
+    Vec3,
+    as_float,
+    as_quaternion,
+    as_vector,
+)
 from motiontree.motion.platform import Platform
 
 Wrench = tuple[float, float, float, float, float, float]
@@ -119,7 +126,8 @@ class MotionGenerator:
         self._q = as_quaternion("MotionGenerator.reset", "quaternion", quaternion)
         self._v = (0.0, 0.0, 0.0)
         self._w = (0.0, 0.0, 0.0)
-        self._t0 = float(t_s)
+        # a NaN/inf clock would make every sinusoid NaN
+        self._t0 = as_float("MotionGenerator.reset", "t_s", t_s)
         self._steps = 0
         self._t = self._t0
         self._holding = False
