@@ -401,6 +401,14 @@ def test_per_step_dt_changes_the_period_and_keeps_the_clock_continuous() -> None
         mg.step(MotionConfig(), ZERO, dt_s=math.nan)
 
 
+def test_a_wrench_int_beyond_the_float_range_is_a_fault_not_an_exception() -> None:
+    # docs/motion.md: a wrench whose sum overflows is non_finite_wrench; the MG never raises
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    out = mg.step(MotionConfig(), (10**400, 0, 0, 0, 0, 0))
+    assert out.holding and out.fault is not None and out.fault.code == "non_finite_wrench"
+
+
 @pytest.mark.parametrize("bad", [math.nan, math.inf])
 def test_reset_rejects_a_non_finite_clock(bad: float) -> None:
     # a NaN clock would make every sinusoid NaN: the MG must never output NaN

@@ -250,6 +250,8 @@ class MotionGenerator:
         try:
             fdx, fdy, fdz, tdx, tdy, tdz = w
             finite = math.isfinite(fdx + fdy + fdz + tdx + tdy + tdz)
+        except OverflowError:  # an int beyond the float range: as non-finite as inf
+            finite = False
         except (TypeError, ValueError):
             return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {w!r}")
         if not finite:  # NaN or inf anywhere (or an overflowing sum) makes the sum non-finite
