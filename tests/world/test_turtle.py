@@ -143,6 +143,17 @@ def test_unsaveable_property_key_and_missing_file(tmp_path: Path) -> None:
         load_scene(tmp_path / "missing.ttl")
 
 
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), [1.0, float("-inf")]])
+def test_a_non_finite_property_is_refused_when_saving(value: object) -> None:
+    # the reader refuses non-finite numbers (a NaN WrenchNorm silently disables a guard), so
+    # the writer must not produce a file it cannot read back
+    wm = build_piston_world()
+    wm.set_property(wm.by_label("ft_sensor").id, "WrenchNorm", value)
+    with pytest.raises(TurtleFormatError, match=r"WrenchNorm|not JSON") as info:
+        scene_to_turtle(wm)
+    assert info.value.node is not None and "Sensor" in info.value.node
+
+
 def test_foreign_ontology_with_restrictions_and_owl_thing() -> None:
     text = (
         PREFIXES

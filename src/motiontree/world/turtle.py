@@ -167,16 +167,23 @@ def _float_literal(v: float) -> Literal:
     return Literal(Decimal(repr(v))) if math.isfinite(v) else Literal(v)
 
 
-def _literal(value: Any, node: str) -> Literal:
+def _literal(key: str, value: Any, node: str) -> Literal:
     if isinstance(value, np.generic):
         value = value.item()
     if isinstance(value, float):
+        if not math.isfinite(value):
+            # the reader refuses non-finite numbers: never write a file it cannot read back
+            raise TurtleFormatError(
+                f"property {key!r} is {value!r}; scene files hold finite numbers only", node=node
+            )
         return _float_literal(value)
     if isinstance(value, bool | int | str):
         return Literal(value)
     try:
         text = json.dumps(
-            value, default=lambda v: v.tolist() if isinstance(v, np.ndarray) else str(v)
+            value,
+            allow_nan=False,  # NaN / Infinity are not JSON, and the reader refuses them
+            default=lambda v: v.tolist() if isinstance(v, np.ndarray) else str(v),
         )
     except (TypeError, ValueError) as exc:
         raise TurtleFormatError(f"property value {value!r} is not JSON: {exc}", node=node) from None
@@ -227,7 +234,7 @@ def scene_to_graph(world: WorldModel, *, include_ontology: bool = True) -> Graph
                     f"property key {key!r} cannot be a Turtle name", node=str(s)
                 )
             else:
-                g.add((s, MT[key], _literal(value, str(s))))
+                g.add((s, MT[key], _literal(key, value, str(s))))
     for subj, pred, obj_id in world.relations():
         if not _LOCAL.match(pred):
             raise TurtleFormatError(
