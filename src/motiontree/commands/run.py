@@ -46,7 +46,12 @@ def add_trial_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=1, help="seed of every random choice")
     p.add_argument("--robot", choices=("iiwa", "gantry"), default="iiwa")
     p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated seconds")
-    p.add_argument("--tick-hz", type=float, default=20.0, help="eBT tick rate (<= 1000)")
+    p.add_argument(
+        "--tick-hz",
+        type=float,
+        default=20.0,
+        help="eBT tick rate, a divisor of the 1 kHz control rate",
+    )
     add_param_argument(p)
 
 

@@ -92,3 +92,20 @@ def test_raw_replay_visits_the_same_trajectory_as_the_loop() -> None:
     # a measured ratio of two wall-clock rates: finite and positive here; its value (the loop
     # can only add cost to bare physics) is a speed claim, printed by benchmarks/piston.py
     assert math.isfinite(r.raw_step_ratio) and r.raw_step_ratio > 0.0
+
+
+@pytest.mark.parametrize("tick_hz", [30.0, 800.0])
+def test_a_tick_rate_that_is_no_whole_number_of_control_periods_is_refused(
+    tick_hz: float,
+) -> None:
+    # the tree ticks every whole number of 1 ms periods: 30 Hz would run at 30.3 Hz and
+    # 800 Hz at 1000 Hz while the spec and the result said otherwise
+    from motiontree.tasks.piston.errors import ExperimentSpecError
+
+    with pytest.raises(ExperimentSpecError, match="tick_hz") as info:
+        Trial(TrialSpec(experiment="A", robot="gantry", tick_hz=tick_hz))
+    assert "1000 Hz control rate" in str(info.value)
+
+
+def test_a_tick_rate_dividing_the_control_rate_is_accepted() -> None:
+    assert Trial(TrialSpec(experiment="A", robot="gantry", tick_hz=250.0)).spec.tick_hz == 250.0

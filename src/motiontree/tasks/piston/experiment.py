@@ -80,6 +80,18 @@ def _scene_params(spec: TrialSpec, scene_params: Any) -> Any:
     return scene_params
 
 
+def _check_tick_rate(tick_hz: float, control_dt_s: float) -> None:
+    """The tree ticks every whole number of control periods: refuse a rate that is not one,
+    rather than run at another rate than the spec (and the result) say."""
+    periods = 1.0 / (tick_hz * control_dt_s)
+    if abs(periods - round(periods)) > 1e-6 * periods:
+        raise ExperimentSpecError(
+            "tick_hz",
+            f"must divide the {1.0 / control_dt_s:g} Hz control rate (the tree ticks every "
+            f"whole number of control periods); got {tick_hz:g} Hz",
+        )
+
+
 @dataclass
 class _Tally:
     """What a run has seen so far, tick by tick (what its :class:`TrialResult` reports)."""
@@ -126,6 +138,7 @@ class Trial:
         tx, ty, tz = self.target_estimate
         start = np.array([tx + radius * math.cos(phi), ty + radius * math.sin(phi), tz + height])
         self._build_robot(start)
+        _check_tick_rate(spec.tick_hz, self.robot.control_dt_s)
         self.geometry = InsertGeometry.from_scene(self.scene.params)
         self.task_world = TaskWorld(self.geometry, self.target_estimate)
         self.supervisor = Supervisor(
