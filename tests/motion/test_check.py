@@ -6,6 +6,7 @@ import pytest
 
 from motiontree.motion import (
     MotionConfig,
+    MotionGenerator,
     Platform,
     Sinusoid,
     UnsafeMotionConfig,
@@ -94,3 +95,24 @@ def test_ensure_safe_raises_unsafe_motion_config_naming_the_field() -> None:
 def test_weight_feedforward_beyond_f_max_is_a_warning() -> None:
     cfg = MotionConfig(F_w=(0.0, 0.0, D.force_max_n * 1.1))
     assert codes(cfg) == [("warning", "weight_beyond_limit", "F_w")]
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "field"),
+    [
+        ("v_max", 1e-308, "v_max"),  # b = F_max/v_max overflows
+        ("a_max", 1e308, "a_max"),  # F_max = m·a_max/2 overflows
+        ("omega_max", 1e-308, "omega_max"),
+    ],
+)
+def test_limits_whose_derived_quantities_overflow_are_an_error(
+    name: str, value: float, field: str
+) -> None:
+    # an infinite F_max or b makes the MG compute inf·0 = NaN: such a config is not safe
+    cfg = MotionConfig(**{name: value})
+    assert ("error", "limit_out_of_range", field) in codes(cfg)
+    mg = MotionGenerator(P)
+    mg.reset((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    out = mg.step(cfg, (0.0,) * 6)
+    assert out.holding and out.fault is not None and out.fault.code == "unsafe_config"
+    assert all(v == v for v in (*out.position, *out.velocity, *out.angular_velocity))

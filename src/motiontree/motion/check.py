@@ -33,7 +33,8 @@ class Issue:
 def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
     """Return every safety issue of ``config`` on ``platform`` (empty list = clean).
 
-    Errors: a non-positive limit; an under-damped axis (k_i >= b²/4m, κ_i >= b_r²/4I,
+    Errors: a non-positive limit, or one so extreme that F_max, b, T_max or b_r
+    overflows; an under-damped axis (k_i >= b²/4m, κ_i >= b_r²/4I,
     §II); a constant force/torque beyond F_max/T_max (it can never be delivered).
     Warnings: an excitation whose peak exceeds F_max/T_max (saturation will clip it);
     a weight feed-forward F_w beyond F_max;
@@ -45,6 +46,10 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         # Without positive limits the derived bounds are meaningless.
         return issues
     d = derive(config, platform)
+    issues = _overflow_issues(config, d)
+    if issues:
+        # an infinite F_max or b makes the MG compute inf·0 = NaN
+        return issues
     issues.extend(_weight_issues(config, d))
     translation = _Family(
         "k", "F", config.k, config.c_F, d.stiffness_bound_n_per_m, d.force_max_n, "N/m", "N"
@@ -79,6 +84,32 @@ def _limit_issues(config: MotionConfig) -> list[Issue]:
                     bound=0.0,
                 )
             )
+    return issues
+
+
+def _overflow_issues(config: MotionConfig, d: Derived) -> list[Issue]:
+    """Limits so extreme for the platform that F_max, b, T_max or b_r is not a float."""
+    issues: list[Issue] = []
+    for saturation, damping, accel, speed in (
+        (d.force_max_n, d.damping_ns_per_m, "a_max", "v_max"),
+        (d.torque_max_nm, d.damping_nms_per_rad, "alpha_max", "omega_max"),
+    ):
+        if not math.isfinite(saturation):
+            name, what = accel, "the saturation m·a_max/2"
+        elif not math.isfinite(damping):
+            name, what = speed, "the damping m·a_max/(2·v_max)"
+        else:
+            continue
+        value = getattr(config, name)
+        issues.append(
+            Issue(
+                "error",
+                "limit_out_of_range",
+                name,
+                f"{name} = {value:.6g} makes {what} overflow the float range",
+                value=value,
+            )
+        )
     return issues
 
 

@@ -210,7 +210,8 @@ class MotionGenerator:
             t1, t2, t3 = config.c_T
             # fast numeric screen; the full (slower) check only runs to word a rejection
             ok = (
-                k1 < k_bound and k2 < k_bound and k3 < k_bound
+                b < math.inf and b_r < math.inf  # b = inf (F_max = inf too) gives inf·0
+                and k1 < k_bound and k2 < k_bound and k3 < k_bound
                 and r1 < r_bound and r2 < r_bound and r3 < r_bound
                 and abs(f1) <= f_max and abs(f2) <= f_max and abs(f3) <= f_max
                 and abs(t1) <= t_max and abs(t2) <= t_max and abs(t3) <= t_max
