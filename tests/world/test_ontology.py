@@ -56,6 +56,16 @@ def test_errors_name_the_class() -> None:
         ontology_from_edges([("A", "B")])
 
 
+def test_a_cycle_among_edges_is_reported_as_a_cycle() -> None:
+    # every parent is declared, so "never declared" would send the user looking for a typo
+    with pytest.raises(OntologyError, match="cycle"):
+        ontology_from_edges([("A", "B"), ("B", "A")])
+    with pytest.raises(OntologyError, match="cycle"):
+        ontology_from_edges([("Object", "Thing"), ("A", "Object"), ("B", "C"), ("C", "B")])
+    with pytest.raises(OntologyError, match="never declared"):  # a dangling parent still is
+        ontology_from_edges([("A", "B"), ("B", "A"), ("D", "Missing")])
+
+
 names = st.sampled_from([f"C{i}" for i in range(8)])
 
 

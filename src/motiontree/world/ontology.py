@@ -130,7 +130,15 @@ def ontology_from_edges(edges: Iterable[tuple[str, str | None]]) -> Ontology:
             else:
                 rest.append((name, parent))
         if not progressed:
-            raise OntologyError(f"parent {rest[0][1]!r} is never declared", class_name=rest[0][0])
+            waiting = {name for name, _ in rest}
+            dangling = [(name, parent) for name, parent in rest if parent not in waiting]
+            if dangling:
+                name, parent = dangling[0]
+                raise OntologyError(f"parent {parent!r} is never declared", class_name=name)
+            # every parent is itself waiting for its own parent: the edges form a cycle
+            raise OntologyError(
+                f"subclass edges form a cycle among {sorted(waiting)}", class_name=rest[0][0]
+            )
         pending = rest
     return onto
 
