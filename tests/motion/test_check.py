@@ -45,6 +45,9 @@ def test_under_damped_axis_is_an_error_naming_axis_and_bound() -> None:
 def test_under_damped_rotational_axis_is_an_error() -> None:
     cfg = MotionConfig(kappa=(D.stiffness_bound_nm_per_rad * 2, 1.0, 1.0))
     assert codes(cfg) == [("error", "underdamped", "kappa_1")]
+    # the rotational bound is b_r²/4I, not the translational b²/4m
+    (issue,) = check_config(cfg, P)
+    assert "b_r²/4I" in issue.message and "b²/4m" not in issue.message
 
 
 def test_just_below_the_bound_is_accepted() -> None:

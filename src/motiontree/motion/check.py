@@ -52,7 +52,15 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         return issues
     issues.extend(_weight_issues(config, d))
     translation = _Family(
-        "k", "F", config.k, config.c_F, d.stiffness_bound_n_per_m, d.force_max_n, "N/m", "N"
+        "k",
+        "F",
+        config.k,
+        config.c_F,
+        d.stiffness_bound_n_per_m,
+        d.force_max_n,
+        "N/m",
+        "N",
+        "b²/4m",
     )
     rotation = _Family(
         "kappa",
@@ -63,6 +71,7 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         d.torque_max_nm,
         "N·m/rad",
         "N·m",
+        "b_r²/4I",
     )
     _axis_checks(issues, translation, config.force_excitation)
     _axis_checks(issues, rotation, config.torque_excitation)
@@ -142,6 +151,7 @@ class _Family:
     limit: float
     stiff_unit: str
     unit: str
+    bound_text: str  # the formula of ``bound``, for messages
 
 
 def _axis_checks(issues: list[Issue], fam: _Family, terms: tuple[Sinusoid, ...]) -> None:
@@ -187,7 +197,8 @@ def _underdamped(fam: _Family, axis: int, gain: float) -> Issue:
         "error",
         "underdamped",
         name,
-        f"{name} = {gain:.6g} {unit} is under-damped: must be < {fam.bound:.6g} {unit} (b²/4m)",
+        f"{name} = {gain:.6g} {unit} is under-damped: must be < {fam.bound:.6g} {unit} "
+        f"({fam.bound_text})",
         axis,
         gain,
         fam.bound,
