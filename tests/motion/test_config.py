@@ -75,3 +75,19 @@ def test_as_dict_is_plain_data() -> None:
     assert d["force_excitation"] == [
         {"axis": 2, "amplitude": 1.0, "frequency_hz": 3.0, "phase_rad": 0.5, "source": "Shake"}
     ]
+
+
+def test_sinusoid_axis_given_as_a_float_is_an_int_the_mg_can_index_with() -> None:
+    # 1.0 passes "in (1, 2, 3)"; kept as a float it made check_config and the MG step
+    # raise TypeError (a list index) instead of running or rejecting the config
+    from motiontree.motion import MotionGenerator, check_config
+
+    t = Sinusoid(1.0, 5.0, 2.0)  # type: ignore[arg-type]
+    assert type(t.axis) is int and t.compiled[0] == 0
+    cfg = MotionConfig(force_excitation=(t,))
+    assert check_config(cfg, Platform()) == []
+    mg = MotionGenerator(Platform())
+    mg.reset((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    assert mg.step(cfg, (0.0,) * 6).fault is None
+    with pytest.raises(MotionConfigError):
+        Sinusoid(1.5, 5.0, 2.0)  # type: ignore[arg-type]

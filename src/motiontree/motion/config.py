@@ -109,6 +109,8 @@ class Sinusoid:
         src = self.source or "Sinusoid"
         if self.axis not in (1, 2, 3) or isinstance(self.axis, bool):
             raise MotionConfigError(src, "axis", f"must be 1, 2 or 3, got {self.axis!r}")
+        # 1.0 or numpy's 1 pass the test above; the MG indexes a list with it
+        object.__setattr__(self, "axis", int(self.axis))
         amp = require_non_negative(src, "amplitude", as_float(src, "amplitude", self.amplitude))
         freq = require_non_negative(
             src, "frequency_hz", as_float(src, "frequency_hz", self.frequency_hz)
