@@ -124,3 +124,15 @@ def test_iiwa_scene_builds_with_seven_actuated_joints() -> None:
     s = PistonScene(robot="iiwa")
     assert s.model.nu == 7
     assert s.model.nv == 8  # 7 arm joints + the free wrist pin
+
+
+def test_a_positive_rod_angle_turns_the_big_end_towards_minus_x() -> None:
+    # the sign convention Truth.rod_angle_rad documents (the pin is along +y, piston upright)
+    s = PistonScene(robot="gantry")
+    mujoco.mj_forward(s.model, s.data)
+    plumb = s.truth().big_end_offset_m[0]
+    s.data.qpos[s.pin_qpos] = 0.1
+    mujoco.mj_forward(s.model, s.data)
+    t = s.truth()
+    assert t.rod_angle_rad == 0.1
+    assert t.big_end_offset_m[0] - plumb < -0.01  # ~14 mm at 0.1 rad, towards -x

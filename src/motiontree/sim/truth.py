@@ -35,7 +35,8 @@ class Truth:
     head_depth_m: float
     head_center_depth_m: float
     rod_angle_rad: float
-    """Wrist-pin angle, positive turning the big end towards the piston's +x."""
+    """Wrist-pin angle (the pin is along the piston's +y): positive turns the big end
+    towards the piston's −x."""
     rod_rate_rad_s: float
     big_end_offset_m: NDArray[np.float64]
     """Big end bottom centre minus the true bore axis, horizontal (x, y)."""
