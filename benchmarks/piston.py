@@ -4,8 +4,9 @@ Not a test. For each robot it runs
   * the free phase (the first second: Align, no contact) and
   * whole trials (experiment C at 0.5 mm and at 3 mm, seed 1, up to 60 s simulated),
 and prints the real-time factor (simulated s / wall s of the loop), ``raw_step_ratio``
-(physics steps per wall second in the loop / raw ``mj_step`` per second of the same scene
-at its start state) and the wall time per trial. ``--table2`` also times
+(physics steps per wall second in the loop / raw ``mj_step`` per second replaying the
+run's own joint torques from its start state, :mod:`motiontree.tasks.piston.replay`: the
+same trajectory and contacts) and the wall time per trial. ``--table2`` also times
 ``motiontree table2 --trials 20 --workers 2`` on the gantry (the issue's 5 minute budget).
 ``--breakdown`` prints the per-period µs of each piece of the 1 kHz path (timeit at the
 state of a trial after 0.5 s: free flight), and of the whole loop of a trial split into
