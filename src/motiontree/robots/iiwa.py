@@ -7,8 +7,10 @@ Control law (operational-space impedance with gravity compensation):
 
 where e is the pose error to the reference (position, rotation vector), c the Coriolis
 and gravity torques (MuJoCo's ``qfrc_bias``, payload included) and τ₀ a null-space posture
-task keeping the elbow near the start posture. D is chosen per step from the diagonal of
-Λ for the requested damping ratio, so the tracking behaves the same across the workspace.
+task keeping the elbow near the start posture. D is chosen from the diagonal of Λ for the
+requested damping ratio, so the tracking behaves the same across the workspace; Λ, D and
+the null-space projector are refreshed every ``IiwaGains.dynamics_refresh_steps`` control
+periods (10), J, the pose error and the torques every period.
 The wrist pin is an unactuated degree of freedom of M, so Λ is the true task inertia with
 the rod free to swing.
 
