@@ -109,3 +109,17 @@ def test_a_tick_rate_that_is_no_whole_number_of_control_periods_is_refused(
 
 def test_a_tick_rate_dividing_the_control_rate_is_accepted() -> None:
     assert Trial(TrialSpec(experiment="A", robot="gantry", tick_hz=250.0)).spec.tick_hz == 250.0
+
+
+def test_scene_overrides_reach_the_scene_contact_params_included() -> None:
+    tr = Trial(
+        TrialSpec(
+            experiment="A",
+            robot="gantry",
+            scene={"contact": {"friction": 0.1}, "deck_center_m": [0.5, 0.01, 0.25]},
+        )
+    )
+    p = tr.scene.params
+    assert p.contact.friction == 0.1 and p.contact.rod_friction == 0.3  # the rest kept
+    assert p.deck_center_m == (0.5, 0.01, 0.25)
+    assert tr.target_estimate == (0.5, 0.01, 0.25)

@@ -43,3 +43,38 @@ def test_a_bad_fault_names_its_field() -> None:
 
 def test_experiment_still_exports_the_spec() -> None:
     assert experiment.TrialSpec is TrialSpec and experiment.ROBOTS is ROBOTS
+
+
+@pytest.mark.parametrize(
+    ("scene", "field", "needle"),
+    [
+        ({"head_radius_m": "x"}, "scene.head_radius_m", "must be a number"),
+        ({"n_segments": 64.5}, "scene.n_segments", "must be an integer"),
+        ({"n_segments": True}, "scene.n_segments", "must be an integer"),
+        ({"deck_center_m": [0.5, 0.0]}, "scene.deck_center_m", "3 numbers"),
+        ({"contact": 0.1}, "scene.contact", "mapping of ContactParams fields"),
+        ({"contact": {"friction": "x"}}, "scene.contact", "friction: must be a number"),
+        ({"contact": {"fricton": 0.1}}, "scene.contact", "unknown ContactParams field"),
+        ({"contact": {"multiccd": 1}}, "scene.contact", "multiccd: must be true or false"),
+    ],
+)
+def test_a_scene_override_of_the_wrong_type_names_its_field(
+    scene: dict[str, object], field: str, needle: str
+) -> None:
+    # these crashed in the simulator build (TypeError, AttributeError) or were reported as
+    # "unknown scene parameter"
+    with pytest.raises(ExperimentSpecError, match=needle) as e:
+        TrialSpec(scene=scene).validate()
+    assert e.value.field == field
+
+
+def test_scene_overrides_of_the_right_types_are_valid() -> None:
+    TrialSpec(
+        scene={
+            "chamfer_width_m": 0.0005,
+            "n_segments": 96,
+            "head_mass_kg": 1,  # an int is a number
+            "deck_center_m": [0.5, 0.0, 0.25],
+            "contact": {"friction": 0.1, "solimp": [0.9, 0.95, 0.001], "multiccd": False},
+        }
+    ).validate()

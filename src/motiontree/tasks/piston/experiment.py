@@ -16,7 +16,6 @@ Example::
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -31,6 +30,7 @@ from motiontree.safety import SENSOR_FAULTS, FaultyRobot, Supervisor, TreeGuard
 from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tasks.piston.faults import FaultySink, raise_estop, signals_to_estop
 from motiontree.tasks.piston.limits import piston_safety_limits
+from motiontree.tasks.piston.scene_overrides import apply_scene_overrides
 from motiontree.tasks.piston.tree import SKILL_NAMES, load_insert_tree
 from motiontree.tasks.piston.trial_result import TrialResult
 from motiontree.tasks.piston.trial_spec import ROBOTS, TrialSpec
@@ -74,7 +74,7 @@ def _scene_params(spec: TrialSpec, scene_params: Any) -> Any:
         scene_params = default_params(spec.robot)
     if spec.scene:
         try:
-            scene_params = dataclasses.replace(scene_params, **dict(spec.scene))
+            scene_params = apply_scene_overrides(scene_params, spec.scene)
         except TypeError as e:
             raise ExperimentSpecError("scene", f"unknown scene parameter: {e}") from None
     return scene_params

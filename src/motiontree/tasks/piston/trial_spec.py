@@ -20,6 +20,7 @@ from typing import Any
 
 from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tasks.piston.faults import check_fault
+from motiontree.tasks.piston.scene_overrides import bad_scene_override
 from motiontree.tasks.piston.tree import check_experiment
 
 ROBOTS = ("iiwa", "gantry")
@@ -70,6 +71,10 @@ class TrialSpec:
         ]
         if self.direction_deg is not None and not math.isfinite(self.direction_deg):
             checks.append(("direction_deg", False, "must be finite"))
+        for name, value in self.scene.items():
+            bad_scene = bad_scene_override(name, value)
+            if bad_scene is not None:
+                checks.append((f"scene.{name}", False, bad_scene))
         bad_fault = check_fault(self.fault, self.fault_at_s)
         if bad_fault is not None:
             checks.append((bad_fault[0], False, bad_fault[1]))
