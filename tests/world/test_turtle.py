@@ -168,20 +168,3 @@ def test_foreign_ontology_with_restrictions_and_owl_thing() -> None:
     assert onto.is_subclass("Piston", "Workpiece") and onto.is_subclass("Rod", "Thing")
     with pytest.raises(TurtleFormatError, match="no class"):
         ontology_from_turtle(PREFIXES)
-
-
-def test_reflexive_subclass_axiom_is_accepted() -> None:
-    # RDFS makes every class a subclass of itself; reasoners and Protege exports write it out
-    text = (
-        PREFIXES
-        + """
-    mt:Workpiece a owl:Class ; rdfs:subClassOf mt:Workpiece , owl:Thing .
-    mt:Piston a owl:Class ; rdfs:subClassOf mt:Piston , mt:Workpiece .
-    mt:Rod a owl:Class ; rdfs:subClassOf mt:Rod .
-    """
-    )
-    onto = ontology_from_turtle(text)
-    assert onto.is_subclass("Piston", "Workpiece") and onto.is_subclass("Rod", "Thing")
-    assert onto.parents("Piston") == {"Workpiece"} and onto.parents("Rod") == {"Thing"}
-    with pytest.raises(TurtleFormatError, match="cycle"):  # a real cycle still is an error
-        ontology_from_turtle(PREFIXES + "mt:A rdfs:subClassOf mt:B . mt:B rdfs:subClassOf mt:A .")

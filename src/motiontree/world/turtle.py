@@ -126,9 +126,6 @@ def ontology_from_graph(g: Graph, file: str = "<string>") -> Ontology | None:
                 file=file,
                 node=str(child),
             )
-        if child == parent:
-            declared.add(child)  # RDFS: every class is a subclass of itself; not a cycle
-            continue
         edges.append((name_of(child), name_of(parent)))
     with_parent = {c for c, _ in edges}
     for node in declared:
