@@ -57,7 +57,7 @@ def test_small_signal_step_response_equals_closed_form_of_linear_system() -> Non
     for n, out in enumerate(outs, start=1):
         exact = overdamped_free_response(10.0, d.damping_ns_per_m, 2000.0, e0, n * DT)
         worst = max(worst, abs(out.position[0] - exact))
-    # semi-implicit Euler at 1 kHz: error O(dt) on the fast pole, stated tolerance 1 % of e0
+    # exact damper step + semi-implicit position at 1 kHz: stated tolerance 1 % of e0
     assert worst < 0.01 * e0
 
 
@@ -415,3 +415,32 @@ def test_reset_rejects_a_non_finite_clock(bad: float) -> None:
     mg = MotionGenerator(PLATFORM, DT)
     with pytest.raises(ValueError, match="t_s"):
         mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0), t_s=bad)
+
+
+# ---- discretisation: stable for any b·dt/m (slow configs) -----------------------------------
+@pytest.mark.parametrize("v_max", [0.05, 0.01, 0.005, 0.001])
+def test_slow_configs_reach_the_goal_without_oscillating(v_max: float) -> None:
+    # b·dt/m = a_max·dt/(2·v_max): 0.3, 1.5, 3 and 15 at the default a_max (30 m/s²); an
+    # explicit damper flips the velocity sign every step from 2 on and never arrives
+    b = derive(MotionConfig(v_max=v_max), PLATFORM).damping_ns_per_m
+    k = 2.0 * b  # far below b²/4m; the slow pole is ~k/b = 2/s
+    cfg = MotionConfig(x_g=(0.001, 0.0, 0.0), v_max=v_max, k=(k, k, k))
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    steps = 5000  # 10 slow time constants
+    outs = run(mg, cfg, steps)
+    vx = [o.velocity[0] for o in outs]
+    assert all(v >= 0.0 for v in vx)  # approaches from one side: no sign flips
+    assert max(vx) <= v_max * (1 + 1e-12)
+    assert outs[-1].position[0] == pytest.approx(0.001, rel=1e-3)
+
+
+def test_damper_step_is_exact_for_a_constant_force() -> None:
+    # v(t) = (F/b)(1 - exp(-b t/m)) from rest, sampled at every step, to round-off
+    cfg = MotionConfig(k=(2000.0, 2000.0, 0.0), c_F=(0.0, 0.0, -75.0))
+    b = derive(cfg, PLATFORM).damping_ns_per_m
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    for n, out in enumerate(run(mg, cfg, 200), start=1):
+        exact = -75.0 / b * -math.expm1(-b * n * DT / 10.0)
+        assert out.velocity[2] == pytest.approx(exact, rel=1e-9, abs=1e-15)

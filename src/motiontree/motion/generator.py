@@ -108,6 +108,8 @@ class MotionGenerator:
         self._fault: Fault | None = None
         self._last_wrench: Wrench = ZERO6
         self._d: tuple[Any, ...] = ()  # per-config constants, see _load
+        self._gain_m = self._gain_i = 0.0  # see _damper_gains
+        self._gains: dict[tuple[float, float, float], tuple[float, float]] = {}
 
     def _set_dt(self, dt_s: float) -> None:
         if not (isinstance(dt_s, int | float) and math.isfinite(dt_s) and dt_s > 0.0):
@@ -115,6 +117,8 @@ class MotionGenerator:
         self._t0 = self._t  # rebase the step-counted clock so t stays continuous
         self._steps = 0
         self.dt_s = float(dt_s)
+        if self._d:
+            self._damper_gains()
 
     # ---- state -------------------------------------------------------------------------
     def reset(
@@ -186,6 +190,27 @@ class MotionGenerator:
         if d[1]:
             self.hold(Fault("unsafe_config", d[1], self._t))
         self._d = d
+        self._damper_gains()
+
+    def _damper_gains(self) -> None:
+        """1/m and 1/I scaled by φ(x) = (1 − e^(−x))/x, x = b·dt/m (resp. b_r·dt/I).
+
+        With them, ``v += a·dt`` is the exact step of the damper m·v̇ + b·v = F for F held
+        over the period (exponential Euler), stable for any b·dt/m; explicit Euler (φ = 1)
+        flips the velocity's sign every step once b·dt/m > 2, i.e. v_max < a_max·dt/4.
+        """
+        der = self._d[2]
+        key = (der[1], der[4], self.dt_s)  # b, b_r, dt: fresh configs mostly share them
+        gains = self._gains.get(key)
+        if gains is None:
+            inv_m, inv_i = self._d[3], self._d[4]
+            x, xr = key[0] * key[2] * inv_m, key[1] * key[2] * inv_i
+            phi = -math.expm1(-x) / x if x > 0.0 else 1.0
+            phi_r = -math.expm1(-xr) / xr if xr > 0.0 else 1.0
+            if len(self._gains) > 64:
+                self._gains.clear()
+            gains = self._gains[key] = (inv_m * phi, inv_i * phi_r)
+        self._gain_m, self._gain_i = gains
 
     def _prepare(self, config: MotionConfig) -> tuple[Any, ...]:
         """Per-config constants and the safety verdict, computed once per config object."""
@@ -263,7 +288,8 @@ class MotionGenerator:
         if self._holding:
             return MGOutput(self._p, self._q, self._v, self._w, ZERO6, self._fault, True, t)
         cfg = config
-        _, _, der, inv_m, inv_i, target, qt, fterms, tterms = self._d
+        _, _, der, _, _, target, qt, fterms, tterms = self._d
+        inv_m, inv_i = self._gain_m, self._gain_i  # 1/m, 1/I with the exact damper step
         dt = self.dt_s
         sin = math.sin
         sqrt = math.sqrt
@@ -311,7 +337,7 @@ class MotionGenerator:
             s = lim / n if n > lim else 1.0
             vx, vy, vz = vx * s, vy * s, vz * s
         self._v = (vx, vy, vz)
-        self._p = (px + vx * dt, py + vy * dt, pz + vz * dt)  # semi-implicit Euler
+        self._p = (px + vx * dt, py + vy * dt, pz + vz * dt)  # position: semi-implicit
 
         # ---- rotation: I·ω̇ + b_r·ω = T̄_c + T_d, T_c = -κ·log(q ⊗ q_t⁻¹) + T_e
         # attitude_error(q, q_t), inlined (hot path): Log(q ⊗ q_t⁻¹), shortest path
