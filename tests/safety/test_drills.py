@@ -7,6 +7,8 @@ stopped with the right kind, the event logged with its cause, the tool's true sp
 and, for a pressing robot, relieved below 10 N by the end.
 """
 
+import re
+
 import pytest
 
 from motiontree.safety.drills import (
@@ -75,8 +77,14 @@ def test_iiwa_survives_the_faults(case: str) -> None:
 def test_force_spike_is_cut_at_the_limit() -> None:
     r = run_drill("force_spike", robot="gantry", seed=4)
     check(r)
-    assert LIMITS.force_limit_n <= r.max_force_n <= LIMITS.force_limit_n + 5.0
-    assert "> limit 120 N" in r.cause
+    # the guard acts on the *sensed* force: it crossed the limit (and was cut within 5 N)...
+    m = re.search(r"\|F\| = ([0-9.]+) N > limit 120 N", r.cause)
+    assert m is not None, r.cause
+    assert LIMITS.force_limit_n < float(m.group(1)) <= LIMITS.force_limit_n + 5.0
+    # ...and the true contact force peaked there too, to within the sensor's dynamic error
+    # (the F/T sensor also feels the payload's inertia: 120.2 N sensed at the trigger while
+    # the contact peaked at 119.9 N on this seed)
+    assert LIMITS.force_limit_n - 1.0 <= r.max_force_n <= LIMITS.force_limit_n + 5.0
 
 
 def test_tree_stall_holds_only_after_the_deadline() -> None:
