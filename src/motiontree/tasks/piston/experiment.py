@@ -126,7 +126,8 @@ class Trial:
             else float(rng.uniform(0.0, 2.0 * math.pi))
         )
         self.misalignment_m = misalignment_vector(spec.misalignment_mm * 1e-3, direction)
-        # drawn here, in this order, so a seed keeps its start pose
+        # drawn here, in this order: the start pose comes after the direction draw, so a
+        # seed gives one start pose with --direction-deg and another without it
         radius = spec.start_radius_m * math.sqrt(float(rng.uniform()))
         phi = float(rng.uniform(0.0, 2.0 * math.pi))
         height = float(rng.uniform(*spec.start_height_m))
@@ -288,7 +289,8 @@ class Trial:
         """The time limit, the settle time after success, or the hold after a stop is up."""
         if t >= self.spec.time_limit_s - 1e-9:
             return True
-        if tally.success_t is not None and t - tally.success_t >= settle_after_success_s:
+        # tick times accumulate float error: the same 1e-9 slack as the other two ends
+        if tally.success_t is not None and t - tally.success_t >= settle_after_success_s - 1e-9:
             return True
         return self.stop_t_s is not None and t - self.stop_t_s >= HOLD_AFTER_STOP_S - 1e-9
 
