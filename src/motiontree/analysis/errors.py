@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class AnalysisError(Exception):
+
+class AnalysisError(TransportableError):
     """A tree cannot be analysed: a motion primitive's static contribution is malformed.
 
     ``str()`` is one line, ``file: node PATH: field FIELD: reason``, like the loader's

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class MotionConfigError(ValueError):
+
+class MotionConfigError(TransportableError, ValueError):
     """A motion parameter is malformed: unknown key, wrong shape, NaN/inf or out of range.
 
     ``source`` is the contribution (primitive / skill name, or ``"MotionConfig"``),

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class RecordingError(Exception):
+
+class RecordingError(TransportableError):
     """Base class of every error the recording side raises."""
 
 

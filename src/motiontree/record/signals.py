@@ -22,6 +22,7 @@ from contextlib import contextmanager
 from types import FrameType
 from typing import Final
 
+from motiontree._errors import reduce_without_init
 from motiontree.record.errors import RecordingError
 
 
@@ -32,6 +33,8 @@ class TerminationRequested(KeyboardInterrupt):
     def __init__(self, signum: int) -> None:
         self.signum = signum
         super().__init__(f"terminated by signal {signal.Signals(signum).name}")
+
+    __reduce__ = reduce_without_init  # a KeyboardInterrupt, so not a TransportableError
 
 
 def _raise_termination(signum: int, frame: FrameType | None) -> None:

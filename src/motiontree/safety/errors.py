@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class SafetyError(Exception):
+
+class SafetyError(TransportableError):
     """Base class of every error raised by :mod:`motiontree.safety`."""
 
 

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class SimulationError(Exception):
+
+class SimulationError(TransportableError):
     """Base class of every error the MuJoCo side raises."""
 
 

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from motiontree._errors import TransportableError
 
-class TreeError(Exception):
+
+class TreeError(TransportableError):
     """Base class of every error raised by :mod:`motiontree.tree`."""
 
 

@@ -15,6 +15,8 @@ from typing import Any
 
 import yaml
 
+from motiontree._errors import TransportableError
+
 MAX_EXPANDED_NODES = 200_000
 """Upper bound on the node count of a document with its aliases expanded; a 10 000-node
 tree file has ~100 000."""
@@ -42,7 +44,7 @@ class LocList(list[Any]):
         return self.item_lines[i] if 0 <= i < len(self.item_lines) else self.line
 
 
-class DuplicateKeyError(yaml.YAMLError):
+class DuplicateKeyError(TransportableError, yaml.YAMLError):
     def __init__(self, key: str, line: int) -> None:
         self.key = key
         self.line = line
@@ -105,7 +107,7 @@ _MarkLoader.add_constructor("tag:yaml.org,2002:float", _construct_float)
 _MarkLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 
 
-class YamlLimitError(yaml.MarkedYAMLError):
+class YamlLimitError(TransportableError, yaml.MarkedYAMLError):
     """A document that is well-formed YAML but beyond what we load (alias bomb, recursion,
     nesting too deep for the constructor)."""
 

@@ -6,8 +6,10 @@ location inside a condition spec) so a user can fix the input without reading ou
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class WorldError(Exception):
+
+class WorldError(TransportableError):
     """Base class of every error raised by :mod:`motiontree.world`."""
 
 

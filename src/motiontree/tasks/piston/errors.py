@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from motiontree._errors import TransportableError
 
-class PistonTaskError(Exception):
+
+class PistonTaskError(TransportableError):
     """Base of the piston task's errors."""
 
 
