@@ -221,9 +221,22 @@ def test_reset_clears_the_outcome_and_keeps_the_log() -> None:
     sup, _ = make()
     sup.estop()
     sup.step()
-    sup._estop = None  # the operator released the button
+    sup.clear_estop()  # the operator released the button
     sup.reset()
     assert sup.outcome.ok and len(sup.events) == 1 and not sup.mg.holding
+
+
+def test_reset_alone_does_not_clear_a_pending_estop() -> None:
+    sup, _ = make()
+    sup.estop()
+    sup.step()
+    sup.reset()  # button still pressed: the next period stops again
+    sup.step()
+    assert sup.stopped and not sup.outcome.ok
+    sup.clear_estop()
+    sup.reset()
+    sup.step()
+    assert not sup.stopped and sup.outcome.ok
 
 
 finite = st.floats(-1e3, 1e3)

@@ -187,6 +187,12 @@ class Supervisor:
         attribute write). Acted on at the next control period."""
         self._estop = cause
 
+    def clear_estop(self) -> None:
+        """The operator released the e-stop. The stop stays latched (the robot keeps
+        holding) until :meth:`reset`, which does not clear a pending e-stop by itself: a
+        released button and a restart are two deliberate acts, as on a robot controller."""
+        self._estop = None
+
     def set_config(self, config: MotionConfig) -> None:
         """Use ``config`` (instead of the tree's) from the next period on; for tree-less loops."""
         self._config = config
