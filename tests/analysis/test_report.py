@@ -48,3 +48,13 @@ def test_key_parameters_lists_what_differs_from_the_base() -> None:
     assert kp["k_3"] == 0.0 and kp["c_F3"] == -5.0 and kp["v_max"] == 0.1
     assert kp["A_F1"]["amplitude"] == 3.0 and kp["A_F1#2"]["frequency_hz"] == 4.0
     assert key_parameters(base, base) == {}
+
+
+def test_key_parameters_compares_constants_and_goals_with_the_base_too() -> None:
+    base = MotionConfig(x_g=(0.5, 0.0, 0.25), c_F=(0.0, 0.0, -80.0))
+    same_push = MotionConfig(x_g=(0.5, 0.0, 0.25), c_F=(0.0, 0.0, -80.0), k=(2000.0, 2000.0, 0.0))
+    assert key_parameters(same_push, base) == {"k_3": 0.0}  # the base's push is not news
+    moved = MotionConfig(x_g=(0.5, 0.1, 0.25), c_F=(0.0, 0.0, 0.0), q_g=(0.0, 1.0, 0.0, 0.0))
+    kp = key_parameters(moved, base)
+    assert kp["x_g"] == [0.5, 0.1, 0.25] and kp["q_g"] == [0.0, 1.0, 0.0, 0.0]
+    assert kp["c_F3"] == 0.0  # released the base's push

@@ -21,10 +21,10 @@ def key_parameters(config: MotionConfig, base: MotionConfig) -> dict[str, Any]:
             if v != b:
                 out[f"{name}_{i + 1}"] = v
     for name in ("c_F", "c_T"):
-        for i, v in enumerate(getattr(config, name)):
-            if v != 0.0:
+        for i, (v, b) in enumerate(zip(getattr(config, name), getattr(base, name), strict=True)):
+            if v != b:
                 out[f"{name}{i + 1}"] = v
-    for name in ("x_off", "F_w", "q_off"):
+    for name in ("x_g", "q_g", "x_off", "F_w", "q_off"):
         if getattr(config, name) != getattr(base, name):
             out[name] = list(getattr(config, name))
     for name in ("v_max", "omega_max", "a_max", "alpha_max"):
