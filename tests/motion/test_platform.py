@@ -36,3 +36,13 @@ def test_non_positive_or_non_finite_mass_is_rejected(bad: float) -> None:
 
 def test_motion_generator_params_is_the_platform() -> None:
     assert MotionGeneratorParams is Platform
+
+
+@pytest.mark.parametrize("field_name", ["mass_kg", "inertia_kgm2"])
+def test_an_int_beyond_the_float_range_is_a_config_error_naming_the_field(
+    field_name: str,
+) -> None:
+    with pytest.raises(MotionConfigError) as err:
+        Platform(**{field_name: 10**400})
+    assert err.value.field == field_name
+    assert "float range" in str(err.value)

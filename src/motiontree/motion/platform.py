@@ -28,9 +28,15 @@ class Platform:
             value = getattr(self, field_name)
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise MotionConfigError("Platform", field_name, "expected a number")
-            if not math.isfinite(value) or value <= 0.0:
+            try:
+                number = float(value)
+            except OverflowError:  # an int such as 10**400: math.isfinite would raise too
+                raise MotionConfigError(
+                    "Platform", field_name, "number beyond the float range"
+                ) from None
+            if not math.isfinite(number) or number <= 0.0:
                 raise MotionConfigError("Platform", field_name, f"must be > 0, got {value}")
-            object.__setattr__(self, field_name, float(value))
+            object.__setattr__(self, field_name, number)
 
 
 # The contract's other name for the same thing.
