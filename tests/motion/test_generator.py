@@ -409,6 +409,24 @@ def test_a_wrench_int_beyond_the_float_range_is_a_fault_not_an_exception() -> No
     assert out.holding and out.fault is not None and out.fault.code == "non_finite_wrench"
 
 
+def test_a_wrench_int_too_long_to_print_still_makes_the_mg_hold() -> None:
+    # Python refuses str() of an int with > 4300 digits: the fault message must not raise
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    out = mg.step(MotionConfig(), (10**5000, 0, 0, 0, 0, 0))
+    assert out.holding and out.fault is not None and out.fault.code == "non_finite_wrench"
+    assert "<int with 5001 digits>" in out.fault.reason
+    assert out.fault.reason.endswith("<int with 5001 digits>, 0, 0, 0, 0, 0)")
+
+
+def test_a_malformed_wrench_holding_a_huge_int_is_a_fault_not_an_exception() -> None:
+    mg = MotionGenerator(PLATFORM, DT)
+    mg.reset((0.0, 0.0, 0.0), (1, 0, 0, 0))
+    out = mg.step(MotionConfig(), [-(10**5000) + 1, 0.5])
+    assert out.fault is not None and out.fault.code == "bad_wrench"
+    assert out.fault.reason == "wrench must be 6 numbers, got [<int with 5000 digits>, 0.5]"
+
+
 @pytest.mark.parametrize("bad", [math.nan, math.inf])
 def test_reset_rejects_a_non_finite_clock(bad: float) -> None:
     # a NaN clock would make every sinusoid NaN: the MG must never output NaN

@@ -26,6 +26,30 @@ Wrench = tuple[float, float, float, float, float, float]
 ZERO6: Wrench = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
+def _show(value: Any) -> str:
+    """``repr(value)`` for a fault message, even where repr itself would raise.
+
+    Python refuses to print an int of more than 4300 digits (ValueError); a fault
+    message must never raise, so such an int reads ``<int with N digits>``.
+    """
+    try:
+        return repr(value)
+    except ValueError:
+        pass
+    if isinstance(value, list | tuple):
+        inner = ", ".join(_show(v) for v in value)
+        if isinstance(value, list):
+            return f"[{inner}]"
+        return f"({inner},)" if len(value) == 1 else f"({inner})"
+    if isinstance(value, int):
+        n = abs(value)
+        digits = math.floor(math.log10(n)) + 1
+        if n < 10 ** (digits - 1):  # log10 rounds up just below a power of ten
+            digits -= 1
+        return f"<int with {digits} digits>"
+    return f"<{type(value).__name__}>"
+
+
 @dataclass(frozen=True, slots=True)
 class Fault:
     """Why the MG went to hold: ``reason`` for people, ``code`` for programs."""
@@ -279,9 +303,9 @@ class MotionGenerator:
         except OverflowError:  # an int beyond the float range: as non-finite as inf
             finite = False
         except (TypeError, ValueError):
-            return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {w!r}")
+            return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {_show(w)}")
         if not finite:  # NaN or inf anywhere (or an overflowing sum) makes the sum non-finite
-            return self._faulted("non_finite_wrench", f"non-finite sensed wrench {tuple(w)!r}")
+            return self._faulted("non_finite_wrench", f"non-finite sensed wrench {_show(tuple(w))}")
         self._steps += 1
         t = self._t
         self._t = self._t0 + self._steps * self.dt_s  # no drift from summing dt
