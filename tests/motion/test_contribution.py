@@ -90,6 +90,13 @@ def test_sinusoid_without_frequency_or_frequency_without_amplitude_is_rejected()
         MotionContribution("S", {"f_T2": 2.0})
 
 
+@pytest.mark.parametrize("key", ["phi_F2_deg", "phi_T3_deg", "phi_F1"])
+def test_an_orphan_phase_is_reported_under_the_key_as_written(key: str) -> None:
+    with pytest.raises(MotionConfigError, match="given without") as err:
+        MotionContribution("S", {key: 30.0})
+    assert err.value.field == key
+
+
 def test_one_contribution_gives_one_term_per_axis_with_amplitude() -> None:
     c = MotionContribution("Shake", {"A_F1": 10.0, "f_F1": 2.0, "A_F2": 10.0, "f_F2": 2.0})
     assert [(t.axis, t.amplitude, t.frequency_hz) for t in c.force_terms] == [

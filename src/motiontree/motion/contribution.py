@@ -63,6 +63,7 @@ class MotionContribution:
         if not isinstance(fields, Mapping):
             raise MotionConfigError(source, "fields", "expected a mapping of parameter keys")
         clean: dict[str, Any] = {}
+        written: dict[str, str] = {}  # canonical key -> the alias the user wrote
         for key, value in fields.items():
             if key not in KNOWN_KEYS:
                 raise MotionConfigError(source, str(key), "unknown motion parameter key")
@@ -71,6 +72,7 @@ class MotionContribution:
                 if target in fields:
                     raise MotionConfigError(source, key, f"given together with '{target}'")
                 clean[target] = math.radians(as_float(source, key, value))
+                written[target] = key
             else:
                 clean[key] = _validate_value(source, key, value)
         self.source = source
@@ -78,8 +80,8 @@ class MotionContribution:
         self.assignments: tuple[tuple[str, Any], ...] = tuple(
             (k, clean[k]) for k in NON_ADDITIVE_KEYS if k in clean
         )
-        self._c_F, self._force_terms = _excitation(source, clean, "F")
-        self._c_T, self._torque_terms = _excitation(source, clean, "T")
+        self._c_F, self._force_terms = _excitation(source, clean, "F", written)
+        self._c_T, self._torque_terms = _excitation(source, clean, "T", written)
         # everything superpose needs, in one attribute read
         self._plan = (
             self.assignments,
@@ -128,7 +130,7 @@ def _validate_value(source: str, key: str, value: Any) -> Any:
 
 
 def _excitation(
-    source: str, clean: Mapping[str, Any], kind: str
+    source: str, clean: Mapping[str, Any], kind: str, written: Mapping[str, str]
 ) -> tuple[Vec3 | None, tuple[Sinusoid, ...]]:
     constants = [clean.get(f"c_{kind}{i}", 0.0) for i in AXES]
     has_constant = any(f"c_{kind}{i}" in clean for i in AXES)
@@ -138,7 +140,8 @@ def _excitation(
         if amp not in clean:
             for orphan in (freq, phase):
                 if orphan in clean:
-                    raise MotionConfigError(source, orphan, f"given without '{amp}'")
+                    key = written.get(orphan, orphan)  # phi_F2_deg, not phi_F2
+                    raise MotionConfigError(source, key, f"given without '{amp}'")
             continue
         if freq not in clean:
             raise MotionConfigError(source, amp, f"sinusoid needs its frequency '{freq}'")
