@@ -33,7 +33,7 @@ from motiontree.motion import (
     ensure_safe,
     superpose,
 )
-from motiontree.tree.yaml_marks import load_yaml
+from motiontree.tree.yaml_marks import DuplicateKeyError, load_yaml
 
 MAX_MOTION_FILE_BYTES = 1024 * 1024
 
@@ -84,11 +84,11 @@ def load_motion_file(path: str | Path) -> MotionContribution:
     file = str(p)
     try:
         doc = load_yaml(_text(p))
+    except DuplicateKeyError as e:  # well-formed YAML we refuse: not a syntax error
+        raise MotionConfigError("<file>", e.key, f"{e} (line {e.line})", file=file) from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
-        # DuplicateKeyError carries its 1-based line itself, without a mark
-        number = mark.line + 1 if mark is not None else getattr(e, "line", None)
-        line = f" (line {number})" if number is not None else ""
+        line = f" (line {mark.line + 1})" if mark is not None else ""
         reason = getattr(e, "problem", None) or str(e)
         raise MotionConfigError("<file>", "-", f"YAML syntax{line}: {reason}", file=file) from None
     if not isinstance(doc, dict):
