@@ -35,6 +35,19 @@ def test_redeclare_with_other_type_is_an_error() -> None:
         bb.declare("k", "str")
 
 
+def test_narrowing_an_any_key_checks_the_value_already_stored() -> None:
+    bb = Blackboard()
+    bb.declare("k", "any", "high")
+    with pytest.raises(BlackboardTypeError, match="expected float") as err:
+        bb.declare("k", "float", 1.0)
+    assert err.value.key == "k" and err.value.value == "high"
+    assert bb.types["k"] == "any" and bb["k"] == "high"  # the refused declare changed nothing
+    bb.declare("k", "str")  # a type the stored value fits: narrowed, value kept
+    assert bb.types["k"] == "str" and bb["k"] == "high"
+    with pytest.raises(BlackboardTypeError):
+        bb["k"] = 1.0
+
+
 def test_each_tree_has_its_own_blackboard() -> None:
     a, b = Tree(Counter("c")), Tree(Counter("c"))
     a.tick(0.0)

@@ -47,8 +47,18 @@ class Blackboard:
                 value=f"redeclared as {type_name}",
             )
         if key not in self.types or self.types[key] == "any":
+            checker = make_checker(type_name)
+            # narrowing an ``any`` key: what is already stored must fit the new type
+            if not checker(self.data.get(key)):
+                raise BlackboardTypeError(
+                    skill="<blackboard>",
+                    param=key,
+                    key=key,
+                    expected=type_name,
+                    value=self.data[key],
+                )
             self.types[key] = type_name
-            self._checkers[key] = make_checker(type_name)
+            self._checkers[key] = checker
         if key not in self.data or self.data[key] is None:
             # defaults come from shared ParamSpecs: copy mutable ones so trees never share them
             self.set(key, copy.deepcopy(value) if isinstance(value, list | dict) else value)
