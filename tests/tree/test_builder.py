@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -146,3 +147,15 @@ def test_a_node_name_must_be_a_non_empty_string() -> None:
             "Counter",
             "name",
         ) and "non-empty string" in err.reason
+
+
+def test_a_skill_name_must_be_a_non_empty_string() -> None:
+    from motiontree.tree import load_tree_text
+
+    for written, field in (("1", "1"), ("''", ""), ("true", "True")):
+        text = f"skills:\n  Ok: {{primitive: Counter}}\n  {written}: {{primitive: Counter}}\n"
+        with pytest.raises(TreeDefinitionError) as info:
+            load_tree_text(text + "tree: Ok\n", _lib(), file="t.yaml")
+        e = info.value
+        assert (e.file, e.line, e.node_path, e.field) == ("t.yaml", 3, "skills", field)
+        assert "non-empty string" in e.reason

@@ -60,7 +60,15 @@ class Builder(NodeKinds, Definitions):
             )
             skills = {}
         for name, d in skills.items():
-            self._collect_def(str(name), d, key_line(skills, name))
+            if not (isinstance(name, str) and name):  # YAML reads `1:` as an int key
+                self.err(
+                    f"a skill name is a non-empty string, got {type(name).__name__} {name!r}",
+                    line=key_line(skills, name),
+                    path="skills",
+                    field=str(name),
+                )
+                continue
+            self._collect_def(name, d, key_line(skills, name))
         return skills
 
     def _check_unused(self, skills: dict[Any, Any]) -> None:
