@@ -159,3 +159,11 @@ def test_a_skill_name_must_be_a_non_empty_string() -> None:
         e = info.value
         assert (e.file, e.line, e.node_path, e.field) == ("t.yaml", 3, "skills", field)
         assert "non-empty string" in e.reason
+
+
+def test_a_definition_without_primitive_or_processor_is_reported_once() -> None:
+    for tree in ("Counter", "S"):  # unused (checked at the root) and used
+        b = Builder("f.yaml", _lib(), None, conditions)
+        b.build({"skills": {"S": {"params": {}}}, "tree": tree})
+        [err] = b.errors
+        assert err.node_path == "skills/S" and "needs 'primitive' or 'processor'" in err.reason

@@ -64,6 +64,8 @@ class NodeKinds(ParamBinding, ConditionBuilding):
 
     def _processor_factory(self, d: Spec, path: str) -> tuple[str, Callable[[], Processor] | None]:
         """The ``processor:`` name of ``d`` and its factory (``None``: reported unknown)."""
+        if "processor" not in d:  # neither primitive nor processor: reported where collected
+            return "", None
         pname = d.get("processor")
         if not isinstance(pname, str):
             pname = repr(pname)  # the fuzzer found lists here; report them, never crash
