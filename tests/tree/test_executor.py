@@ -80,3 +80,23 @@ def test_run_without_a_stop_rule_or_paced_clock_is_refused() -> None:
         Executor(Tree(Counter("c")), Bare()).run(max_ticks=1)
     with pytest.raises(ValueError, match="rate_hz"):
         Executor(Tree(Counter("c")), SimClock(), rate_hz=0)
+
+
+def test_a_second_run_continues_one_period_after_the_last_tick() -> None:
+    times: list[float] = []
+
+    class Stamp(Counter):
+        def on_tick(self, ctx: TickContext) -> Status:
+            times.append(ctx.now)
+            return super().on_tick(ctx)
+
+    clock = SimClock()
+    ex = Executor(Tree(Stamp("c")), clock, rate_hz=10.0)
+    ex.run(max_ticks=3)
+    ex.run(max_ticks=2)
+    ex.tick()  # a single tick in between is a tick too
+    ex.run(max_ticks=1)
+    assert times == pytest.approx([0.0, 0.1, 0.2, 0.3, 0.4, 0.4, 0.5])
+    clock.set(2.0)  # a simulator moved the clock on: the run starts at its current time
+    ex.run(max_ticks=2)
+    assert times[-2:] == pytest.approx([2.0, 2.1])

@@ -62,11 +62,14 @@ class Executor:
         self.keep_durations = keep_durations
         self.stats = TickStats([])
         self.last_status: Status = tree.status
+        self._last_tick_s: float | None = None  # clock time of the latest tick
 
     def tick(self) -> Status:
         """Tick the tree once at the clock's current time; record duration and overrun."""
         t0 = self.timer()
-        status = self.tree.tick(self.clock.now())
+        now = self.clock.now()
+        status = self.tree.tick(now)
+        self._last_tick_s = now
         dt = self.timer() - t0
         if self.keep_durations:
             self.stats.durations_s.append(dt)
@@ -84,13 +87,20 @@ class Executor:
         stop_when_done: bool = True,
     ) -> Status:
         """Tick at the configured rate until the root finishes (``stop_when_done``), ``until(self)``
-        is true, ``max_ticks`` ticks ran or ``max_time_s`` clock seconds passed."""
+        is true, ``max_ticks`` ticks ran or ``max_time_s`` clock seconds passed.
+
+        A run continues from the clock's current time, but never sooner than one period
+        after the previous tick: a second ``run()`` on a clock nobody moved does not tick
+        twice at the same time."""
         if max_ticks is None and until is None and max_time_s is None and not stop_when_done:
             raise ValueError("run() would never stop: give until, max_ticks or max_time_s")
         if not isinstance(self.clock, PacedClock):
             raise TypeError("run() needs a clock with wait_until(); use tick() otherwise")
         start = self.clock.now()
-        next_t = start
+        first = start
+        if self._last_tick_s is not None:
+            first = max(start, self._last_tick_s + self.period_s)
+        next_t = first
         n = 0
         status = self.last_status
         while max_ticks is None or n < max_ticks:
@@ -100,7 +110,7 @@ class Executor:
             status = self.tick()
             n += 1
             # multiply instead of accumulating so the tick times do not drift
-            next_t = start + n * self.period_s
+            next_t = first + n * self.period_s
             if stop_when_done and status is not RUNNING:
                 break
             if until is not None and until(self):
