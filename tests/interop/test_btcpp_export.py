@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -80,6 +81,24 @@ def test_processor_mapping(proc: Processor, tag: str, attrs: dict[str, str]) -> 
     assert el is not None and el.tag == tag and el.get("name") == "Root"
     for k, v in attrs.items():
         assert el.get(k) == v
+
+
+@pytest.mark.parametrize(("timeout_s", "msec"), [(0.25, "250"), (0.1, "100"), (7.0, "7000")])
+def test_timeout_msec_is_a_whole_number(timeout_s: float, msec: str) -> None:
+    root = parse(export_btcpp(Tree(Skill("T", Timeout(timeout_s), children=[Motion("A")]))))
+    el = root.find("BehaviorTree/Timeout")
+    assert el is not None and el.get("msec") == msec
+
+
+@pytest.mark.parametrize("timeout_s", [0.0015, 0.0001, 1e-9 + 2.0, math.inf, 4294967.296])
+def test_a_timeout_that_is_not_a_whole_unsigned_number_of_ms_is_refused(
+    timeout_s: float,
+) -> None:
+    # BT.CPP reads msec as an unsigned int: "1.5" would silently become 1 ms
+    # (tests/interop/test_btcpp_runtime.py::test_btcpp_truncates_a_fractional_msec)
+    tree = Tree(Skill("T", Timeout(timeout_s), children=[Motion("A")]))
+    with pytest.raises(ValueError, match="whole number of milliseconds"):
+        export_btcpp(tree)
 
 
 def test_a_tree_id_that_names_a_node_gets_tree_appended() -> None:

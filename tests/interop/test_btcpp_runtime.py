@@ -393,3 +393,31 @@ def test_the_piston_export_needs_parallel_ff_registered() -> None:
     with pytest.raises(RuntimeError) as e:
         bt.BehaviorTreeFactory().create_tree_from_text(xml)
     assert str(e.value) == "Error at line 4: -> Node not recognized: ParallelFf"
+
+
+def test_btcpp_truncates_a_fractional_msec() -> None:
+    """Why the export writes whole milliseconds: BT.CPP parses msec as an unsigned int and
+    stops at the '.', so msec="1.5" times out after 1 ms, not 1.5 ms. Measured on wall time
+    with a margin of 100x: a 1 ms Timeout fails by 0.1 s, a 1000 ms one does not."""
+    import time
+
+    def status_after(msec: str, wait_s: float) -> str:
+        factory = bt.BehaviorTreeFactory()
+        running = lambda node: bt.NodeStatus.RUNNING  # noqa: E731
+        factory.register_simple_stateful_action("L0", running, running, lambda node: None)
+        tree = factory.create_tree_from_text(doc(f'<Timeout msec="{msec}"><L0/></Timeout>'))
+        tree.tick_exactly_once()
+        time.sleep(wait_s)
+        return str(tree.tick_exactly_once().name)
+
+    assert status_after("1.5", 0.1) == "FAILURE"  # read as 1 ms
+    assert status_after("1e3", 0.1) == "FAILURE"  # read as 1 ms, not 1000
+    assert status_after("1000", 0.1) == "RUNNING"
+    scripts = {"L0": ["RUNNING"]}
+    log: list[Event] = []
+    reg = scripted_registry(scripts, log)
+    from motiontree.tree import Timeout
+
+    xml = export_btcpp(Tree(Skill("T", Timeout(60.0), children=[reg.get("L0")()])), registry=reg)
+    assert 'msec="60000"' in xml
+    assert short(run_btcpp(xml, scripts, 2)) == ["RUNNING L0", "RUNNING L0"]

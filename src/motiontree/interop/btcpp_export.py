@@ -15,6 +15,7 @@ and Groot2 do not treat as ports.
 from __future__ import annotations
 
 import json
+import math
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
@@ -171,9 +172,20 @@ def _decorator(proc: d.Decorator) -> tuple[str, dict[str, str]]:
     raise ValueError(f"decorator {type(proc).__name__} has no BT.CPP mapping")
 
 
+MAX_MSEC = 2**32 - 1  # BT.CPP reads Timeout's msec as an unsigned int
+
+
 def _msec(seconds: float) -> str:
+    # BT.CPP parses msec as an unsigned int and stops at a '.', so "1.5" would run as a
+    # 1 ms timeout (test_btcpp_runtime.py::test_btcpp_truncates_a_fractional_msec)
     ms = seconds * 1000.0
-    return str(round(ms)) if abs(ms - round(ms)) < 1e-9 else repr(ms)
+    whole = round(ms) if math.isfinite(ms) else -1
+    if not (math.isclose(ms, whole, rel_tol=1e-12, abs_tol=1e-9) and 0 < whole <= MAX_MSEC):
+        raise ValueError(
+            f"Timeout of {seconds!r} s: BT.CPP's msec is a whole number of milliseconds "
+            f"(1 to {MAX_MSEC})"
+        )
+    return str(whole)
 
 
 def _esc(text: str) -> str:
