@@ -21,7 +21,7 @@ from motiontree.motion import (
     errors,
     superpose,
 )
-from motiontree.motion.generator import quat_multiply
+from motiontree.motion.mg_output import quat_multiply
 
 PLATFORM = Platform(mass_kg=10.0, inertia_kgm2=0.5)
 DT = 0.001

@@ -18,7 +18,8 @@ from motiontree.motion.config import (
 )
 from motiontree.motion.contribution import KNOWN_KEYS, NON_ADDITIVE_KEYS, MotionContribution
 from motiontree.motion.errors import MotionConfigError, UnsafeMotionConfig
-from motiontree.motion.generator import Fault, MGOutput, MotionGenerator, attitude_error
+from motiontree.motion.generator import MotionGenerator
+from motiontree.motion.mg_output import Fault, MGOutput, attitude_error
 from motiontree.motion.platform import Derived, MotionGeneratorParams, Platform, derive
 from motiontree.motion.presets import (
     aligning,

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import Any
 
 from motiontree.motion.check import check_config, errors
 from motiontree.motion.config import (
@@ -20,84 +19,15 @@ from motiontree.motion.config import (
     as_quaternion,
     as_vector,
 )
+from motiontree.motion.mg_output import (
+    ZERO6,
+    Fault,
+    MGOutput,
+    Wrench,
+    quat_multiply,
+    show_value,
+)
 from motiontree.motion.platform import Platform
-
-Wrench = tuple[float, float, float, float, float, float]
-ZERO6: Wrench = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-
-
-def _show(value: Any) -> str:
-    """``repr(value)`` for a fault message, even where repr itself would raise.
-
-    Python refuses to print an int of more than 4300 digits (ValueError); a fault
-    message must never raise, so such an int reads ``<int with N digits>``.
-    """
-    try:
-        return repr(value)
-    except ValueError:
-        pass
-    if isinstance(value, list | tuple):
-        inner = ", ".join(_show(v) for v in value)
-        if isinstance(value, list):
-            return f"[{inner}]"
-        return f"({inner},)" if len(value) == 1 else f"({inner})"
-    if isinstance(value, int):
-        n = abs(value)
-        digits = math.floor(math.log10(n)) + 1
-        if n < 10 ** (digits - 1):  # log10 rounds up just below a power of ten
-            digits -= 1
-        return f"<int with {digits} digits>"
-    return f"<{type(value).__name__}>"
-
-
-@dataclass(frozen=True, slots=True)
-class Fault:
-    """Why the MG went to hold: ``reason`` for people, ``code`` for programs."""
-
-    code: str
-    reason: str
-    t_s: float
-
-
-class MGOutput(NamedTuple):
-    """One step's reference for the low-level controller (task frame, SI units).
-
-    ``wrench_cmd`` is the saturated control wrench (F̄_c, T̄_c) of eq. (3); ``fault`` is
-    set while the MG holds because of a fault; ``holding`` is True in any hold.
-    """
-
-    position: Vec3
-    quaternion: Quat
-    velocity: Vec3
-    angular_velocity: Vec3
-    wrench_cmd: Wrench
-    fault: Fault | None
-    holding: bool
-    t_s: float
-
-
-def quat_multiply(a: Sequence[float], b: Sequence[float]) -> Quat:
-    """Hamilton product a ⊗ b of (w, x, y, z) quaternions."""
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    )
-
-
-def attitude_error(q: Sequence[float], q_target: Sequence[float]) -> Vec3:
-    """Rotation vector (rad, task frame) of q ⊗ q_target⁻¹ along the shortest path (log map)."""
-    w, x, y, z = quat_multiply(q, (q_target[0], -q_target[1], -q_target[2], -q_target[3]))
-    if w < 0.0:  # q and -q are one attitude: take the short way round
-        w, x, y, z = -w, -x, -y, -z
-    s = math.sqrt(x * x + y * y + z * z)
-    if s < 1e-12:
-        return (2.0 * x, 2.0 * y, 2.0 * z)
-    scale = 2.0 * math.atan2(s, w) / s
-    return (scale * x, scale * y, scale * z)
 
 
 class MotionGenerator:
@@ -132,8 +62,7 @@ class MotionGenerator:
         self._fault: Fault | None = None
         self._last_wrench: Wrench = ZERO6
         self._d: tuple[Any, ...] = ()  # per-config constants, see _load
-        self._gain_m = self._gain_i = 0.0  # see _damper_gains
-        self._gains: dict[tuple[float, float, float], tuple[float, float]] = {}
+        self._limit_cache: dict[tuple[float, ...], Any] = {}  # see _limits
 
     def _set_dt(self, dt_s: float) -> None:
         if not (isinstance(dt_s, int | float) and math.isfinite(dt_s) and dt_s > 0.0):
@@ -141,8 +70,7 @@ class MotionGenerator:
         self._t0 = self._t  # rebase the step-counted clock so t stays continuous
         self._steps = 0
         self.dt_s = float(dt_s)
-        if self._d:
-            self._damper_gains()
+        self._cfg = None  # the damper gains depend on dt: reload on the next step
 
     # ---- state -------------------------------------------------------------------------
     def reset(
@@ -208,66 +136,30 @@ class MotionGenerator:
     def _load(self, config: MotionConfig) -> None:
         self._cfg = config
         d = config._derived.get("mg")
-        if d is None or d[0] is not self.platform:
+        if d is None or d[0] is not self.platform or d[9] != self.dt_s:
             d = self._prepare(config)
             config._derived["mg"] = d
         if d[1]:
             self.hold(Fault("unsafe_config", d[1], self._t))
         self._d = d
-        self._damper_gains()
-
-    def _damper_gains(self) -> None:
-        """1/m and 1/I scaled by φ(x) = (1 − e^(−x))/x, x = b·dt/m (resp. b_r·dt/I).
-
-        With them, ``v += a·dt`` is the exact step of the damper m·v̇ + b·v = F for F held
-        over the period (exponential Euler), stable for any b·dt/m; explicit Euler (φ = 1)
-        flips the velocity's sign every step once b·dt/m > 2, i.e. v_max < a_max·dt/4.
-        """
-        der = self._d[2]
-        key = (der[1], der[4], self.dt_s)  # b, b_r, dt: fresh configs mostly share them
-        gains = self._gains.get(key)
-        if gains is None:
-            inv_m, inv_i = self._d[3], self._d[4]
-            x, xr = key[0] * key[2] * inv_m, key[1] * key[2] * inv_i
-            phi = -math.expm1(-x) / x if x > 0.0 else 1.0
-            phi_r = -math.expm1(-xr) / xr if xr > 0.0 else 1.0
-            if len(self._gains) > 64:
-                self._gains.clear()
-            gains = self._gains[key] = (inv_m * phi, inv_i * phi_r)
-        self._gain_m, self._gain_i = gains
 
     def _prepare(self, config: MotionConfig) -> tuple[Any, ...]:
         """Per-config constants and the safety verdict, computed once per config object."""
-        m, inertia = self.platform.mass_kg, self.platform.inertia_kgm2
-        v_max, omega_max, a_max, alpha_max = (
-            config.v_max,
-            config.omega_max,
-            config.a_max,
-            config.alpha_max,
-        )
-        ok = v_max > 0.0 and omega_max > 0.0 and a_max > 0.0 and alpha_max > 0.0
-        if ok:  # same formulas as platform.derive, inlined: this runs per new config
-            f_max = m * a_max / 2.0
-            b = f_max / v_max
-            t_max = inertia * alpha_max / 2.0
-            b_r = t_max / omega_max
-            k_bound = b * b / (4.0 * m)
-            r_bound = b_r * b_r / (4.0 * inertia)
+        lim = self._limits(config.v_max, config.omega_max, config.a_max, config.alpha_max)
+        ok, der, k_bound, r_bound, gain_m, gain_i = lim
+        if ok:
+            f_max, t_max = der[0], der[3]
             k1, k2, k3 = config.k
             r1, r2, r3 = config.kappa
             f1, f2, f3 = config.c_F
             t1, t2, t3 = config.c_T
             # fast numeric screen; the full (slower) check only runs to word a rejection
             ok = (
-                b < math.inf and b_r < math.inf  # b = inf (F_max = inf too) gives inf·0
-                and k1 < k_bound and k2 < k_bound and k3 < k_bound
+                k1 < k_bound and k2 < k_bound and k3 < k_bound
                 and r1 < r_bound and r2 < r_bound and r3 < r_bound
                 and abs(f1) <= f_max and abs(f2) <= f_max and abs(f3) <= f_max
                 and abs(t1) <= t_max and abs(t2) <= t_max and abs(t3) <= t_max
             )  # fmt: skip
-        else:
-            f_max = b = t_max = b_r = 0.0
-        der = (f_max, b, 0.0, t_max, b_r)
         reason = ""
         if not ok:
             reason = "; ".join(i.message for i in errors(check_config(config, self.platform)))
@@ -278,7 +170,40 @@ class MotionGenerator:
         target = (xg[0] + xo[0], xg[1] + xo[1], xg[2] + xo[2])
         fterms = tuple([t.compiled for t in config.force_excitation])
         tterms = tuple([t.compiled for t in config.torque_excitation])
-        return (self.platform, reason, der, 1.0 / m, 1.0 / inertia, target, qt, fterms, tterms)
+        return (self.platform, reason, der, gain_m, gain_i, target, qt, fterms, tterms, self.dt_s)
+
+    def _limits(self, v_max: float, omega_max: float, a_max: float, alpha_max: float) -> Any:
+        """(limits valid, (F_max, b, 0, T_max, b_r), k bound, κ bound, φ/m, φ/I) for these
+        limits at this dt — the same formulas as platform.derive, inlined and memoised: a tree
+        builds a fresh config every tick, nearly always with the same limits."""
+        key = (v_max, omega_max, a_max, alpha_max, self.dt_s)
+        lim = self._limit_cache.get(key)
+        if lim is not None:
+            return lim
+        m, inertia = self.platform.mass_kg, self.platform.inertia_kgm2
+        ok = v_max > 0.0 and omega_max > 0.0 and a_max > 0.0 and alpha_max > 0.0
+        f_max = b = t_max = b_r = k_bound = r_bound = 0.0
+        if ok:
+            f_max = m * a_max / 2.0
+            b = f_max / v_max
+            t_max = inertia * alpha_max / 2.0
+            b_r = t_max / omega_max
+            k_bound = b * b / (4.0 * m)
+            r_bound = b_r * b_r / (4.0 * inertia)
+            ok = b < math.inf and b_r < math.inf  # b = inf (F_max = inf too) gives inf·0
+        # 1/m and 1/I scaled by φ(x) = (1 − e^(−x))/x, x = b·dt/m (b_r·dt/I): with them
+        # ``v += a·dt`` is the exact step of the damper m·v̇ + b·v = F for F held over the
+        # period (exponential Euler), stable for any b·dt/m; explicit Euler (φ = 1) flips
+        # the velocity's sign every step once b·dt/m > 2, i.e. v_max < a_max·dt/4
+        dt, inv_m, inv_i = self.dt_s, 1.0 / m, 1.0 / inertia
+        x, xr = b * dt * inv_m, b_r * dt * inv_i
+        gain_m = inv_m * (-math.expm1(-x) / x if 0.0 < x < math.inf else 1.0)
+        gain_i = inv_i * (-math.expm1(-xr) / xr if 0.0 < xr < math.inf else 1.0)
+        lim = (ok, (f_max, b, 0.0, t_max, b_r), k_bound, r_bound, gain_m, gain_i)
+        if len(self._limit_cache) >= 64:
+            self._limit_cache.clear()
+        self._limit_cache[key] = lim
+        return lim
 
     def step(
         self, config: MotionConfig, wrench_sensed: Sequence[float], dt_s: float | None = None
@@ -303,17 +228,18 @@ class MotionGenerator:
         except OverflowError:  # an int beyond the float range: as non-finite as inf
             finite = False
         except (TypeError, ValueError):
-            return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {_show(w)}")
+            return self._faulted("bad_wrench", f"wrench must be 6 numbers, got {show_value(w)}")
         if not finite:  # NaN or inf anywhere (or an overflowing sum) makes the sum non-finite
-            return self._faulted("non_finite_wrench", f"non-finite sensed wrench {_show(tuple(w))}")
+            return self._faulted(
+                "non_finite_wrench", f"non-finite sensed wrench {show_value(tuple(w))}"
+            )
         self._steps += 1
         t = self._t
         self._t = self._t0 + self._steps * self.dt_s  # no drift from summing dt
         if self._holding:
             return MGOutput(self._p, self._q, self._v, self._w, ZERO6, self._fault, True, t)
         cfg = config
-        _, _, der, _, _, target, qt, fterms, tterms = self._d
-        inv_m, inv_i = self._gain_m, self._gain_i  # 1/m, 1/I with the exact damper step
+        _, _, der, inv_m, inv_i, target, qt, fterms, tterms, _ = self._d  # inv_*: φ/m, φ/I
         dt = self.dt_s
         sin = math.sin
         sqrt = math.sqrt
