@@ -89,3 +89,16 @@ def test_compound_values_must_map_declared_params() -> None:
         _load(body)
     with pytest.raises(InteropError, match="expected float"):
         _load(body.replace('"e": 1', '"d": "x"'))
+
+
+@pytest.mark.parametrize("msec", ["1.5", "-5", "1e3", " "])
+def test_timeout_msec_must_be_a_whole_number_of_milliseconds(msec: str) -> None:
+    # BT.CPP would run "1.5" as 1 ms and "1e3" as 1 ms: refuse instead of importing 1.5 ms
+    xml = (
+        '<root BTCPP_format="4"><BehaviorTree ID="T">'
+        f'<Timeout msec="{msec}"><Wait duration_s="1.0"/></Timeout>'
+        "</BehaviorTree></root>"
+    )
+    with pytest.raises(InteropError) as e:
+        load_btcpp_text(xml, registry(), file="t.xml")
+    assert e.value.field == "msec" and "whole number of milliseconds" in str(e.value)

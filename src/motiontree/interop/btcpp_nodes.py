@@ -122,8 +122,17 @@ class NodeMapper(PortReader, ABC):
                 raise self.err(el, f"{tag} needs {arg}", path, arg)
             if is_remap(text):
                 raise self.err(el, f"{arg} from the blackboard is not supported", path, arg)
+            if tag == "Timeout" and not text.strip().isdigit():
+                # BT.CPP parses msec as an unsigned int and stops at a '.': "1.5" runs as
+                # 1 ms there (test_btcpp_runtime.py::test_btcpp_truncates_a_fractional_msec)
+                raise self.err(
+                    el,
+                    f"bad msec {text!r}: BT.CPP reads a whole number of milliseconds",
+                    path,
+                    arg,
+                )
             try:
-                v = float(text) if tag == "Timeout" else int(text)
+                v = int(text)
                 proc = (
                     Timeout(v / 1000.0)
                     if tag == "Timeout"
