@@ -78,3 +78,13 @@ def test_mutable_defaults_are_not_shared_between_trees() -> None:
     a, b = Tree(Append()), Tree(Append())
     a.tick(0.0)
     assert (a.blackboard["items"], b.blackboard["items"], Append.params[0].default) == ([1], [], [])
+
+
+def test_a_checker_taken_while_a_key_is_any_follows_a_later_narrowing() -> None:
+    # a node bound first (key still `any`) must not keep pushing unchecked values once
+    # another node declares the key float
+    bb = Blackboard()
+    bb.declare("k", "any", None)
+    early = bb.checker("k")
+    bb.declare("k", "float", None)
+    assert early(1.5) and not early("x")

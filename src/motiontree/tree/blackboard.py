@@ -64,7 +64,14 @@ class Blackboard:
             self.set(key, copy.deepcopy(value) if isinstance(value, list | dict) else value)
 
     def checker(self, key: str) -> Checker:
-        """The type predicate of ``key``."""
+        """The type predicate of ``key``.
+
+        For a key still typed ``any`` it is a late-bound predicate, so a node bound before
+        another node narrows the key (``any`` → ``float``) checks against the narrowed type.
+        """
+        if self.types[key] == "any":
+            checkers = self._checkers
+            return lambda value: checkers[key](value)
         return self._checkers[key]
 
     def set(self, key: str, value: Any, *, skill: str = "<user>") -> None:
