@@ -48,16 +48,42 @@ class SimRobotBase:
         self.params = scene.params
         self.control_dt_s = self.params.control_dt_s
         self._substeps = self.params.substeps
-        m = self.model
-        self._nv = m.nv
+        self._nv = self.model.nv
         self._tool = scene.tool_site
-        self._jac = np.zeros((6, m.nv))
+        self._alloc_buffers()
+        self._locate_sensors()
+        self._load_data(scene)
+        self._start = (
+            np.asarray(start_position, dtype=float)
+            if start_position is not None
+            else self.default_start_position()
+        )
+        self.command(Reference(position=self._start))
+        self._bind_views()
+        self._init_controller()
+        self.reset()
+
+    def _alloc_buffers(self) -> None:
+        """Scratch arrays of the per-period maths, allocated once."""
+        nv = self._nv
+        self._jac = np.zeros((6, nv))
         self._twist = np.zeros(6)
         self._err = np.zeros(6)
         self._qerr = np.zeros(4)
         self._qneg = np.zeros(4)
         self._rotvec = np.zeros(3)
         self._wrench_f = np.zeros(3)
+        self._wrench_out = np.zeros(6)
+        self._cur_quat = np.zeros(4)
+        # one 13-array (position, quaternion, twist) so command_floats fills it in one copy
+        self._ref_all = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        self._ref_pos = self._ref_all[0:3]
+        self._ref_quat = self._ref_all[3:7]
+        self._ref_twist = self._ref_all[7:13]
+
+    def _locate_sensors(self) -> None:
+        """Sensor addresses; the fast read path relies on their layout in sensordata."""
+        m = self.model
         adr = {
             n: int(m.sensor_adr[m.sensor(n).id])
             for n in (
@@ -80,28 +106,15 @@ class SimRobotBase:
         ):
             raise SimulationError("scene sensors are not laid out as the backend expects")
         self._ft_site = m.site("ft").id
-        # Static payload below the sensor for weight compensation (what a robot's "load
-        # data" holds): rigid part (gripper + piston) and the rod, assumed hanging plumb.
+
+    def _load_data(self, scene: PistonScene) -> None:
+        """Static payload below the sensor for weight compensation (what a robot's "load
+        data" holds): rigid part (gripper + piston) and the rod, assumed hanging plumb."""
+        m = self.model
         self._m_grip = float(m.body_mass[scene.gripper_body])
         self._m_piston = float(m.body_mass[scene.piston_body])
         self._m_rod = float(m.body_mass[scene.rod_body])
         self._pin_below_tool_m = self.params.pin_offset_m
-        self._wrench_out = np.zeros(6)
-        self._start = (
-            np.asarray(start_position, dtype=float)
-            if start_position is not None
-            else self.default_start_position()
-        )
-        # one 13-array (position, quaternion, twist) so command_floats fills it in one copy
-        self._ref_all = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
-        self._ref_pos = self._ref_all[0:3]
-        self._ref_quat = self._ref_all[3:7]
-        self._ref_twist = self._ref_all[7:13]
-        self._cur_quat = np.zeros(4)
-        self.command(Reference(position=self._start))
-        self._bind_views()
-        self._init_controller()
-        self.reset()
 
     # --- configuration -------------------------------------------------------------------
     def default_start_position(self) -> Vec:
