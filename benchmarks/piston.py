@@ -12,7 +12,9 @@ same trajectory and contacts) and the wall time per trial. ``--table2`` also tim
 state of a trial after 0.5 s: free flight), and of the whole loop of a trial split into
 the 1 kHz control and the 20 Hz tick side (tree, world sync, truth, sensing).
 
-Run: ``.venv/bin/python benchmarks/piston.py [--table2] [--breakdown] [--robots iiwa gantry]``
+Run: ``.venv/bin/python benchmarks/piston.py [--repeat 3] [--table2] [--breakdown]
+[--robots iiwa gantry]``. Last line: ``gantry_trial_rtf=… iiwa_trial_rtf=…``, the slower
+whole-trial case per robot, median of ``--repeat`` runs.
 """
 
 from __future__ import annotations
@@ -34,7 +36,10 @@ from motiontree.tasks.piston.table2 import run_table2
 TARGETS = {"iiwa": 10.0, "gantry": 30.0}
 
 
-def bench_robot(robot: str) -> None:
+def bench_robot(robot: str, repeat: int = 3) -> list[float]:
+    """Each case ``repeat`` times; prints the run with the median real-time factor and the
+    spread (single runs on the shared 2-core machine vary up to 2x under outside load).
+    Returns the median real-time factors of the whole-trial cases."""
     cases = [
         (
             "free phase 1 s",
@@ -43,17 +48,27 @@ def bench_robot(robot: str) -> None:
         ("C 0.5 mm", TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot)),
         ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot)),
     ]
+    medians = []
     for label, spec in cases:
-        t0 = time.perf_counter()
-        r = run_trial(spec, raw_replay=True)
-        total = time.perf_counter() - t0
+        runs = []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            runs.append((run_trial(spec, raw_replay=True), time.perf_counter() - t0))
+        runs.sort(key=lambda rt: rt[0].real_time_factor)
+        r, total = runs[len(runs) // 2]
+        rtfs = [x.real_time_factor for x, _ in runs]
+        ratios = [x.raw_step_ratio for x, _ in runs]
         print(
             f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
             f"loop wall={r.wall_time_s:6.2f} s  real_time_factor={r.real_time_factor:5.1f}x "
-            f"(target {TARGETS[robot]:.0f}x)  raw_step_ratio={r.raw_step_ratio:4.2f} "
-            f"(loop {r.loop_steps_per_s:7.0f} steps/s, raw {r.raw_steps_per_s:7.0f}/s)  "
+            f"(target {TARGETS[robot]:.0f}x; {min(rtfs):.1f}-{max(rtfs):.1f} over {repeat})  "
+            f"raw_step_ratio={r.raw_step_ratio:4.2f} ({min(ratios):.2f}-{max(ratios):.2f}; "
+            f"loop {r.loop_steps_per_s:7.0f} steps/s, raw {r.raw_steps_per_s:7.0f}/s)  "
             f"trial wall incl. build={total:5.2f} s"
         )
+        if label != "free phase 1 s":
+            medians.append(r.real_time_factor)
+    return medians
 
 
 def _us(fn: Callable[[], Any], number: int = 5000) -> float:
@@ -139,9 +154,9 @@ def main() -> None:
     p.add_argument("--robots", nargs="+", default=["gantry", "iiwa"])
     p.add_argument("--table2", action="store_true", help="also time table2 (20 x 9 trials)")
     p.add_argument("--breakdown", action="store_true", help="per-period us of each piece")
+    p.add_argument("--repeat", type=int, default=3, help="runs per case (median printed)")
     args = p.parse_args()
-    for robot in args.robots:
-        bench_robot(robot)
+    trial_rtf = {robot: min(bench_robot(robot, args.repeat)) for robot in args.robots}
     if args.breakdown:
         for robot in args.robots:
             breakdown(robot)
@@ -151,6 +166,8 @@ def main() -> None:
         wall = time.perf_counter() - t0
         print(table.markdown())
         print(f"table2_wall_s={wall:.1f} (budget 300 s)")
+    # last line: the slower whole-trial case per robot, median of --repeat runs
+    print(" ".join(f"{robot}_trial_rtf={v:.1f}" for robot, v in trial_rtf.items()))
 
 
 if __name__ == "__main__":
