@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -139,7 +140,8 @@ def test_piston_insert_tree_real_combinations_and_safe(declared: bool) -> None:
     report = check_tree(load_tree(PISTON_TREE, _piston_registry(declared)))
     got = labels(report)
     assert report.unsafe == 0
-    assert report.elapsed_s >= 0.0  # the 1 s budget is a speed goal: benchmarks/check.py
+    # measured (not left at its 0.0 default); the 1 s budget is a speed goal: benchmarks/check.py
+    assert math.isfinite(report.elapsed_s) and report.elapsed_s > 0.0
     for name in (
         "Push",
         "Push+Shake",
