@@ -23,7 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from motiontree.analysis import AnalysisError, check_tree
-from motiontree.tasks.piston.primitives import piston_registry
+from motiontree.skills import standard_registry
 from motiontree.tree import load_tree, load_tree_text
 
 INSERT = Path(__file__).parents[1] / "src/motiontree/tasks/piston/insert.yaml"
@@ -66,7 +66,7 @@ def best_of(fn: Callable[[], int], runs: int = 5) -> tuple[float, int]:
 
 
 def main() -> None:
-    lib = piston_registry()
+    lib = standard_registry()
     insert_s, insert_n = best_of(lambda: len(check_tree(load_tree(INSERT, lib)).combinations))
     print(f"insert: {insert_n} combinations, load+check {insert_s * 1e3:.1f} ms (budget 1 s)")
     text = branches_yaml()

@@ -22,7 +22,8 @@ from motiontree.motion.errors import MotionConfigError
 from motiontree.record.errors import RecordingFileError
 from motiontree.record.signals import TerminationRequested
 from motiontree.sim.errors import SceneParameterError
-from motiontree.tasks.piston.errors import ExperimentSpecError, SkillConfigError
+from motiontree.skills import SkillConfigError
+from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tree import Registry, load_tree_text
 from motiontree.tree.errors import TreeDefinitionError
 from motiontree.tree.yaml_marks import DuplicateKeyError

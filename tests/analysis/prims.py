@@ -45,17 +45,18 @@ class Motion(Primitive):
 
     params = (
         ParamSpec("fields", "mapping", required=True),
-        ParamSpec("contributions", "list"),
+        ParamSpec("gain", "float", description="unused: a port bound to the blackboard"),
     )
     tick_statuses: ClassVar[frozenset[Status]] = frozenset({R})
-    writes_params: ClassVar[frozenset[str]] = frozenset({"contributions"})
 
-    def motion_contribution(self, params: Mapping[str, Any]) -> MotionContribution | None:
+    def motion_contributions(self, params: Mapping[str, Any]) -> tuple[MotionContribution, ...]:
         fields = params.get("fields")
         if not fields:
-            return None
-        return MotionContribution(
-            self.path, {k: tuple(v) if isinstance(v, list) else v for k, v in fields.items()}
+            return ()
+        return (
+            MotionContribution(
+                self.path, {k: tuple(v) if isinstance(v, list) else v for k, v in fields.items()}
+            ),
         )
 
     def on_tick(self, ctx: TickContext) -> Status:
@@ -78,16 +79,14 @@ class Wait(Primitive):
 
     params = (ParamSpec("duration_s", "float", default=5.0),)
     tick_statuses = frozenset({R, S})
-    writes_params: ClassVar[frozenset[str]] = frozenset()
 
     def on_tick(self, ctx: TickContext) -> Status:
         return R
 
 
 class Ctrl(Primitive):
-    """A MotionCtrl stand-in: consumes contributions, never moves anything here."""
+    """A MotionCtrl stand-in: reads the motion channel, never moves anything here."""
 
-    params = (ParamSpec("contributions", "list"),)
     tick_statuses = frozenset({R})
 
     def on_tick(self, ctx: TickContext) -> Status:
@@ -107,7 +106,7 @@ params:
   src: {type: object, default: ft_sensor}
   piston: {type: object, default: piston}
   target: {type: object, default: target}
-  contributions: {type: list}
+  gain: {type: float}
 skills:
   Done:
     primitive: Motion

@@ -13,7 +13,7 @@ import pytest
 from motiontree.analysis.check import base_config_of, check_tree
 from motiontree.analysis.errors import AnalysisError
 from motiontree.motion import MotionConfig, Platform, derive
-from motiontree.tree import Registry, Status, load_tree, load_tree_text
+from motiontree.tree import Registry, load_tree, load_tree_text
 
 from .prims import INSERT_YAML, Ctrl, Motion, registry
 
@@ -97,40 +97,19 @@ def test_motion_base_hook_sets_the_base_config() -> None:
 
 # --------------------------------------------------------------- the piston library's tree
 def _piston_registry(declared: bool) -> Registry:
-    from motiontree.tasks.piston.primitives import ConfigMotion, MotionCtrl, Wait
+    """The standard skills (their params are inputs, their tick statuses declared), or the
+    same skills declaring every param ``inout`` and no statuses: then any primitive may
+    rewrite 'target' or the thresholds and answer anything (sound, prunes less)."""
+    from dataclasses import replace
 
-    if not declared:
-        from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.skills import ConfigMotion, MotionCtrl, Wait, standard_registry
 
-        return piston_registry()
-    # the same primitives with the optional declarations of motiontree.analysis.protocol
-    cm = type(
-        "ConfigMotion",
-        (ConfigMotion,),
-        {
-            "tick_statuses": frozenset({Status.RUNNING}),
-            "writes_params": frozenset({"contributions"}),
-        },
-    )
-    mc = type(
-        "MotionCtrl",
-        (MotionCtrl,),
-        {
-            "tick_statuses": frozenset({Status.RUNNING}),
-            "writes_params": frozenset({"contributions"}),
-        },
-    )
-    wt = type(
-        "Wait",
-        (Wait,),
-        {
-            "tick_statuses": frozenset({Status.RUNNING, Status.SUCCESS}),
-            "writes_params": frozenset(),
-        },
-    )
+    if declared:
+        return standard_registry()
     lib = Registry()
-    for cls in (cm, mc, wt):
-        lib.register(cls)
+    for base in (ConfigMotion, MotionCtrl, Wait):
+        params = tuple(replace(p, direction="inout") for p in base.params)
+        lib.register(type(base.__name__, (base,), {"tick_statuses": None, "params": params}))
     return lib
 
 

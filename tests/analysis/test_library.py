@@ -9,25 +9,24 @@ import pytest
 from motiontree.analysis.errors import LibraryError
 from motiontree.analysis.library import load_with_libraries, merge, registry_from, world_from
 from motiontree.tree import Registry, TreeDefinitionError
-from motiontree.tree.examples import EXAMPLE_YAML
 
 from .prims import INSERT_YAML
 
 
 def test_registry_from_module_function_or_instance() -> None:
-    reg = registry_from("motiontree.tree.examples:example_registry")
+    reg = registry_from("tests.tree.example_tree:example_registry")
     assert "Contribute" in reg
     for bad, why in (
         ("no.such.module", "cannot import"),
-        ("motiontree.tree.examples:nothing", "no attribute"),
-        ("motiontree.tree.examples:EXAMPLE_YAML", "not a Registry"),
+        ("tests.tree.example_tree:nothing", "no attribute"),
+        ("tests.tree.example_tree:EXAMPLE_YAML", "not a Registry"),
     ):
         with pytest.raises(LibraryError, match=why):
             registry_from(bad)
 
 
 def test_merge_rejects_two_classes_under_one_name() -> None:
-    a = registry_from("motiontree.tree.examples:example_registry")
+    a = registry_from("tests.tree.example_tree:example_registry")
     assert merge([a, a]).names() == a.names()
     from motiontree.tree import Primitive
 
@@ -48,13 +47,12 @@ def test_world_from() -> None:
 
 
 def test_default_libraries_pick_the_one_the_file_validates_with(tmp_path: Path) -> None:
-    ex = tmp_path / "example.yaml"
-    ex.write_text(EXAMPLE_YAML)
-    tree = load_with_libraries(ex)
-    assert type(tree.node("Insert/Branch1/Push")).__name__ == "Contribute"
+    piston = Path(__file__).resolve().parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+    tree = load_with_libraries(piston)  # the standard skills (the only default library)
+    assert type(tree.node("Insert/Config/Branch1/Push")).__name__ == "ConfigMotion"
     bad = tmp_path / "bad.yaml"
     bad.write_text(INSERT_YAML)  # uses the test primitives: no default library has them
     with pytest.raises(TreeDefinitionError, match="Motion"):
         load_with_libraries(bad)
-    tree = load_with_libraries(bad, ["analysis.prims:registry"])
+    tree = load_with_libraries(bad, ["tests.analysis.prims:registry"])
     assert tree.root.name == "Insert"

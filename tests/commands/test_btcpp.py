@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from analysis.prims import INSERT_YAML
 from motiontree.cli import main
+from tests.analysis.prims import INSERT_YAML
 
-LIB = ["--library", "analysis.prims:registry"]
+LIB = ["--library", "tests.analysis.prims:registry"]
 
 
 def test_export_then_import(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

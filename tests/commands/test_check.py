@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from analysis.prims import INSERT_YAML
 from motiontree.cli import main
+from tests.analysis.prims import INSERT_YAML
 
-LIB = ["--library", "analysis.prims:registry"]
+LIB = ["--library", "tests.analysis.prims:registry"]
 
 
 def write(tmp_path: Path, text: str, name: str = "insert.yaml") -> str:

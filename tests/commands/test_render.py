@@ -6,13 +6,13 @@ from pathlib import Path
 
 import pytest
 
-from analysis.prims import INSERT_YAML, registry
 from motiontree.cli import main
 from motiontree.record import McapRecorder, TickSample
 from motiontree.record.render import STATUS_COLOURS
 from motiontree.tree import load_tree_text
+from tests.analysis.prims import INSERT_YAML, registry
 
-LIB = ["--library", "analysis.prims:registry"]
+LIB = ["--library", "tests.analysis.prims:registry"]
 
 
 def tree_file(tmp_path: Path) -> str:

@@ -21,7 +21,7 @@ import shutil
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from motiontree.tree.examples import EXAMPLE_YAML
+from tests.tree.example_tree import EXAMPLE_YAML
 
 HERE = Path(__file__).resolve().parent
 SEED = 20260601

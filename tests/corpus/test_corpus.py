@@ -20,9 +20,9 @@ from motiontree.interop.btcpp_import import load_btcpp
 from motiontree.motion import MotionConfigError
 from motiontree.safety.inputs import load_motion_file
 from motiontree.tree import TreeDefinitionError, load_tree
-from motiontree.tree.examples import example_registry, example_world
 from motiontree.world.errors import TurtleFormatError
 from motiontree.world.turtle import load_ontology, load_scene
+from tests.tree.example_tree import example_registry, example_world
 
 HERE = Path(__file__).resolve().parent
 TIME_LIMIT_S = 5.0

@@ -23,9 +23,9 @@ from hypothesis import strategies as st
 from motiontree.motion import KNOWN_KEYS, MotionConfigError
 from motiontree.safety.inputs import check_motion_fields
 from motiontree.tree import TreeDefinitionError, build_tree, load_tree_text
-from motiontree.tree.examples import EXAMPLE_YAML, example_registry, example_world
 from motiontree.world.errors import TurtleFormatError
 from motiontree.world.turtle import ontology_from_turtle, scene_from_turtle
+from tests.tree.example_tree import EXAMPLE_YAML, example_registry, example_world
 
 
 def _corpus_module() -> Any:

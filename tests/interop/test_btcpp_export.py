@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import pytest
 from defusedxml import ElementTree
 
-from analysis.prims import INSERT_YAML, Motion, registry
 from motiontree.interop import export_btcpp
 from motiontree.tree import (
     ForceSuccess,
@@ -27,6 +25,7 @@ from motiontree.tree import (
     load_tree_text,
 )
 from motiontree.tree.processors import Processor
+from tests.analysis.prims import INSERT_YAML, Motion, registry
 
 
 def parse(xml: str) -> ElementTree.Element:
@@ -44,7 +43,7 @@ def test_root_behavior_tree_and_model() -> None:
     ids = {el.get("ID") for el in model}
     assert {"Motion", "Wait", "Ctrl", "ParallelFf"} <= ids
     motion = next(el for el in model if el.get("ID") == "Motion")
-    assert {p.get("name") for p in motion.findall("input_port")} == {"fields", "contributions"}
+    assert {p.get("name") for p in motion.findall("input_port")} == {"fields", "gain"}
 
 
 def test_ports_literals_and_blackboard_entries() -> None:
@@ -52,7 +51,7 @@ def test_ports_literals_and_blackboard_entries() -> None:
     assert bt is not None
     push = next(el for el in bt.iter("Motion") if el.get("name") == "Push")
     assert push.get("fields") == 'json:{"k_3":0.0,"c_F3":-80.0}'
-    assert push.get("contributions") == "{contributions}"
+    assert push.get("gain") == "{gain}"
     assert "allen" in (push.get("_mt_pre") or "")
     wait = next(bt.iter("Wait"))
     assert wait.get("duration_s") == "5.0"
@@ -90,7 +89,7 @@ def test_timeout_msec_is_a_whole_number(timeout_s: float, msec: str) -> None:
     assert el is not None and el.get("msec") == msec
 
 
-@pytest.mark.parametrize("timeout_s", [0.0015, 0.0001, 1e-9 + 2.0, math.inf, 4294967.296])
+@pytest.mark.parametrize("timeout_s", [0.0015, 0.0001, 1e-9 + 2.0, 4294967.296])
 def test_a_timeout_that_is_not_a_whole_unsigned_number_of_ms_is_refused(
     timeout_s: float,
 ) -> None:
@@ -117,10 +116,10 @@ def test_piston_tree_exports(tmp_path: Path) -> None:
     path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
     if not path.exists():
         pytest.skip("piston library not present")
-    from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.skills import standard_registry
     from motiontree.tree import load_tree
 
-    reg = piston_registry()
+    reg = standard_registry()
     root = parse(export_btcpp(load_tree(path, reg), registry=reg))
     names = [el.get("name") for el in root.iter() if el.get("name")]
     assert {"Insert", "Branch1", "Push", "Shake", "CheckCollision", "Lift", "MotionCtrl"} <= set(

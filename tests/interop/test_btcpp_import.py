@@ -10,7 +10,6 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from analysis.prims import INSERT_YAML, Motion, Wait, registry
 from motiontree.interop import InteropError, export_btcpp, load_btcpp, load_btcpp_text
 from motiontree.interop.equivalence import signature, tree_params_signature
 from motiontree.tree import (
@@ -35,6 +34,7 @@ from motiontree.tree import (
 )
 from motiontree.world.allen import AllenRelation
 from motiontree.world.conditions import AllenCondition, DistanceCompare, Not, PropertyCompare
+from tests.analysis.prims import INSERT_YAML, Motion, Wait, registry
 
 #: SequenceWithMemory, RetryUntilSuccessful / Repeat with counts > 1 warn on import that they
 #: tick differently from BT.CPP (test_btcpp_nodes.py, test_btcpp_runtime.py); here only the
@@ -47,7 +47,7 @@ STANDARD = """<?xml version="1.0"?>
     <Sequence name="seq">
       <Fallback>
         <Inverter><Motion name="a" fields='json:{"k_1": 1.0}'/></Inverter>
-        <Action ID="Motion" name="b" fields='json:{"k_2": 2}' contributions="{contribs}"/>
+        <Action ID="Motion" name="b" fields='json:{"k_2": 2}' gain="{g}"/>
       </Fallback>
       <ReactiveSequence>
         <RetryUntilSuccessful num_attempts="3"><Wait duration_s="2.5"/></RetryUntilSuccessful>
@@ -86,7 +86,7 @@ def test_standard_nodes_map_onto_ours() -> None:
     timeout = tree.node("seq/ReactiveFallback/Timeout").processor  # type: ignore[attr-defined]
     assert timeout.timeout_s == 0.25
     b = tree.node("seq/Fallback/b")
-    assert b.consts["fields"] == {"k_2": 2} and b.blackboard_key("contributions") == "contribs"
+    assert b.consts["fields"] == {"k_2": 2} and b.blackboard_key("gain") == "g"
     assert tree.node("seq/ReactiveSequence/RetryUntilSuccessful/Wait").consts == {"duration_s": 2.5}
     assert tree.node("seq/ReactiveSequence/Repeat/Wait").consts == {}
     assert tree.node("seq/inner").name == "inner"  # SubTree inlined
@@ -182,10 +182,10 @@ def test_round_trip_of_the_piston_insert_tree() -> None:
     path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
     if not path.exists():
         pytest.skip("piston library not present")
-    from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.skills import standard_registry
     from motiontree.tree import load_tree
 
-    reg = piston_registry()
+    reg = standard_registry()
     tree = load_tree(path, reg)
     back = load_btcpp_text(export_btcpp(tree, registry=reg), reg)
     assert signature(back) == signature(tree)
@@ -242,7 +242,7 @@ def trees(draw: Any, depth: int = 0) -> Node:
                 params={"fields": f},
                 pre=draw(conds),
                 hold=draw(conds),
-                remap=draw(st.sampled_from([{}, {"contributions": "c2"}])),
+                remap=draw(st.sampled_from([{}, {"gain": "c2"}])),
             )
         params = draw(st.sampled_from([{}, {"duration_s": 0.1}, {"duration_s": 3}]))
         return Wait(name, params=params, post=draw(conds))
@@ -297,7 +297,7 @@ def test_random_trees_survive_export_and_import(root: Node) -> None:
             "src": ParamSpec("src", "object", default="src"),
             "a": ParamSpec("a", "object", default="a"),
             "b": ParamSpec("b", "object", default="b"),
-            "contributions": ParamSpec("contributions", "list"),
+            "gain": ParamSpec("gain", "float"),
         },
     )
     back = round_trip(tree)

@@ -6,11 +6,11 @@ import warnings
 
 import pytest
 
-from analysis.prims import registry
 from motiontree.interop import InteropError, InteropWarning, load_btcpp_text
 from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.xml import Elem
 from motiontree.tree import Node, ParallelFfStar, ParallelFs, Repeat, Timeout
+from tests.analysis.prims import registry
 
 
 class _Leaves(NodeMapper):

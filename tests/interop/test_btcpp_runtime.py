@@ -385,10 +385,10 @@ def test_the_piston_export_needs_parallel_ff_registered() -> None:
     path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
     if not path.exists():
         pytest.skip("piston library not present")
-    from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.skills import standard_registry
     from motiontree.tree import load_tree
 
-    reg = piston_registry()
+    reg = standard_registry()
     xml = export_btcpp(load_tree(path, reg), registry=reg)
     with pytest.raises(RuntimeError) as e:
         bt.BehaviorTreeFactory().create_tree_from_text(xml)

@@ -1,9 +1,9 @@
 """signature() tells structurally different trees apart."""
 
-from analysis.prims import Motion
 from motiontree.interop.equivalence import signature
 from motiontree.tree import Selector, Sequence, Skill, Tree
 from motiontree.world.conditions import PropertyCompare
+from tests.analysis.prims import Motion
 
 
 def make(proc: object, value: float = 1.0, pre: tuple = ()) -> Tree:

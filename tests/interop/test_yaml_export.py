@@ -8,7 +8,6 @@ from typing import Any
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from analysis.prims import INSERT_YAML, Motion, Wait, registry
 from motiontree.interop import load_btcpp_text, tree_to_yaml
 from motiontree.interop.equivalence import signature, tree_params_signature
 from motiontree.tree import (
@@ -22,6 +21,7 @@ from motiontree.tree import (
     load_tree_text,
 )
 from motiontree.world.conditions import PropertyCompare
+from tests.analysis.prims import INSERT_YAML, Motion, Wait, registry
 
 from .test_btcpp_import import STANDARD, trees
 
@@ -29,7 +29,7 @@ PARAMS = {
     "src": ParamSpec("src", "object", default="src"),
     "a": ParamSpec("a", "object", default="a"),
     "b": ParamSpec("b", "object", default="b"),
-    "contributions": ParamSpec("contributions", "list"),
+    "gain": ParamSpec("gain", "float"),
 }
 
 
@@ -50,9 +50,9 @@ def test_piston_tree_round_trips() -> None:
     path = Path(__file__).parents[2] / "src/motiontree/tasks/piston/insert.yaml"
     if not path.exists():
         pytest.skip("piston library not present")
-    from motiontree.tasks.piston.primitives import piston_registry
+    from motiontree.skills import standard_registry
 
-    reg = piston_registry()
+    reg = standard_registry()
     tree = load_tree(path, reg)
     assert signature(load_tree_text(tree_to_yaml(tree, registry=reg), reg)) == signature(tree)
 

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from analysis.prims import INSERT_YAML, registry
 from motiontree.record.render import (
     STATUS_COLOURS,
     SYMBOLS,
@@ -17,6 +16,7 @@ from motiontree.record.render import (
     tree_graph,
 )
 from motiontree.tree import load_tree_text
+from tests.analysis.prims import INSERT_YAML, registry
 
 
 def tree():  # type: ignore[no-untyped-def]

@@ -54,7 +54,7 @@ class Scripted(Primitive):
 class Counter(Primitive):
     """Increments its ``n`` param every tick (pull, +1, push) and stays RUNNING."""
 
-    params = (ParamSpec("n", "int", default=0),)
+    params = (ParamSpec("n", "int", default=0, direction="inout"),)
 
     def on_tick(self, ctx: TickContext) -> Status:
         self["n"] = self["n"] + 1

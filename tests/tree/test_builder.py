@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motiontree.tree import Registry, TreeDefinitionError, build_tree
-from motiontree.tree.builder import Builder
+from motiontree.tree.loader import TreeBuilder as Builder
 from motiontree.world import conditions
 
 from .helpers import Counter

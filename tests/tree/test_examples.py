@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from motiontree.tree import Status
-from motiontree.tree.examples import build_example, run_example
+from tests.tree.example_tree import build_example, run_example
 
 
 def test_run_example_aligns_then_pushes_then_is_done() -> None:

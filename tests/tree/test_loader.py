@@ -15,8 +15,8 @@ from motiontree.tree import (
     load_tree,
     load_tree_text,
 )
-from motiontree.tree.examples import Contribute, MotionCtrl
 from motiontree.world.model import WorldModel, WorldObject
+from tests.tree.example_tree import Contribute, MotionCtrl
 
 from .helpers import Counter
 
@@ -181,7 +181,7 @@ def test_required_param_satisfied_by_tree_level_param() -> None:
         tree: {skill: Contribute}
     """)
     tree.tick(0.0)
-    assert tree.blackboard["contributions"] == ["align"]
+    assert tree.context.contributions() == ("align",)
 
 
 def test_condition_naming_unknown_param() -> None:
@@ -232,7 +232,7 @@ def test_bad_condition_spec_is_located() -> None:
 
 def test_children_counts() -> None:
     e = _error("tree: {decorator: Inverter, children: [Counter, Counter]}")
-    assert e.field == "child" and "exactly one child" in e.reason
+    assert e.field == "children" and "exactly one child" in e.reason
     e = _error("""\
         skills:
           P: {primitive: Counter, children: [Counter]}
@@ -318,7 +318,7 @@ def test_load_from_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
 def test_documented_example_loads() -> None:
     from pathlib import Path
 
-    from motiontree.tree.examples import example_world
+    from tests.tree.example_tree import example_world
 
     doc = Path(__file__).parents[2] / "docs" / "tree-format.md"
     text = doc.read_text().split("## Full example")[1].split("```yaml\n")[1].split("```")[0]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -35,7 +37,18 @@ def test_type_checks(type_name: str, good: list, bad: list) -> None:
 
 @given(st.lists(st.floats(allow_nan=False), min_size=0, max_size=8), st.integers(1, 8))
 def test_fixed_length_vector_accepts_exactly_n(values: list[float], n: int) -> None:
-    assert make_checker(f"vector[{n}]")(values) == (len(values) == n)
+    finite = all(math.isfinite(v) for v in values)
+    assert make_checker(f"vector[{n}]")(values) == (len(values) == n and finite)
+    assert make_checker(f"vector[{n}]", finite=False)(values) == (len(values) == n)
+
+
+def test_non_finite_numbers_fit_only_where_the_spec_allows_them() -> None:
+    for bad in (math.nan, math.inf, -math.inf, 10**400):
+        assert not ParamSpec("x", "float").check(bad)
+        assert not ParamSpec("m", "mapping").check({"k": bad})
+    assert ParamSpec("x", "float", finite=False).check(math.inf)
+    with pytest.raises(ValueError, match="is not a float"):
+        ParamSpec("x", "float", default=math.nan)
 
 
 def test_unknown_type_and_bad_default_are_rejected() -> None:

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from motiontree.tree import (
     BlackboardTypeError,
     ParallelFf,
+    ParamAccessError,
     ParamSpec,
     Primitive,
     Skill,
@@ -29,7 +30,7 @@ R = Status.RUNNING
 class Writer(Primitive):
     """Writes its ``value`` param to the ``out`` param."""
 
-    params = (ParamSpec("value", "any"), ParamSpec("out", "any"))
+    params = (ParamSpec("value", "any"), ParamSpec("out", "any", direction="out"))
 
     def on_tick(self, ctx: TickContext) -> Status:
         self["out"] = self["value"]
@@ -37,25 +38,24 @@ class Writer(Primitive):
 
 
 class Appender(Primitive):
-    params = (ParamSpec("item", "str", required=True), ParamSpec("contributions", "list"))
+    """Adds its ``item`` to the tick's channel."""
+
+    params = (ParamSpec("item", "str", required=True),)
 
     def on_tick(self, ctx: TickContext) -> Status:
-        if self["contributions"] is None:
-            self["contributions"] = []
-        self["contributions"].append(self["item"])
+        ctx.contribute(self["item"], "items")
         return R
 
 
 class Consumer(Primitive):
-    params = (ParamSpec("contributions", "list"),)
+    """Records what was contributed to the channel before it in this tick."""
 
     def __init__(self, *a: Any, **kw: Any) -> None:
         super().__init__(*a, **kw)
         self.seen: list[list[str]] = []
 
     def on_tick(self, ctx: TickContext) -> Status:
-        self.seen.append(list(self["contributions"] or []))
-        self["contributions"] = []
+        self.seen.append(list(ctx.contributions("items")))
         return R
 
 
@@ -102,7 +102,7 @@ def test_remap_binds_param_to_other_key() -> None:
     assert (tree.blackboard["count_a"], tree.blackboard["n"]) == (2, 2)
 
 
-def test_list_entry_appended_by_several_and_consumed_by_rightmost() -> None:
+def test_channel_entries_added_by_several_are_seen_by_the_rightmost_in_the_same_tick() -> None:
     consumer = Consumer("MotionCtrl")
     tree = Tree(
         Skill(
@@ -118,12 +118,60 @@ def test_list_entry_appended_by_several_and_consumed_by_rightmost() -> None:
     tree.tick(0.0)
     tree.tick(0.1)
     assert consumer.seen == [["align", "shake"], ["align", "shake"]]
-    assert tree.blackboard["contributions"] == []
+    assert "items" not in tree.blackboard  # the channel is no blackboard state
+
+
+def test_a_channel_lives_one_tick_even_when_its_consumer_was_not_reached() -> None:
+    class FailOnce(Primitive):
+        def __init__(self, name: str) -> None:
+            super().__init__(name)
+            self.calls = 0
+
+        def on_tick(self, ctx: TickContext) -> Status:
+            self.calls += 1
+            return Status.FAILURE if self.calls == 1 else R
+
+    consumer = Consumer("MotionCtrl")
+    tree = Tree(
+        Skill(
+            "root",
+            ParallelFf(),
+            children=[Appender("a", params={"item": "push"}), FailOnce("f"), consumer],
+        )
+    )
+    assert tree.tick(0.0) is Status.FAILURE  # the consumer was not ticked
+    assert tree.context.contributions("items") == ("push",)
+    tree.tick(0.1)
+    assert consumer.seen == [["push"]]  # not ["push", "push"]: the failed tick left nothing
+
+
+def test_only_out_and_inout_params_are_pushed_and_inputs_cannot_be_written() -> None:
+    class Reads(Primitive):
+        params = (ParamSpec("value", "int", default=1),)
+
+        def on_tick(self, ctx: TickContext) -> Status:
+            self["value"] = 7
+            return R
+
+    tree = Tree(Reads("r"))
+    with pytest.raises(ParamAccessError, match="is an input"):
+        tree.tick(0.0)
+    assert tree.blackboard["value"] == 1
+
+    class Undeclared(Primitive):
+        def on_tick(self, ctx: TickContext) -> Status:
+            self["ghost"] = 1
+            return R
+
+    with pytest.raises(ParamAccessError, match="not a declared param"):
+        Tree(Undeclared("u")).tick(0.0)
+    with pytest.raises(ValueError, match="direction"):
+        ParamSpec("x", "int", direction="sideways")
 
 
 def test_push_of_wrong_type_names_skill_and_param() -> None:
     class Bad(Primitive):
-        params = (ParamSpec("n", "int", default=0),)
+        params = (ParamSpec("n", "int", default=0, direction="inout"),)
 
         def on_tick(self, ctx: TickContext) -> Status:
             self["n"] = "three"

@@ -8,7 +8,7 @@ Typical use::
     print(format_table(report))
     report.unsafe                        # combinations with a safety error
 
-A primitive takes part when it declares ``motion_contribution(params)`` (see
+A primitive takes part when it declares ``motion_contributions(params)`` (see
 :mod:`motiontree.analysis.protocol`); ``docs/analysis.md`` states what is proven.
 """
 
@@ -17,10 +17,10 @@ from motiontree.analysis.enumerate import Enumerator
 from motiontree.analysis.errors import AnalysisError, LibraryError
 from motiontree.analysis.protocol import (
     MotionPrimitive,
-    contribution_of,
+    contributions_of,
     is_motion_primitive,
     tick_statuses_of,
-    writes_params_of,
+    written_params_of,
 )
 from motiontree.analysis.report import format_table, key_parameters, to_json
 
@@ -33,11 +33,11 @@ __all__ = [
     "LibraryError",
     "MotionPrimitive",
     "check_tree",
-    "contribution_of",
+    "contributions_of",
     "format_table",
     "is_motion_primitive",
     "key_parameters",
     "tick_statuses_of",
     "to_json",
-    "writes_params_of",
+    "written_params_of",
 ]

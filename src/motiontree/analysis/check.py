@@ -16,7 +16,7 @@ from typing import Any, Literal
 from motiontree.analysis.enumerate import Enumerator
 from motiontree.analysis.errors import AnalysisError
 from motiontree.analysis.literals import Conj
-from motiontree.analysis.protocol import contribution_of, is_motion_primitive
+from motiontree.analysis.protocol import contributions_of, is_motion_primitive
 from motiontree.motion import (
     Issue,
     MotionConfig,
@@ -162,12 +162,12 @@ def check_tree(
     file = tree.file
     base_cfg = base_config_of(tree, base or MotionConfig(), file=file)
     order = {n.path: i for i, n in enumerate(tree.nodes())}
-    contribs: dict[str, MotionContribution] = {}
+    contribs: dict[str, tuple[MotionContribution, ...]] = {}
     for node in tree.nodes():
         if is_motion_primitive(node):
-            c = contribution_of(node, file=file)
-            if c is not None:
-                contribs[node.path] = c
+            cs = contributions_of(node, file=file)
+            if cs:
+                contribs[node.path] = cs
     display = {p: _display(tree.node(p)) for p in contribs}
     kw: dict[str, Any] = {} if max_outcomes is None else {"max_outcomes": max_outcomes}
     sets = Enumerator(tree, motion_paths=contribs, **kw).active_sets()
@@ -196,14 +196,14 @@ def check_tree(
 
 def _combination(
     paths: list[str],
-    contribs: Mapping[str, MotionContribution],
+    contribs: Mapping[str, tuple[MotionContribution, ...]],
     base: MotionConfig,
     platform: Platform,
     simultaneous: bool,
     witness: Conj,
     display: Mapping[str, str],
 ) -> Combination:
-    used = [contribs[p] for p in paths]
+    used = [c for p in paths for c in contribs[p]]
     sup = superpose(used, base)
     findings = tuple(Finding(i, _setters(i, used)) for i in check_config(sup.config, platform))
     return Combination(

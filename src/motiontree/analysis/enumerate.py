@@ -24,7 +24,7 @@ from typing import Any
 from motiontree.analysis.constraints import consistent, join
 from motiontree.analysis.errors import AnalysisError
 from motiontree.analysis.literals import TRUE, Conj, Dnf, Grounder, negate_dnf
-from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of, writes_params_of
+from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of, written_params_of
 from motiontree.tree import Node, Status, Tree
 from motiontree.tree import decorators as d
 from motiontree.tree import processors as p
@@ -270,7 +270,7 @@ class Enumerator:
                     f"more than {self.max_outcomes} partial combinations in a parallel: its "
                     "branches' conditions do not prune enough to enumerate them (branches "
                     "that keep running are unconstrained: give them hold conditions, or "
-                    "declare tick_statuses / writes_params on their primitives)",
+                    "declare tick_statuses on their primitives)",
                     file=self.tree.file,
                     node_path=where,
                 )
@@ -358,11 +358,11 @@ def _grounder(tree: Tree) -> Grounder:
     pushed: set[str] = set()
     published: dict[str, set[Any]] = {}
     for node in tree.nodes():
-        writes = writes_params_of(node) if node.pushes else None
+        writes = written_params_of(node) if node.pushes else frozenset()
         for param in node.specs:
             key = node.blackboard_key(param)
             if node.pushes and param not in node.consts:
-                if writes is None or param in writes:
+                if param in writes:
                     pushed.add(key)
             elif not node.pushes and param in node.consts:
                 published.setdefault(key, set()).add(_freeze(node.consts[param]))

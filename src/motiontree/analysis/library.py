@@ -17,7 +17,7 @@ from motiontree.analysis.errors import LibraryError
 from motiontree.tree import Registry, Tree, TreeDefinitionError, TreeValidationError, load_tree
 
 DEFAULT_LIBRARIES: tuple[str, ...] = (
-    "motiontree.tasks.piston.primitives:piston_registry",
+    "motiontree.skills:standard_registry",
     "motiontree.tree.examples:example_registry",
 )
 

@@ -110,7 +110,7 @@ def format_table(report: CheckReport) -> str:
     )
     if not report.motion_primitives:
         lines.append(
-            "no primitive declares motion_contribution(params): nothing moves the "
+            "no primitive declares motion_contributions(params): nothing moves the "
             "robot (see docs/analysis.md, the motion-primitive contract)"
         )
     return "\n".join(lines)

@@ -59,16 +59,14 @@ def _conditions(node: Node) -> list[str]:
 
 
 def _fields(node: Node) -> list[str]:
-    hook = getattr(node, "motion_contribution", None)
+    hook = getattr(node, "motion_contributions", None)
     if node.kind != "primitive" or not callable(hook):
         return []
     try:
-        contribution = hook({**node.consts, **node.effective_params()})
+        contributions = hook({**node.consts, **node.effective_params()})
     except Exception:  # drawing never fails on a malformed contribution; check reports it
         return ["(invalid motion fields)"]
-    if contribution is None:
-        return []
-    return [" ".join(f"{k}={_short(v)}" for k, v in contribution.fields.items())]
+    return [" ".join(f"{k}={_short(v)}" for k, v in c.fields.items()) for c in contributions]
 
 
 def _short(v: Any) -> str:

@@ -11,7 +11,6 @@ Typical use::
 """
 
 from motiontree.tree.blackboard import Blackboard
-from motiontree.tree.catalog import DECORATORS, PROCESSORS
 from motiontree.tree.clock import Clock, PacedClock, SimClock, WallClock
 from motiontree.tree.context import ConditionLike, NodeConditionContext, TickContext, TreeEvent
 from motiontree.tree.decorators import (
@@ -25,6 +24,7 @@ from motiontree.tree.decorators import (
 from motiontree.tree.errors import (
     BlackboardKeyError,
     BlackboardTypeError,
+    ParamAccessError,
     SkillExecutionError,
     TreeDefinitionError,
     TreeError,
@@ -32,8 +32,8 @@ from motiontree.tree.errors import (
 )
 from motiontree.tree.executor import Executor, TickStats
 from motiontree.tree.loader import build_tree, load_tree, load_tree_text
-from motiontree.tree.node import Node
-from motiontree.tree.params import PARAM_TYPES, ParamSpec
+from motiontree.tree.node import Node, Ref
+from motiontree.tree.params import DIRECTIONS, PARAM_TYPES, ParamSpec
 from motiontree.tree.primitive import Primitive, primitive
 from motiontree.tree.processors import (
     ParallelFf,
@@ -45,15 +45,15 @@ from motiontree.tree.processors import (
     Sequence,
     SerialStar,
 )
-from motiontree.tree.registry import Registry, SkillLibrary
+from motiontree.tree.registry import BUILTIN_PROCESSORS, Registry
 from motiontree.tree.skill import Procedure, Skill
 from motiontree.tree.status import Status
 from motiontree.tree.tree import NodeInfo, Tree
 
 __all__ = [
-    "DECORATORS",
+    "BUILTIN_PROCESSORS",
+    "DIRECTIONS",
     "PARAM_TYPES",
-    "PROCESSORS",
     "Blackboard",
     "BlackboardKeyError",
     "BlackboardTypeError",
@@ -70,10 +70,12 @@ __all__ = [
     "ParallelFf",
     "ParallelFfStar",
     "ParallelFs",
+    "ParamAccessError",
     "ParamSpec",
     "Primitive",
     "Procedure",
     "Processor",
+    "Ref",
     "Registry",
     "Repeat",
     "Retry",
@@ -84,7 +86,6 @@ __all__ = [
     "SimClock",
     "Skill",
     "SkillExecutionError",
-    "SkillLibrary",
     "Status",
     "TickContext",
     "TickStats",

@@ -32,8 +32,13 @@ class Blackboard:
         self.types: dict[str, str] = {}
         self._checkers: dict[str, Checker] = {}
 
-    def declare(self, key: str, type_name: str = "any", value: Any = None) -> None:
-        """Create ``key`` with a type and an initial value (kept if the key already exists)."""
+    def declare(
+        self, key: str, type_name: str = "any", value: Any = None, *, finite: bool = True
+    ) -> None:
+        """Create ``key`` with a type and an initial value (kept if the key already exists).
+
+        ``finite`` (default): a number stored under a ``float``/``vector``/``mapping`` key
+        must be finite (docs/semantics.md, "Blackboard")."""
         if (
             key in self.types
             and self.types[key] != type_name
@@ -47,7 +52,7 @@ class Blackboard:
                 value=f"redeclared as {type_name}",
             )
         if key not in self.types or self.types[key] == "any":
-            checker = make_checker(type_name)
+            checker = make_checker(type_name, finite=finite)
             # narrowing an ``any`` key: what is already stored must fit the new type
             if not checker(self.data.get(key)):
                 raise BlackboardTypeError(

@@ -39,10 +39,12 @@ class TickContext:
     """Passed down every tick. ``now`` is the clock time of this tick (s), read once per tick.
 
     Primitives use ``ctx.now`` for time, ``ctx.blackboard`` for shared data beyond their
-    params and ``ctx.world`` for the world model (may be ``None``).
+    params, ``ctx.world`` for the world model (may be ``None``) and the per-tick channels
+    (:meth:`contribute`, :meth:`contributions`) for what lives exactly one tick — the
+    motion contributions a MotionCtrl superposes (docs/semantics.md, "Per-tick channels").
     """
 
-    __slots__ = ("blackboard", "data", "listeners", "now", "tick_count", "world")
+    __slots__ = ("blackboard", "channels", "data", "listeners", "now", "tick_count", "world")
 
     def __init__(self, blackboard: Blackboard, world: Any = None) -> None:
         self.blackboard = blackboard
@@ -51,6 +53,24 @@ class TickContext:
         self.now = 0.0
         self.tick_count = 0
         self.listeners: list[Listener] = []
+        self.channels: dict[str, list[Any]] = {}
+        """Channel name -> what was contributed to it so far in this tick (cleared by
+        :meth:`~motiontree.tree.tree.Tree.tick` before the root is ticked)."""
+
+    def contribute(self, item: Any, channel: str = "motion") -> None:
+        """Add ``item`` to ``channel`` for the rest of this tick (tick order = tree order
+        of the nodes ticked). Nothing of it survives the tick: a branch that fails before
+        its consumer ran leaves nothing behind for the next one."""
+        ch = self.channels.get(channel)
+        if ch is None:
+            self.channels[channel] = [item]
+        else:
+            ch.append(item)
+
+    def contributions(self, channel: str = "motion") -> tuple[Any, ...]:
+        """What was contributed to ``channel`` so far in this tick, in tick order."""
+        ch = self.channels.get(channel)
+        return tuple(ch) if ch else ()
 
     def emit(self, kind: str, node: Node, old: Status, new: Status) -> None:
         ev = TreeEvent(kind, node.path, old, new, self.now)

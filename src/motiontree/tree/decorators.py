@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
+from motiontree.tree.params import ParamSpec
 from motiontree.tree.processors import Processor
 from motiontree.tree.status import FAILURE, RUNNING, SUCCESS, Status
 
@@ -45,6 +47,7 @@ class ForceSuccess(Decorator):
 
     __slots__ = ()
     name = "ForceSuccess"
+    aliases = ("NoFail",)
 
     def tick(self, children: Sequence[Node], ctx: TickContext) -> Status:
         s = children[0].tick(ctx)
@@ -57,12 +60,14 @@ class Retry(Decorator):
 
     __slots__ = ("attempts", "failures")
     name = "Retry"
+    arguments = (ParamSpec("attempts", "int", required=True, description="attempts, >= 1"),)
 
     def __init__(self, attempts: int) -> None:
-        if attempts < 1:
-            raise ValueError(f"Retry attempts must be >= 1, got {attempts}")
-        self.attempts = attempts
+        self.configure(attempts=attempts)
         self.failures = 0
+
+    def configure(self, **arguments: Any) -> None:
+        self.attempts = _count(self.name, "attempts", arguments)
 
     def reset(self) -> None:
         self.failures = 0
@@ -84,12 +89,14 @@ class Repeat(Decorator):
 
     __slots__ = ("count", "successes")
     name = "Repeat"
+    arguments = (ParamSpec("count", "int", required=True, description="successful runs, >= 1"),)
 
     def __init__(self, count: int) -> None:
-        if count < 1:
-            raise ValueError(f"Repeat count must be >= 1, got {count}")
-        self.count = count
+        self.configure(count=count)
         self.successes = 0
+
+    def configure(self, **arguments: Any) -> None:
+        self.count = _count(self.name, "count", arguments)
 
     def reset(self) -> None:
         self.successes = 0
@@ -111,12 +118,19 @@ class Timeout(Decorator):
 
     __slots__ = ("start_s", "timeout_s")
     name = "Timeout"
+    arguments = (ParamSpec("timeout_s", "float", required=True, description="seconds, > 0"),)
 
     def __init__(self, timeout_s: float) -> None:
-        if not timeout_s > 0:
-            raise ValueError(f"Timeout timeout_s must be > 0, got {timeout_s}")
-        self.timeout_s = float(timeout_s)
+        self.configure(timeout_s=timeout_s)
         self.start_s: float | None = None
+
+    def configure(self, **arguments: Any) -> None:
+        (value,) = _only(self.name, "timeout_s", arguments)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ValueError(f"Timeout timeout_s must be a number, got {value!r}")
+        if not (value > 0 and math.isfinite(value)):
+            raise ValueError(f"Timeout timeout_s must be finite and > 0, got {value}")
+        self.timeout_s = float(value)
 
     def reset(self) -> None:
         self.start_s = None
@@ -131,3 +145,19 @@ class Timeout(Decorator):
             children[0].halt(ctx)
             return FAILURE
         return children[0].tick(ctx)
+
+
+def _only(name: str, arg: str, arguments: dict[str, Any]) -> tuple[Any]:
+    if set(arguments) != {arg}:
+        raise ValueError(f"{name} takes exactly the argument {arg!r}, got {sorted(arguments)}")
+    return (arguments[arg],)
+
+
+def _count(name: str, arg: str, arguments: dict[str, Any]) -> int:
+    """A whole number >= 1 (Retry attempts, Repeat count)."""
+    (value,) = _only(name, arg, arguments)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ValueError(f"{name} {arg} must be an integer, got {value!r}")
+    if value < 1:
+        raise ValueError(f"{name} {arg} must be >= 1, got {value}")
+    return value

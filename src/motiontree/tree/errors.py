@@ -88,6 +88,21 @@ class BlackboardKeyError(TreeError, KeyError):
         return str(self.args[0]) if self.args else "unknown blackboard key"
 
 
+class ParamAccessError(TreeError, AttributeError):
+    """A primitive assigned a param it did not declare, or one declared as an input
+    (``direction="in"``, the default): only ``out`` / ``inout`` params are written back."""
+
+    def __init__(self, node_path: str, param: str, undeclared: bool) -> None:
+        self.node_path = node_path
+        self.param = param
+        why = (
+            "is not a declared param"
+            if undeclared
+            else "is an input (direction 'in'); declare it direction='out' or 'inout' to write it"
+        )
+        super().__init__(f"skill {node_path}: param {param!r} {why}")
+
+
 class SkillExecutionError(TreeError):
     """A primitive's hook (``on_start``/``on_tick``/``on_end``) raised; names the node path.
 

@@ -13,14 +13,77 @@ The tick of every node follows §III-B/C of the paper::
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from motiontree.tree.context import ConditionLike, NodeConditionContext, TickContext
-from motiontree.tree.errors import BlackboardTypeError, SkillExecutionError, TreeError
+from motiontree.tree.errors import (
+    BlackboardKeyError,
+    BlackboardTypeError,
+    SkillExecutionError,
+    TreeError,
+)
 from motiontree.tree.params import Checker, ParamSpec
 from motiontree.tree.status import FAILURE, IDLE, RUNNING, SUCCESS, Status
 
 Link = tuple[str, str, Checker]
+
+
+@dataclass(frozen=True, slots=True)
+class Ref:
+    """``$name`` inside a param value (a mapping or list): the value of the param ``name``
+    in scope, read from the blackboard each time the node ticks.
+
+    Example (a tree file's ``fields: {c_F3: $press_n}``)::
+
+        ConfigMotion("Press", params={"fields": {"c_F3": Ref("press_n")}})
+    """
+
+    name: str
+
+
+def find_refs(v: Any) -> list[Ref]:
+    """Every :class:`Ref` inside ``v`` (mappings, lists and tuples are searched)."""
+    if isinstance(v, Ref):
+        return [v]
+    if isinstance(v, dict):
+        return [r for x in v.values() for r in find_refs(x)]
+    if isinstance(v, list | tuple):
+        return [r for x in v for r in find_refs(x)]
+    return []
+
+
+def _substitute(v: Any, found: Mapping[str, Any]) -> Any:
+    if isinstance(v, Ref):
+        return found[v.name]
+    if isinstance(v, dict):
+        return {k: _substitute(x, found) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_substitute(x, found) for x in v]
+    if isinstance(v, tuple):
+        return tuple(_substitute(x, found) for x in v)
+    return v
+
+
+class _Template:
+    """A param value holding :class:`Ref`s, rebuilt when a referenced value changes."""
+
+    __slots__ = ("keys", "last", "local", "names", "template")
+
+    def __init__(self, local: str, template: Any, names: tuple[str, ...], keys: tuple[str, ...]):
+        self.local = local
+        self.template = template
+        self.names = names
+        self.keys = keys
+        self.last: tuple[Any, ...] | None = None
+
+    def value(self, data: Mapping[str, Any], current: Any) -> Any:
+        now = tuple(data.get(k) for k in self.keys)
+        last = self.last
+        if last is not None and all(a is b for a, b in zip(now, last, strict=True)):
+            return current  # unchanged inputs: the same object (primitives cache on identity)
+        self.last = now
+        return _substitute(self.template, dict(zip(self.names, now, strict=True)))
 
 
 class Node:
@@ -30,7 +93,9 @@ class Node:
     __slots__ = (
         "_cond_ctx",
         "_links",
+        "_out",
         "_scope",
+        "_templates",
         "_writes",
         "children",
         "consts",
@@ -77,6 +142,8 @@ class Node:
         self.skill_type = skill_type or name
         self.values: dict[str, Any] = {}
         self._links: tuple[Link, ...] = ()
+        self._out: tuple[Link, ...] = ()
+        self._templates: tuple[_Template, ...] = ()
         self._writes: tuple[tuple[str, str, Any], ...] = ()
         #: blackboard renames inherited from enclosing compound skills' remaps
         self._scope: dict[str, str] = {}
@@ -120,24 +187,41 @@ class Node:
         links: list[Link] = []
         writes: list[tuple[str, str, Any]] = []
         values: dict[str, Any] = {}
+        templates: list[_Template] = []
         for name, spec in self.specs.items():
+            const = self.consts.get(name)
+            refs = find_refs(const) if name in self.consts else []
+            if refs:
+                names = tuple(dict.fromkeys(r.name for r in refs))
+                keys = tuple(self._scope.get(n, n) for n in names)
+                for k in keys:
+                    if k not in bb.types:
+                        raise BlackboardKeyError(
+                            f"skill {self.path!r} param {name!r}: ${k} is no blackboard key"
+                        )
+                templates.append(_Template(name, const, names, keys))
             if name in self.consts and self.pushes:
                 values[name] = self.consts[name]  # literal value: private to this primitive
                 continue
             key = self.blackboard_key(name)
-            bb.declare(key, spec.type, spec.default)
+            bb.declare(key, spec.type, spec.default, finite=spec.finite)
             links.append((name, key, bb.checker(key)))
             if name in self.consts:
                 # a compound skill publishes its literal params at activation, for its children
                 v = self.consts[name]
-                if not bb.checker(key)(v):
+                if not refs and not bb.checker(key)(v):
                     raise BlackboardTypeError(
                         skill=self.path, param=name, key=key, expected=bb.types[key], value=v
                     )
                 writes.append((name, key, v))
             values[name] = bb.data[key]
+        self._templates = tuple(templates)
+        for t in templates:
+            values[t.local] = t.value(bb.data, None)
         self.values = values
         self._links = tuple(links)
+        # only out / inout params are pushed back after a primitive's tick
+        self._out = tuple(lk for lk in links if self.specs[lk[0]].writes) if self.pushes else ()
         self._writes = tuple(writes)
         self._cond_ctx = NodeConditionContext(self, ctx)
 
@@ -149,10 +233,14 @@ class Node:
         values = self.values
         for local, key, _ in links:
             values[local] = data[key]
+        for t in self._templates:  # values written with $param inside: rebuilt on change
+            values[t.local] = t.value(data, values.get(t.local))
         old = self.status
         try:
             if old is not RUNNING:
                 for local, key, v in self._writes:
+                    if self._templates and any(t.local == local for t in self._templates):
+                        v = values[local]  # a literal with $param inside, resolved above
                     data[key] = v
                     values[local] = v
                 if self.pre and not self._conditions_hold(self.pre):
@@ -180,7 +268,7 @@ class Node:
         except Exception as e:  # a user hook failed: say which node, keep the cause
             raise SkillExecutionError(self.path, e) from e
         if self.pushes:
-            for local, key, check in links:
+            for local, key, check in self._out:
                 v = values[local]
                 if v is not data[key]:
                     if not check(v):

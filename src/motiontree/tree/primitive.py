@@ -6,6 +6,7 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any, ClassVar
 
 from motiontree.tree.context import ConditionLike, TickContext
+from motiontree.tree.errors import ParamAccessError
 from motiontree.tree.node import Node
 from motiontree.tree.params import ParamSpec
 from motiontree.tree.status import Status
@@ -26,7 +27,9 @@ class Primitive(Node):
                 return Status.SUCCESS if done else Status.RUNNING
 
     ``params`` (class attribute) declares the params; ``self[name]`` reads the value pulled
-    from the blackboard this tick and ``self[name] = v`` sets the value pushed after it.
+    from the blackboard this tick and ``self[name] = v`` sets the value pushed after it —
+    for params declared ``direction="out"`` or ``"inout"`` only (assigning an input raises
+    :class:`~motiontree.tree.errors.ParamAccessError`).
     Subclasses that keep state in attributes should declare ``__slots__`` or leave them out
     (instances get a ``__dict__`` then).
 
@@ -83,7 +86,15 @@ class Primitive(Node):
         return self.values[param]
 
     def __setitem__(self, param: str, value: Any) -> None:
+        spec = self.specs.get(param)
+        if spec is None or not spec.writes:
+            raise ParamAccessError(self.path, param, spec is None)
         self.values[param] = value
+
+    def holds(self, param: str) -> bool:
+        """Evaluate the ``condition`` param ``param`` against the world now (unset: False)."""
+        cond = self.values.get(param)
+        return cond is not None and bool(cond.evaluate(self._cond_ctx))
 
     def resolve(self, param: str) -> Any:
         """The world object an ``object`` param is bound to *now* (None when unbound)."""

@@ -8,8 +8,9 @@ ticking a RUNNING child it halts it (``on_end(preempted=True)`` in its running d
 from __future__ import annotations
 
 from collections import abc
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
+from motiontree.tree.params import ParamSpec
 from motiontree.tree.status import FAILURE, RUNNING, SUCCESS, Status
 
 if TYPE_CHECKING:
@@ -28,10 +29,18 @@ def halt_running(
 
 
 class Processor:
-    """Base class. Subclasses implement :meth:`tick`; ``reset`` clears memory at activation."""
+    """Base class. Subclasses implement :meth:`tick`; ``reset`` clears memory at activation.
+
+    Class attributes describe the processor to the loader and the tools: ``name`` (what a
+    tree file writes after ``processor:`` / ``decorator:``), ``aliases`` (other accepted
+    names), ``arguments`` (its constructor arguments as :class:`ParamSpec`s — a tree file
+    writes them next to ``decorator:``, literally or as ``$param``) and ``is_decorator``.
+    """
 
     __slots__ = ()
     name: ClassVar[str] = "Processor"
+    aliases: ClassVar[tuple[str, ...]] = ()
+    arguments: ClassVar[tuple[ParamSpec, ...]] = ()
     is_decorator: ClassVar[bool] = False
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
@@ -44,6 +53,12 @@ class Processor:
         """Raise ``ValueError`` when ``n`` children do not fit this processor."""
         if n < 1:
             raise ValueError(f"{self.name} needs at least one child, got {n}")
+
+    def configure(self, **arguments: Any) -> None:
+        """Set the :attr:`arguments` (validated; ``ValueError`` names the bad one). The
+        loader calls it at every activation for arguments bound to ``$param``s."""
+        if arguments:
+            raise ValueError(f"{self.name} takes no arguments, got {sorted(arguments)}")
 
     def args(self) -> dict[str, object]:
         """Constructor arguments, for introspection and export."""

@@ -21,7 +21,7 @@ class Skill(Node):
         Skill("Branch1", Selector(), children=[done, push, align])
     """
 
-    __slots__ = ("processor",)
+    __slots__ = ("_arg_keys", "arg_refs", "arg_values", "processor")
 
     def __init__(
         self,
@@ -50,6 +50,16 @@ class Skill(Node):
         )
         self.processor = processor
         processor.check_children(len(self.children))
+        self.arg_values: dict[str, Any] = {}
+        """Literal processor arguments (with :attr:`arg_refs`: set again at activation)."""
+        self.arg_refs: dict[str, str] = {}
+        """Processor arguments written as ``$param``: argument -> param name, read from
+        the blackboard and handed to ``processor.configure`` at every activation."""
+        self._arg_keys: dict[str, str] = {}
+
+    def bind(self, ctx: TickContext) -> None:
+        super().bind(ctx)
+        self._arg_keys = {a: self._scope.get(n, n) for a, n in self.arg_refs.items()}
 
     @property
     def kind(self) -> str:
@@ -60,6 +70,11 @@ class Skill(Node):
         return self.processor.name
 
     def _start(self, ctx: TickContext) -> None:
+        if self._arg_keys:  # arguments bound to $params: their values now (validated)
+            data = ctx.data
+            self.processor.configure(
+                **self.arg_values, **{a: data.get(k) for a, k in self._arg_keys.items()}
+            )
         self.processor.reset()
 
     def _body(self, ctx: TickContext) -> Status:

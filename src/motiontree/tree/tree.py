@@ -57,7 +57,7 @@ class Tree:
         self.context = TickContext(self.blackboard, world)
         self.params = dict(params or {})
         for spec in self.params.values():
-            self.blackboard.declare(spec.name, spec.type, spec.default)
+            self.blackboard.declare(spec.name, spec.type, spec.default, finite=spec.finite)
         self._nodes: dict[str, Node] = {}
         self._assign_paths(root, None, root.name)
         for node in self._nodes.values():
@@ -115,6 +115,8 @@ class Tree:
         ctx = self.context
         ctx.now = now_s
         ctx.tick_count += 1
+        if ctx.channels:  # per-tick channels live exactly one tick
+            ctx.channels.clear()
         return self.root.tick(ctx)
 
     def halt(self) -> None:

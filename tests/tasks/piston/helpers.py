@@ -29,7 +29,8 @@ class RecordingSink:
 def insert_tree(experiment: str = "C", **params: Any) -> tuple[Tree, TaskWorld, RecordingSink]:
     tw = TaskWorld(InsertGeometry(), TARGET)
     sink = RecordingSink()
-    tree = load_insert_tree(experiment, world=tw.world, params={"sink": sink, **params})
+    tree = load_insert_tree(experiment, world=tw.world, params=params)
+    tree.blackboard["sink"] = sink
     return tree, tw, sink
 
 

@@ -149,4 +149,4 @@ def test_every_tick_publishes_one_config_that_passes_the_safety_check(
         assert len(sink.published) == k + 1
         issues = check_config(sink.last.config, platform)
         assert not [i for i in issues if i.severity == "error"], issues
-        assert tree.blackboard["contributions"] == []
+        assert "contributions" not in tree.blackboard  # the per-tick channel, not blackboard

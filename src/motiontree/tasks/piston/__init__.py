@@ -9,17 +9,10 @@ See docs/piston.md. The simulator is imported only when a trial is built, so the
 primitives and the world model work without MuJoCo.
 """
 
-from motiontree.tasks.piston.errors import ExperimentSpecError, PistonTaskError, SkillConfigError
+from motiontree.tasks.piston.errors import ExperimentSpecError, PistonTaskError
 from motiontree.tasks.piston.experiment import Trial, TrialResult, TrialSpec, run_trial
 from motiontree.tasks.piston.faults import PISTON_FAULTS
 from motiontree.tasks.piston.limits import piston_safety_limits
-from motiontree.tasks.piston.primitives import (
-    ConfigMotion,
-    ConfigSink,
-    MotionCtrl,
-    Wait,
-    piston_registry,
-)
 from motiontree.tasks.piston.tree import (
     EXPERIMENTS,
     INSERT_TREE_PATH,
@@ -34,21 +27,15 @@ __all__ = [
     "INSERT_TREE_PATH",
     "PISTON_FAULTS",
     "SKILL_NAMES",
-    "ConfigMotion",
-    "ConfigSink",
     "ExperimentSpecError",
     "InsertGeometry",
-    "MotionCtrl",
     "PistonTaskError",
-    "SkillConfigError",
     "TaskWorld",
     "Trial",
     "TrialResult",
     "TrialSpec",
-    "Wait",
     "insert_document",
     "load_insert_tree",
-    "piston_registry",
     "piston_safety_limits",
     "run_trial",
 ]

@@ -181,10 +181,10 @@ class Trial:
         sink: Any = link
         if spec.fault in ("primitive_raise", "force_spike"):
             sink = FaultySink(link, spec.fault, spec.fault_at_s)
-        params = {"sink": sink, **dict(spec.tree_params)}
         self.tree: Tree = load_insert_tree(
-            spec.experiment, world=self.task_world.world, params=params
+            spec.experiment, world=self.task_world.world, params=dict(spec.tree_params)
         )
+        self.tree.blackboard["sink"] = sink
         self.guard = TreeGuard(self.tree, link)
 
     def _on_event(self, ev: TreeEvent) -> None:

@@ -14,7 +14,6 @@
 # motiontree.tasks.piston.tree.load_insert_tree(experiment=...) keeps the first 1, 2 or 3
 # children of Config. Signs are task-frame (z up): pushing down is c_F3 = -80 N.
 params:
-  contributions: {type: list, description: motion contributions of this tick}
   gripper: {type: object, default: gripper, class: Gripper}
   piston: {type: object, default: piston, class: Piston}
   target: {type: object, default: target, class: Cylinder}
@@ -25,7 +24,6 @@ params:
   done_depth_m: {type: float, default: 0.0, description: "head centre at or below the estimated deck: head bottom 25 mm in"}
   wait_s: {type: float, default: 5.0, description: CheckCollision waits this long for the rod to settle}
   base: {type: mapping, default: {v_max: 0.5, k_1: 900.0, k_2: 900.0}, description: Table I fields of the task base config (see docs/piston.md)}
-  sink: {type: any, description: the controller side (set by the harness)}
 
 skills:
   Align:

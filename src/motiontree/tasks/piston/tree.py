@@ -17,8 +17,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, Literal
 
+from motiontree.skills import standard_registry
 from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.primitives import piston_registry
 from motiontree.tree import Tree, TreeDefinitionError, build_tree
 from motiontree.tree.yaml_marks import load_yaml
 
@@ -92,4 +92,4 @@ def load_insert_tree(
 ) -> Tree:
     """Build the Insert tree of ``experiment`` over ``world`` (validated on load)."""
     doc = insert_document(experiment, path=path, params=params)
-    return build_tree(doc, piston_registry(), file=str(path), world=world)
+    return build_tree(doc, standard_registry(), file=str(path), world=world)

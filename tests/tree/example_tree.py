@@ -1,25 +1,31 @@
-"""A small runnable eBT over a changing world model (used by ``make demo`` until the piston
-simulation exists).
+"""A small runnable eBT over a changing world model: the loader tests' and corpus' base.
 
 The tree is the shape of Branch 1 of the paper's Fig. 6: a reactive ``Selector(Done, Push,
 Align)`` whose children are chosen by their pre-conditions, in parallel with a ``MotionCtrl``
-primitive that consumes the motion contributions the branch appended to the blackboard and
-moves the gripper in the world model, so different children win on later ticks.
+stand-in that reads what the branch contributed to the tick's channel and moves the gripper
+in the world model, so different children win on later ticks. No robot, no motion package:
+the contributions are plain words. ``tests/corpus/make_corpus.py`` cuts ``EXAMPLE_YAML``
+into the malformed files of the corpus (its ``contributions`` declaration is kept for that
+reason: the committed corpus files carry it).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from motiontree.tree.clock import SimClock
-from motiontree.tree.context import TickContext
-from motiontree.tree.executor import Executor
-from motiontree.tree.loader import load_tree_text
-from motiontree.tree.params import ParamSpec
-from motiontree.tree.primitive import Primitive
-from motiontree.tree.registry import Registry
-from motiontree.tree.status import RUNNING, SUCCESS, Status
-from motiontree.tree.tree import Tree
+from motiontree.tree import (
+    Executor,
+    ParamSpec,
+    Primitive,
+    Registry,
+    SimClock,
+    Status,
+    TickContext,
+    Tree,
+    load_tree_text,
+)
+from motiontree.tree.status import RUNNING, SUCCESS
+from motiontree.world import WorldModel, WorldObject
 
 EXAMPLE_YAML = """\
 params:
@@ -56,34 +62,27 @@ tree:
 
 
 class Contribute(Primitive):
-    """Appends its ``motion`` to the shared ``contributions`` list; keeps running unless
-    ``finish`` is set (then SUCCESS right after contributing)."""
+    """Adds its ``motion`` to the tick's ``motion`` channel; keeps running unless ``finish``
+    is set (then SUCCESS right after contributing)."""
 
     params = (
         ParamSpec("motion", "str", required=True),
         ParamSpec("finish", "bool", default=False),
-        ParamSpec("contributions", "list"),
     )
 
     def on_tick(self, ctx: TickContext) -> Status:
-        if self["contributions"] is None:
-            self["contributions"] = []
-        self["contributions"].append(self["motion"])
+        ctx.contribute(self["motion"])
         return SUCCESS if self["finish"] else RUNNING
 
 
 class MotionCtrl(Primitive):
-    """Consumes (and clears) the contributions of this tick and moves the gripper: ``align``
-    steps along x towards the target, ``push`` steps down z; SUCCESS on ``stop``."""
+    """Reads what was contributed in this tick and moves the gripper: ``align`` steps along
+    x towards the target, ``push`` steps down z; SUCCESS on ``stop``."""
 
-    params = (
-        ParamSpec("contributions", "list"),
-        ParamSpec("step_m", "float", default=0.02),
-    )
+    params = (ParamSpec("step_m", "float", default=0.02),)
 
     def on_tick(self, ctx: TickContext) -> Status:
-        motions = self["contributions"] or []
-        self["contributions"] = []
+        motions = ctx.contributions()
         world = ctx.world
         g = world.by_label("gripper")
         t = world.by_label("hole")
@@ -109,8 +108,6 @@ def example_registry() -> Registry:
 
 def example_world() -> object:
     """A gripper 10 cm beside and 6 cm above a hole."""
-    from motiontree.world.model import WorldModel, WorldObject
-
     world = WorldModel()
     world.add(
         WorldObject(
