@@ -14,11 +14,11 @@ import sys
 import time
 
 import numpy as np
+from motiontree.robots.gantry import GantrySim
 
 from motiontree.cli import main
 from motiontree.motion import MotionConfig, MotionGenerator, Platform, guarded_motion, superpose
-from motiontree.robots.gantry import GantrySim
-from motiontree.robots.interface import Reference
+from motiontree.robot.interface import Reference
 from motiontree.safety import Supervisor
 
 STEPS = 3000

@@ -28,9 +28,9 @@ from collections.abc import Callable
 from typing import Any
 
 import mujoco
-
-from motiontree.robots.interface import Reference
 from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
+
+from motiontree.robot.interface import Reference
 from motiontree.tasks.piston.table2 import run_table2
 
 TARGETS = {"iiwa": 10.0, "gantry": 30.0}

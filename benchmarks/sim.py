@@ -19,10 +19,10 @@ import argparse
 import math
 
 import numpy as np
-
-from motiontree.robots.interface import Reference
 from motiontree.sim.piston_sim import PistonSim
 from motiontree.sim.profiling import RawStepProbe
+
+from motiontree.robot.interface import Reference
 from motiontree.sim.scene import RobotKind
 
 STEPS = 4000

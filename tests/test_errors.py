@@ -21,9 +21,9 @@ from motiontree.analysis.errors import AnalysisError
 from motiontree.motion.errors import MotionConfigError
 from motiontree.record.errors import RecordingFileError
 from motiontree.record.signals import TerminationRequested
+from motiontree.runtime import RunSpecError, TaskFileError
 from motiontree.sim.errors import SceneParameterError
 from motiontree.skills import SkillConfigError
-from motiontree.tasks.piston.errors import ExperimentSpecError
 from motiontree.tree import Registry, load_tree_text
 from motiontree.tree.errors import TreeDefinitionError
 from motiontree.tree.yaml_marks import DuplicateKeyError
@@ -54,7 +54,8 @@ def test_every_structured_error_of_ours_is_transportable() -> None:
 
 
 EXAMPLES = [
-    ExperimentSpecError("scene", "unknown scene parameter: 'x'"),
+    RunSpecError("unknown task param", file="task.yaml", field="params.x"),
+    TaskFileError("must be finite", file="task.yaml", line=12, field="safety.force_limit_n"),
     SkillConfigError("Insert/Config/Push", "fields", "not a mapping", file="insert.yaml"),
     SceneParameterError("PistonSceneParams", "n_segments", "must be >= 48"),
     MotionConfigError("MotionConfig", "k", "under-damped"),
@@ -74,13 +75,13 @@ def test_round_trip_keeps_type_message_and_fields(err: BaseException) -> None:
 
 
 def _raise_spec_error(field: str) -> None:
-    raise ExperimentSpecError(field, "raised in a worker")
+    raise RunSpecError("raised in a worker", file="task.yaml", field=field)
 
 
 def test_an_error_raised_in_a_worker_process_reaches_the_parent_typed() -> None:
     with ProcessPoolExecutor(max_workers=1) as pool:
         future = pool.submit(_raise_spec_error, "tick_hz")
-        with pytest.raises(ExperimentSpecError) as info:
+        with pytest.raises(RunSpecError) as info:
             future.result(timeout=60)
     assert info.value.field == "tick_hz" and "raised in a worker" in str(info.value)
 

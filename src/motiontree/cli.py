@@ -32,7 +32,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    # commands that run a task take the task's own options too (its params, its variant
+    # option): they are read once the task file is loaded, so they are parsed there
+    args, extra = parser.parse_known_args(argv)
+    if extra and not getattr(args, "takes_task_options", False):
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    args.task_options = extra
     if getattr(args, "func", None) is None:
         parser.print_help()
         return 0

@@ -48,7 +48,8 @@ def test_demo_writes_plot_tree_recording_and_summary(
     ):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
-    assert summary["spec"]["experiment"] == "C" and summary["spec"]["direction_deg"] == 45.0
+    assert summary["variant"] == "C" and summary["params"]["direction_deg"] == 45.0
+    assert summary["params"]["misalignment_mm"] == 0.5  # the command line over the demo's 3 mm
     assert "CheckCollision" in (out / "tree.txt").read_text(encoding="utf-8")
     assert "digraph" in (out / "tree.dot").read_text(encoding="utf-8")
     assert "real-time factor" in captured.out

@@ -37,13 +37,16 @@ def test_json_is_the_last_line_with_the_promised_keys(capsys: pytest.CaptureFixt
         "max_force_n",
         "skills",
         "sim_time_s",
-        "wall_time_s",
-        "real_time_factor",
-        "raw_step_ratio",
         "outcome",
+        "ended",
+        "failure_mode",
+        "metrics",
         "safety_events",
+        "timing",
     ):
         assert key in result
+    for key in ("wall_time_s", "real_time_factor", "raw_step_ratio"):
+        assert key in result["timing"]  # every wall-clock figure under one key
     assert result["outcome"] == "ok" and result["safety_events"] == []
     assert result["success"] is True and "Push" in result["skills"]
     assert result["sim_time_s"] >= result["time_s"] > 0.0

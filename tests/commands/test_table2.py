@@ -13,13 +13,14 @@ from typing import Any
 import pytest
 
 from motiontree.cli import main
+from motiontree.runtime import RunSpec
 from motiontree.tasks.piston import table2 as t2
-from motiontree.tasks.piston.experiment import TrialSpec
 
 
-def _fake(spec: TrialSpec) -> dict[str, Any]:
-    ok = spec.misalignment_mm < 2.0 or spec.experiment == "C"
-    return {"success": ok, "misalignment_mm": spec.misalignment_mm, "spec": {}}
+def _fake(spec: RunSpec) -> dict[str, Any]:
+    mm = spec.params["misalignment_mm"]
+    ok = mm < 2.0 or spec.variant == "C"
+    return {"success": ok, "misalignment_mm": mm, "spec": {}}
 
 
 def test_rates_json_last_and_files(

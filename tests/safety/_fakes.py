@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from motiontree.robots.interface import Reference, RobotState
+from motiontree.robot.interface import Reference, RobotState
 
 
 class PointRobot:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from motiontree.safety.errors import SafetyConfigError
-from motiontree.safety.inject import FaultyRobot, SensorReadError
+from motiontree.safety.faults import FaultyRobot, SensorReadError
 
 from ._fakes import PointRobot
 

@@ -387,9 +387,9 @@ def test_hold_anchor_is_the_last_trusted_position_once_stopped() -> None:
 
 
 def test_step_fast_is_step_bit_for_bit_on_a_simulated_robot() -> None:
-    from motiontree.robots.gantry import GantrySim
+    from tests.sim.scenes import robot_at
 
-    a, b = GantrySim(), GantrySim()
+    a, b = robot_at("gantry"), robot_at("gantry")
     x, y, z = a.state().position.tolist()
     goal = MotionConfig(x_g=(x + 0.02, y, z - 0.03))
     sups = []

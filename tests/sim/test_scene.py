@@ -1,138 +1,113 @@
-"""The generated scene: the bore really has the clearance, the block moves, truth reports."""
+"""Scene assembly with MjSpec: environment, robot on its mount, tool at the flange, the
+sensors; names namespaced; errors that say which part failed (motiontree.sim.scene)."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
-from motiontree.sim.errors import SceneParameterError
-from motiontree.sim.params import PistonSceneParams
-from motiontree.sim.scene import PistonScene, scene_xml
+from motiontree.robot.interface import Reference
+from motiontree.sim import (
+    GANTRY,
+    IIWA,
+    ModelBuildError,
+    Mount,
+    RobotModel,
+    SceneParameterError,
+    SimScene,
+    ToolModel,
+    make_robot,
+)
+from motiontree.sim.scene import SENSORS
+
+from .scenes import TARGET, piston_scene
+
+DATA = Path(__file__).with_name("data")
+PAD = """<mujoco><worldbody>
+  <body name="pad" pos="0 0 0">
+    <site name="ft" pos="0 0 0"/>
+    <geom type="cylinder" size="0.03 0.01" pos="0 0 0.01" mass="0.3"/>
+    <site name="tcp" pos="0 0 0.02"/>
+  </body></worldbody></mujoco>"""
+TABLE = """<mujoco><option timestep="0.001"/><worldbody>
+  <body name="table" pos="0.5 0 0.2"><geom type="box" size="0.3 0.3 0.02"/>
+  <site name="surface" pos="0 0 0.02"/></body></worldbody></mujoco>"""
 
 
-def _place_gantry_head(scene: PistonScene, rel_bore: np.ndarray) -> None:
-    """Put the gantry's head centre at ``rel_bore`` from the true bore opening centre."""
-    m, d = scene.model, scene.data
-    mujoco.mj_resetData(m, d)
-    mujoco.mj_forward(m, d)
-    want = scene.true_target_position() + rel_bore
-    have = d.site_xpos[scene.tool_site].copy()
-    for axis, name in enumerate(("gantry_x", "gantry_y", "gantry_z")):
-        d.qpos[m.jnt_qposadr[m.joint(name).id]] += want[axis] - have[axis]
-    mujoco.mj_forward(m, d)
+def _pad() -> ToolModel:
+    return ToolModel(lambda: mujoco.MjSpec.from_string(PAD), root="pad", tcp="tcp", ft="ft")
 
 
-def _head_touches(scene: PistonScene) -> bool:
-    m, d = scene.model, scene.data
-    head = m.geom("head").id
-    return any(
-        head in (int(d.contact[i].geom1), int(d.contact[i].geom2)) and d.contact[i].dist < 0
-        for i in range(d.ncon)
+def _table() -> mujoco.MjSpec:
+    return mujoco.MjSpec.from_string(TABLE)
+
+
+def test_parts_are_namespaced_and_the_sensors_are_the_robots() -> None:
+    scene = SimScene(_table(), IIWA, _pad())
+    names = [scene.model.body(i).name for i in range(scene.model.nbody)]
+    assert names[:3] == ["world", "table", "robot/iiwa_base"]
+    assert names[-2:] == ["robot/flange", "tool/pad"]
+    assert [scene.model.sensor(i).name for i in range(scene.model.nsensor)] == list(SENSORS)
+    assert scene.tool_bodies == range(scene.body_id("tool/pad"), scene.body_id("tool/pad") + 1)
+    assert list(scene.robot_dofs) == list(range(7)) and scene.substeps == 1
+
+
+def test_the_mount_places_the_robot() -> None:
+    scene = SimScene(_table(), GANTRY, _pad(), Mount((0.5, 0.1, 0.9)))
+    mujoco.mj_kinematics(scene.model, scene.data)
+    np.testing.assert_array_equal(scene.data.xpos[scene.body_id("robot/flange")], [0.5, 0.1, 0.9])
+
+
+def test_a_users_mjcf_arm_tracks_and_senses_like_the_built_in_one() -> None:
+    arm = RobotModel.from_mjcf(
+        DATA / "arm6.xml",
+        joints=("j1", "j2", "j3", "j4", "j5", "j6"),
+        flange="tool0",
+        seed_postures=((-2.7, -0.1, -2.0, 0.0, 2.1, 2.7),),
     )
+    scene = SimScene(_table(), arm, _pad(), Mount((0.0, 0.0, 0.0)))
+    start = np.array([0.45, 0.1, 0.45])
+    robot = make_robot(scene, start_position=start)
+    s = robot.state()
+    np.testing.assert_allclose(s.position, start, atol=1e-5)  # IK put the TCP there, upright
+    assert abs(s.quaternion[0]) == pytest.approx(1.0, abs=1e-5)
+    robot.step(300)
+    assert np.linalg.norm(robot.state().position - start) < 1e-4  # gravity compensated
+    goal = start + np.array([0.03, -0.02, -0.05])
+    robot.command(Reference(position=goal))
+    robot.step(1500)
+    assert np.linalg.norm(robot.state().position - goal) < 5e-4
+    assert np.linalg.norm(robot.state().wrench[:3]) < 0.1  # its pad's weight compensated
 
 
-@pytest.fixture(scope="module")
-def scene() -> PistonScene:
-    return PistonScene(robot="gantry")
-
-
-def _bore_piece_vertices(scene: PistonScene, i: int) -> np.ndarray:
-    """World vertices of bore piece ``i`` (MuJoCo re-centres meshes; geom pose undoes it).
-
-    Mesh vertices are stored as float32: 0.1 µm is the precision asked below (≪ clearance).
-    """
-    m, d = scene.model, scene.data
-    g = m.geom(f"bore{i}").id
-    mesh = int(m.geom_dataid[g])
-    adr, num = int(m.mesh_vertadr[mesh]), int(m.mesh_vertnum[mesh])
-    local = np.asarray(m.mesh_vert[adr : adr + num], dtype=float)
-    return d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T
-
-
-def test_wall_faces_are_tangent_to_the_bore_circle(scene: PistonScene) -> None:
-    mujoco.mj_forward(scene.model, scene.data)
-    axis = scene.true_target_position()
-    p = scene.params
-    for i in range(p.n_segments):
-        a = 2.0 * np.pi * i / p.n_segments
-        radial = np.array([np.cos(a), np.sin(a), 0.0])
-        inner = ((_bore_piece_vertices(scene, i) - axis) @ radial).min()
-        assert inner == pytest.approx(p.bore_radius_m, abs=1e-7)
-
-
-def test_chamfer_face_runs_from_bore_to_opening(scene: PistonScene) -> None:
-    mujoco.mj_forward(scene.model, scene.data)
-    p = scene.params
-    rel = _bore_piece_vertices(scene, 0) - scene.true_target_position()  # angle 0: r = x
-    for r, z in ((p.bore_radius_m, -p.chamfer_height_m), (p.opening_radius_m, 0.0)):
-        # the face's two edges at (r, z) are vertices of the piece, and nothing is above z = 0
-        assert np.min(np.hypot(rel[:, 0] - r, rel[:, 2] - z)) == pytest.approx(0.0, abs=1e-7)
-    assert rel[:, 2].max() == pytest.approx(0.0, abs=1e-7)
-
-
-def test_centred_head_fits_and_the_clearance_is_real(scene: PistonScene) -> None:
-    c = scene.params.radial_clearance_m
-    inside = np.array([0.0, 0.0, -0.03])
-    _place_gantry_head(scene, inside)
-    assert not _head_touches(scene)
-    _place_gantry_head(scene, inside + np.array([0.8 * c, 0.0, 0.0]))
-    assert not _head_touches(scene)
-    _place_gantry_head(scene, inside + np.array([c + 1e-4, 0.0, 0.0]))
-    assert _head_touches(scene)
-
-
-def test_misalignment_moves_only_the_true_target() -> None:
-    s = PistonScene(robot="gantry")
-    nominal = s.nominal_target_position()
-    s.set_misalignment((0.003, -0.002))
-    np.testing.assert_allclose(s.true_target_position(), nominal + np.array([0.003, -0.002, 0.0]))
-    np.testing.assert_allclose(s.nominal_target_position(), nominal)
-    truth = s.truth()
-    np.testing.assert_allclose(truth.block_offset_m, [0.003, -0.002, 0.0])
-    np.testing.assert_allclose(s.data.xpos[s.block_body], nominal + np.array([0.003, -0.002, 0.0]))
-
-
-@pytest.mark.parametrize("bad", [(0.001,), (0.0, float("nan")), (1.0, 2.0, 3.0, 4.0)])
-def test_bad_misalignment_is_rejected(bad: tuple[float, ...]) -> None:
+def test_missing_parts_are_typed_errors_naming_them() -> None:
+    with pytest.raises(ModelBuildError, match="no site 'tip'"):
+        SimScene(
+            _table(), IIWA, ToolModel(lambda: mujoco.MjSpec.from_string(PAD), "pad", "tip", "ft")
+        )
+    with pytest.raises(ModelBuildError, match="no flange body 'wrist9'"):
+        bad = RobotModel.from_mjcf(DATA / "arm6.xml", joints=("j1",), flange="wrist9")
+        SimScene(_table(), bad, _pad())
+    with pytest.raises(ModelBuildError, match="cannot build its MJCF"):
+        SimScene(
+            _table(), RobotModel.from_mjcf("/nonexistent.xml", joints=("a",), flange="f"), _pad()
+        )
     with pytest.raises(SceneParameterError) as info:
-        PistonScene(robot="gantry").set_misalignment(bad)
-    assert info.value.field == "offset_m"
+        piston_scene().body_id("nope")
+    assert info.value.field == "body"
 
 
-def test_unknown_robot_is_rejected() -> None:
+def test_a_timestep_that_does_not_divide_the_control_period_is_refused() -> None:
+    env = mujoco.MjSpec.from_string(TABLE.replace("0.001", "0.0003"))
     with pytest.raises(SceneParameterError) as info:
-        scene_xml(PistonSceneParams(), "ur5")  # type: ignore[arg-type]
-    assert info.value.field == "robot"
+        SimScene(env, IIWA, _pad())
+    assert info.value.field == "timestep"
 
 
-def test_truth_at_rest_has_no_contact(scene: PistonScene) -> None:
-    mujoco.mj_resetData(scene.model, scene.data)
-    mujoco.mj_forward(scene.model, scene.data)
-    truth = scene.truth()
-    assert not truth.head_bore_contact and not truth.rod_block_contact
-    assert not truth.inserted
-    assert truth.head_depth_m < 0.0
-    assert truth.max_penetration_m == 0.0
-
-
-def test_raw_step_rate_is_measured(scene: PistonScene) -> None:
-    assert scene.measure_raw_step_rate(steps=200) > 100.0
-
-
-def test_iiwa_scene_builds_with_seven_actuated_joints() -> None:
-    s = PistonScene(robot="iiwa")
-    assert s.model.nu == 7
-    assert s.model.nv == 8  # 7 arm joints + the free wrist pin
-
-
-def test_a_positive_rod_angle_turns_the_big_end_towards_minus_x() -> None:
-    # the sign convention Truth.rod_angle_rad documents (the pin is along +y, piston upright)
-    s = PistonScene(robot="gantry")
-    mujoco.mj_forward(s.model, s.data)
-    plumb = s.truth().big_end_offset_m[0]
-    s.data.qpos[s.pin_qpos] = 0.1
-    mujoco.mj_forward(s.model, s.data)
-    t = s.truth()
-    assert t.rod_angle_rad == 0.1
-    assert t.big_end_offset_m[0] - plumb < -0.01  # ~14 mm at 0.1 rad, towards -x
+def test_the_contact_force_maxima_count_only_the_tool() -> None:
+    scene = piston_scene()
+    assert scene.max_tool_contact_force_n == 0.0
+    assert TARGET.shape == (3,)

@@ -1,4 +1,4 @@
-"""``motiontree demo``: experiment C at ~3 mm on the iiwa, with every output in one folder.
+"""``motiontree demo``: the piston task, experiment C at 3 mm on the iiwa, outputs in one folder.
 
 Writes into ``--out`` (default ``out/demo``): ``fig8.png`` (errors to the true target, force,
 active skills), ``tree.png`` / ``tree.dot`` / ``tree.txt`` (the Insert tree), ``demo.mcap``
@@ -15,34 +15,39 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from motiontree.commands.run import add_trial_arguments, spec_from_args
+from motiontree.commands.run import add_run_arguments, spec_from_args
+
+DEMO_PARAMS = {"misalignment_mm": 3.0, "direction_deg": 45.0}
+"""The demo's situation unless the command line says otherwise: 3 mm at 45°."""
 
 
 def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
-        "demo", help="run the piston demo (experiment C, ~3 mm, iiwa)", description=__doc__
+        "demo", help="run the piston demo (experiment C, 3 mm, iiwa)", description=__doc__
     )
     p.add_argument("--out", default="out/demo", help="output directory (default out/demo)")
-    add_trial_arguments(p)
-    p.set_defaults(func=handler)
+    p.add_argument("--task", default="piston", help=argparse.SUPPRESS)
+    add_run_arguments(p)
+    p.set_defaults(func=handler, takes_task_options=True)
 
 
 def summary_markdown(summary: dict[str, Any], tree_text: str) -> str:
     s = summary
     t = f"{s['time_s']:.2f} s" if s["time_s"] is not None else "-"
-    spec = s["spec"]
+    tm = s["timing"]
+    params = ", ".join(f"{k} {v}" for k, v in s["params"].items())
     return (
-        f"# motiontree demo: piston insertion, experiment {spec['experiment']}\n\n"
-        f"Robot {spec['robot']}, misalignment {spec['misalignment_mm']:g} mm at "
-        f"{spec['direction_deg']}°, seed {spec['seed']}.\n\n"
+        f"# motiontree demo: {s['task']}, {s['variant']}\n\n"
+        f"Robot {s['robot']}, {params}, seed {s['spec']['seed']}.\n\n"
         f"| result | value |\n|---|---|\n"
         f"| success | {s['success']} |\n| time to success | {t} |\n"
+        f"| ended | {s['ended']} ({s['failure_mode']}) |\n"
         f"| max sensed force | {s['max_force_n']:.0f} N at 1 kHz (impact peaks), "
         f"{s['max_force_tick_n']:.0f} N at the tree ticks |\n"
         f"| skills activated | {', '.join(s['skills'])} |\n"
-        f"| simulated / wall time | {s['sim_time_s']:.2f} s / {s['wall_time_s']:.2f} s |\n"
-        f"| real-time factor | {s['real_time_factor']:.1f}x |\n"
-        f"| raw_step_ratio | {s['raw_step_ratio']:.2f} |\n\n"
+        f"| simulated / wall time | {s['sim_time_s']:.2f} s / {tm['wall_time_s']:.2f} s |\n"
+        f"| real-time factor | {tm['real_time_factor']:.1f}x |\n"
+        f"| raw_step_ratio | {tm['raw_step_ratio']:.2f} |\n\n"
         f"![Fig. 8-style plot](fig8.png)\n\n![Insert tree](tree.png)\n\n"
         f"```\n{tree_text}```\n"
     )
@@ -51,16 +56,18 @@ def summary_markdown(summary: dict[str, Any], tree_text: str) -> str:
 def handler(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    from motiontree.record.render import RenderError, render_tree
-    from motiontree.tasks.piston.picture import tree_text
-    from motiontree.tasks.piston.session import run_with_outputs
-    from motiontree.tasks.piston.tree import load_insert_tree
+    from dataclasses import replace
 
-    spec = spec_from_args(args)
-    if spec.direction_deg is None:
-        spec = type(spec)(**{**spec.__dict__, "direction_deg": 45.0})
-    result, _ = run_with_outputs(spec, record_path=out / "demo.mcap", plot_path=out / "fig8.png")
-    tree = load_insert_tree(spec.experiment)
+    from motiontree.record.render import RenderError, render_tree
+    from motiontree.record.text import tree_text
+    from motiontree.runtime.outputs import run_with_outputs
+
+    spec, _ = spec_from_args(args, getattr(args, "task_options", []))
+    spec = replace(spec, params={**DEMO_PARAMS, **spec.params}, robot=spec.robot or "iiwa")
+    result, _, run = run_with_outputs(
+        spec, record_path=out / "demo.mcap", plot_path=out / "fig8.png"
+    )
+    tree = run.tree
     text = tree_text(tree)
     (out / "tree.txt").write_text(text, encoding="utf-8")
     render_tree(tree, out / "tree.dot")

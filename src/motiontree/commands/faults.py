@@ -18,7 +18,7 @@ import argparse
 import logging
 from typing import Any
 
-from motiontree.safety.drills import CASES, run_drill
+from motiontree.tasks.piston.drills import CASES, run_drill
 
 
 def register(subparsers: Any) -> None:
@@ -73,12 +73,12 @@ def run(args: argparse.Namespace) -> int:
         survived += r.survived
         print(r.line(), flush=True)
     if getattr(args, "piston", False):
+        from motiontree.safety.faults import FAULTS
         from motiontree.tasks.piston.fault_runs import run_piston_fault
-        from motiontree.tasks.piston.faults import PISTON_FAULTS
 
         robots = ("gantry", "iiwa") if args.robot == "both" else (args.robot,)
         for robot in robots:
-            for kind in PISTON_FAULTS:
+            for kind in FAULTS:
                 p = run_piston_fault(kind, robot=robot)
                 total += 1
                 survived += p.survived

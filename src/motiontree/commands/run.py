@@ -1,121 +1,106 @@
-"""``motiontree run piston``: one insertion trial in MuJoCo (experiment A, B or C).
+"""``motiontree run TASK``: one closed-loop run of a task in MuJoCo (docs/tasks.md).
 
-With ``--json`` the last line printed is one JSON object: success, time_s, max_force_n,
-skills, sim_time_s, wall_time_s, real_time_factor, raw_step_ratio, outcome ("ok" or
-"stopped(<kind>)"), safety_events ([{t_s, kind, cause}]), and more.
+TASK is a shipped task's name (``piston``, ``polish``) or a task file. The task's own params
+become options (``--misalignment-mm 3`` for the piston's ``misalignment_mm``; also
+``--set NAME=JSON``), and its variants too (``--experiment C`` for the piston's, also
+``--variant C``); ``--param NAME=JSON`` sets a tree param, ``--scene NAME=JSON`` a scene
+param. ``motiontree run TASK --task-help`` lists them.
+
+With ``--json`` the last line printed is one JSON object: success, time_s, outcome ("ok" or
+"stopped(<kind>)"), ended, failure_mode, skills, metrics, safety_events, ..., and every
+wall-clock figure under ``timing`` (two runs of one spec print the same JSON outside it).
 
 The loop runs under the safety supervisor (docs/safety.md): Ctrl-C / SIGTERM is an e-stop
-(the robot holds, the recording is finished). ``--fault KIND --fault-at S`` injects a fault
-into the run. Exit status: 0 success, 1 failure, 2 bad input, 3 stopped by the safety layer.
+(the robot holds, the recording is finished). ``--fault KIND --fault-at S`` injects a fault.
+Exit status: 0 success, 1 failure, 2 bad input, 3 stopped by the safety layer.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from typing import Any
 
+from motiontree.runtime.task import TaskFileError
 from motiontree.sim.errors import SimulationError
-from motiontree.tasks.piston.errors import PistonTaskError
 from motiontree.tree import TreeDefinitionError
 
-TASKS = ("piston",)
+SAFETY_STOP = 3
+"""Exit status of a run the safety layer stopped (e-stop, fault)."""
+BAD_INPUT = 2
 
 
-def add_trial_arguments(p: argparse.ArgumentParser) -> None:
-    """The trial options shared by ``run`` and ``demo``."""
-    p.add_argument(
-        "--experiment",
-        choices=("A", "B", "C"),
-        default="C",
-        help="A = Branch 1, B = Branches 1+2, C = Branches 1+2+3 (default C)",
-    )
-    p.add_argument(
-        "--misalignment-mm",
-        type=float,
-        default=3.0,
-        help="error of the cylinder estimate, mm (default 3)",
-    )
-    p.add_argument(
-        "--direction-deg",
-        type=float,
-        default=None,
-        help="direction of the misalignment (default: drawn from the seed)",
-    )
-    p.add_argument("--seed", type=int, default=1, help="seed of every random choice")
-    p.add_argument("--robot", choices=("iiwa", "gantry"), default="iiwa")
-    p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated seconds")
+def parse_assignments(items: list[str], what: str) -> dict[str, Any]:
+    """``NAME=JSON`` items as a dict; :class:`TaskFileError` names a bad one."""
+    out: dict[str, Any] = {}
+    for item in items:
+        name, sep, raw = item.partition("=")
+        if not sep or not name.isidentifier():
+            raise TaskFileError(
+                f"expected NAME=JSON, got {item!r}", file="<command line>", field=what
+            )
+        try:
+            out[name] = json.loads(raw)
+        except json.JSONDecodeError as e:
+            # a bare word is a string (--set mode=fast); anything else that is no JSON is an error
+            if raw.replace("_", "").replace("-", "").isalnum() and not raw[:1].isdigit():
+                out[name] = raw
+                continue
+            raise TaskFileError(
+                f"not JSON: {e.msg}: {raw!r}", file="<command line>", field=f"{what}.{name}"
+            ) from None
+    return out
+
+
+def add_run_arguments(p: argparse.ArgumentParser) -> None:
+    """The options every run takes (``run``, ``demo``); a task adds its own."""
+    p.add_argument("--robot", default=None, help="one of the task's robots (default: the task's)")
+    p.add_argument("--variant", default=None, help="one of the task's variants")
+    p.add_argument("--seed", type=int, default=1, help="seed of every random choice (default 1)")
+    p.add_argument("--time-limit-s", type=float, default=None, help="simulated seconds")
     p.add_argument(
         "--tick-hz",
         type=float,
-        default=20.0,
+        default=None,
         help="eBT tick rate, a divisor of the 1 kHz control rate",
     )
-    add_param_argument(p)
-
-
-def add_param_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--set", action="append", default=[], metavar="NAME=JSON", help="a task param (repeatable)"
+    )
     p.add_argument(
         "--param",
         action="append",
         default=[],
         metavar="NAME=JSON",
-        help="override a tree param of insert.yaml, e.g. force_threshold_n=12 or "
-        "base='{\"v_max\": 0.5}' (repeatable)",
+        help="a tree param, e.g. force_threshold_n=12 or base='{\"v_max\": 0.5}' (repeatable)",
     )
     p.add_argument(
         "--scene",
         action="append",
         default=[],
         metavar="NAME=JSON",
-        help="override a scene dimension (PistonSceneParams field), e.g. "
-        "chamfer_width_m=0.0005 (repeatable)",
+        help="a scene param, e.g. chamfer_width_m=0.0005 (repeatable)",
     )
-
-
-def parse_params(items: list[str]) -> dict[str, Any]:
-    """``NAME=JSON`` items as a dict; :class:`ExperimentSpecError` names a bad one."""
-    from motiontree.tasks.piston.errors import ExperimentSpecError
-
-    out: dict[str, Any] = {}
-    for item in items:
-        name, sep, raw = item.partition("=")
-        if not sep or not name.isidentifier():
-            raise ExperimentSpecError("param", f"expected NAME=JSON, got {item!r}")
-        try:
-            out[name] = json.loads(raw)
-        except json.JSONDecodeError as e:
-            raise ExperimentSpecError(f"param.{name}", f"not JSON: {e.msg}") from None
-    return out
-
-
-def spec_from_args(args: argparse.Namespace) -> Any:
-    from motiontree.tasks.piston.experiment import TrialSpec
-
-    return TrialSpec(
-        experiment=args.experiment,
-        misalignment_mm=args.misalignment_mm,
-        direction_deg=args.direction_deg,
-        seed=args.seed,
-        robot=args.robot,
-        time_limit_s=args.time_limit_s,
-        tick_hz=args.tick_hz,
-        tree_params=parse_params(args.param),
-        scene=parse_params(args.scene),
-        fault=getattr(args, "fault", None),
-        fault_at_s=getattr(args, "fault_at", 1.0),
+    p.add_argument("--task-help", action="store_true", help="list the task's params and variants")
+    p.add_argument(
+        "--remove",
+        action="append",
+        metavar="BODY@S",
+        help="take an environment body out of the physics at S seconds, e.g. table@8 "
+        "(a disturbance of the world; repeatable)",
     )
 
 
 def add_fault_arguments(p: argparse.ArgumentParser) -> None:
-    from motiontree.tasks.piston.faults import PISTON_FAULTS
+    from motiontree.safety.faults import FAULTS
 
     p.add_argument(
         "--fault",
-        choices=tuple(PISTON_FAULTS),
+        choices=tuple(FAULTS),
         default=None,
-        help="inject this fault into the run (docs/safety.md, 'faults in a piston run')",
+        help="inject this fault into the run (docs/safety.md, 'faults in a run')",
     )
     p.add_argument(
         "--fault-at",
@@ -126,63 +111,169 @@ def add_fault_arguments(p: argparse.ArgumentParser) -> None:
     )
 
 
+def parse_removals(items: list[str] | None) -> dict[str, float]:
+    """``--remove BODY@S`` items as ``{body: time}`` (:class:`TaskFileError` naming the
+    bad item)."""
+    out: dict[str, float] = {}
+    for item in items or []:
+        body, sep, at = item.rpartition("@")
+        try:
+            t = float(at)
+        except ValueError:
+            t = math.nan
+        if not sep or not body or not math.isfinite(t):
+            raise TaskFileError(
+                f"expected BODY@SECONDS (e.g. table@8.0), got {item!r}",
+                file="<command line>",
+                field="remove",
+            )
+        out[body] = t
+    return out
+
+
 def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "run",
-        help="run one task trial in simulation",
+        help="run one task in simulation (a shipped task's name or a task file)",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("task", choices=TASKS, help="the task (piston)")
-    add_trial_arguments(p)
+    p.add_argument("task", help="piston, polish, or a task file")
+    add_run_arguments(p)
     add_fault_arguments(p)
-    p.add_argument("--plot", metavar="FILE.png", help="write a Fig. 8-style plot")
+    p.add_argument("--plot", metavar="FILE.png", help="write the task's plot")
     p.add_argument("--record", metavar="FILE.mcap", help="write an MCAP recording")
     p.add_argument("--json", action="store_true", help="print the result as JSON last")
-    p.set_defaults(func=handler)
+    p.set_defaults(func=handler, takes_task_options=True)
 
 
-SAFETY_STOP = 3
-"""Exit status of a run the safety layer stopped (e-stop, fault)."""
+def _task_parser(task: Any) -> argparse.ArgumentParser:
+    """The options a task adds: one per task param, and its variant option."""
+    p = argparse.ArgumentParser(prog=f"motiontree run {task.name}", add_help=False)
+    for name, d in task.params.items():
+        kinds: dict[str, Any] = {
+            "float": float,
+            "int": int,
+            "str": str,
+            "bool": lambda v: v.lower() in ("1", "true", "yes"),
+        }
+        flag = "--" + name.replace("_", "-")
+        p.add_argument(
+            flag, dest=f"task_{name}", type=kinds[d.type], default=None, help=d.description
+        )
+    if task.tree.variants and task.tree.variant_option != "variant":
+        p.add_argument(
+            "--" + task.tree.variant_option.replace("_", "-"),
+            dest="task_variant",
+            choices=sorted(task.tree.variants),
+            default=None,
+        )
+    return p
+
+
+def task_help(task: Any) -> str:
+    lines = [
+        f"task {task.name}: {task.description}",
+        f"  file: {task.file}",
+        f"  robots: {', '.join(task.robots)} (default {task.default_robot})",
+    ]
+    if task.tree.variants:
+        lines.append(
+            f"  --{task.tree.variant_option.replace('_', '-')} / --variant: "
+            f"{', '.join(task.tree.variants)} (default {task.tree.default_variant})"
+        )
+    for name, d in task.params.items():
+        lines.append(
+            f"  --{name.replace('_', '-')} ({d.type}, default {d.default!r}): {d.description}"
+        )
+    return "\n".join(lines)
+
+
+def spec_from_args(args: argparse.Namespace, extra: list[str]) -> Any:
+    """The :class:`~motiontree.runtime.RunSpec` of the command line (the task loaded to
+    read its own options out of ``extra``)."""
+    from motiontree.runtime import RunSpec, load_task, task_path
+
+    task = load_task(task_path(args.task))
+    if getattr(args, "task_help", False):
+        print(task_help(task))
+        raise SystemExit(0)
+    targs, rest = _task_parser(task).parse_known_args(extra)
+    if rest:
+        raise TaskFileError(
+            f"unknown option(s) {rest}; this task's: see --task-help",
+            file="<command line>",
+            field="options",
+        )
+    params = parse_assignments(args.set, "set")
+    for name in task.params:
+        v = getattr(targs, f"task_{name}", None)
+        if v is not None:
+            params[name] = v
+    variant = getattr(targs, "task_variant", None) or args.variant
+    return RunSpec(
+        task=args.task,
+        robot=args.robot,
+        variant=variant,
+        seed=args.seed,
+        params=params,
+        tree_params=parse_assignments(args.param, "param"),
+        scene=parse_assignments(args.scene, "scene"),
+        time_limit_s=args.time_limit_s,
+        tick_hz=args.tick_hz,
+        fault=getattr(args, "fault", None),
+        fault_at_s=getattr(args, "fault_at", 1.0),
+        remove_at_s=parse_removals(getattr(args, "remove", None)),
+    ), task
+
+
+def describe(result: Any) -> str:
+    verdict = "SUCCESS" if result.success else "FAILURE"
+    t = f"{result.time_s:.2f} s" if result.time_s is not None else "-"
+    params = ", ".join(
+        f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+        for k, v in result.params.items()
+        if v is not None
+    )
+    variant = f" {result.variant}," if result.variant else ""
+    return (
+        f"{result.task}{variant} on {result.robot}, {params or 'defaults'}, "
+        f"seed {result.spec['seed']}: "
+        f"{verdict} (time {t}, ended {result.ended}, max force {result.max_force_n:.0f} N, "
+        f"skills {', '.join(result.skills) or '-'})"
+    )
 
 
 def handler(args: argparse.Namespace) -> int:
     from motiontree.record import TerminationRequested
-    from motiontree.tasks.piston.session import run_with_outputs
+    from motiontree.runtime.outputs import run_with_outputs
 
+    extra: list[str] = getattr(args, "task_options", [])
     try:
-        spec = spec_from_args(args)
-        spec.validate()
-        result, _ = run_with_outputs(
+        spec, _ = spec_from_args(args, extra)
+        result, _, _ = run_with_outputs(
             spec, record_path=args.record, plot_path=args.plot, handle_signals=True
         )
-    except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
+    except (TaskFileError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree run: {e}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     except OSError as e:  # --record / --plot cannot be written (RecordingFileError included)
         print(f"motiontree run: cannot write an output: {e}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     except (TerminationRequested, KeyboardInterrupt) as e:
         what = "interrupted" if isinstance(e, KeyboardInterrupt) else str(e) or "terminated"
         print(f"motiontree run: {what}; outputs closed", file=sys.stderr)
         return 130 if isinstance(e, KeyboardInterrupt) else 143
-    s = result.summary()
-    verdict = "SUCCESS" if result.success else "FAILURE"
-    t = f"{result.time_s:.2f} s" if result.time_s is not None else "-"
+    print(describe(result))
+    tm = result.timing
     print(
-        f"experiment {spec.experiment} on {spec.robot}, misalignment "
-        f"{spec.misalignment_mm:g} mm, seed {spec.seed}: {verdict} (time {t}, max force "
-        f"{result.max_force_n:.0f} N, skills {', '.join(result.skills)})"
-    )
-    print(
-        f"sim {result.sim_time_s:.2f} s in {result.wall_time_s:.2f} s wall: "
-        f"{result.real_time_factor:.1f}x real time, raw_step_ratio "
-        f"{result.raw_step_ratio:.2f}"
+        f"sim {result.sim_time_s:.2f} s in {tm['wall_time_s']:.2f} s wall: "
+        f"{tm['real_time_factor']:.1f}x real time, raw_step_ratio {tm['raw_step_ratio']:.2f}"
     )
     if args.json:
-        print(json.dumps(s))
+        print(json.dumps(result.summary()))
     if result.outcome != "ok":
-        first = result.safety_events[0] if result.safety_events else {"cause": "?", "t_s": t}
+        first = result.safety_events[0] if result.safety_events else {"cause": "?", "t_s": 0.0}
         print(
             f"motiontree run: safety stop, {result.outcome} at t={first['t_s']:.3f} s: "
             f"{first['cause']} (robot held; "

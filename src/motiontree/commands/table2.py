@@ -14,9 +14,9 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-from motiontree.commands.run import add_param_argument, parse_params
+from motiontree.commands.run import parse_assignments
+from motiontree.runtime.task import TaskFileError
 from motiontree.sim.errors import SimulationError
-from motiontree.tasks.piston.errors import PistonTaskError
 from motiontree.tree import TreeDefinitionError
 
 
@@ -32,7 +32,10 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", default="out/table2", help="directory for table2.json / .md")
     p.add_argument("--json", action="store_true", help="print the rates as JSON last")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    add_param_argument(p)
+    p.add_argument("--param", action="append", default=[], metavar="NAME=JSON", help="a tree param")
+    p.add_argument(
+        "--scene", action="append", default=[], metavar="NAME=JSON", help="a scene param"
+    )
     p.set_defaults(func=handler)
 
 
@@ -58,10 +61,10 @@ def handler(args: argparse.Namespace) -> int:
             seed=args.seed,
             time_limit_s=args.time_limit_s,
             progress=_bar(args.no_progress),
-            tree_params=parse_params(args.param),
-            scene=parse_params(args.scene),
+            tree_params=parse_assignments(args.param, "param"),
+            scene=parse_assignments(args.scene, "scene"),
         )
-    except (PistonTaskError, TreeDefinitionError, SimulationError) as e:
+    except (TaskFileError, TreeDefinitionError, SimulationError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
     out = Path(args.out)

@@ -58,6 +58,10 @@ _TAIL_ERRORS: Final[tuple[type[Exception], ...]] = (
     OverflowError,  # a length field beyond ssize_t
     *_ZSTD_ERRORS,
 )
+_CHUNK_ERRORS: Final[tuple[type[BaseException], ...]] = (*_TAIL_ERRORS, MemoryError)
+"""A chunk's decompression also fails with MemoryError: a damaged zstd frame header can
+claim a window zstandard refuses to allocate. The output is capped at the chunk's declared
+size (itself capped by the record limit), so this is a corrupt chunk, not a full machine."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -122,7 +126,7 @@ def _walk(view: mmap.mmap) -> Iterator[Any]:
         if isinstance(record, Chunk):
             try:
                 inner = breakup_chunk(record, validate_crc=True)
-            except _TAIL_ERRORS as exc:
+            except _CHUNK_ERRORS as exc:
                 yield _BadChunk(f"{type(exc).__name__}: {exc}")
                 continue
             yield from inner

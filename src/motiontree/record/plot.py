@@ -1,4 +1,6 @@
-"""Fig. 8-style time series of a run: error to the true target, contact force, active skills.
+"""Fig. 8-style time series of a run: error to the true target, contact force, active skills
+(:func:`plot_fig8`), and its counterpart for force-controlled contact tasks
+(:func:`plot_press`: the normal force first).
 
 The paper's Fig. 8 shows, per experiment, the x/y/z error of the piston to its target, the
 measured force, and which skill was active when (Align, Push, Shake, CheckCollision ...).
@@ -163,6 +165,77 @@ def plot_fig8(
     if out.suffix.lower() not in SUFFIXES:
         raise SampleFormatError(str(out), "suffix", f"expected one of {', '.join(SUFFIXES)}")
     fig = build_fig8(samples, title=title, force_limit_n=force_limit_n)
+    with rc_context(_STYLE):
+        fig.savefig(out)
+    return out
+
+
+def build_press(
+    samples: Sequence[TickSample],
+    *,
+    title: str | None = None,
+    force_target_n: float | None = None,
+    truth_force: str | None = None,
+) -> Figure:
+    """Return the figure of a force-controlled contact task (not saved); see
+    :func:`plot_press`. ``fig.axes[0]``: the normal force — the sensed F_z at each tick
+    and, with ``truth_force`` (a truth key, e.g. a contact probe's ``<probe>_n``), the true
+    contact force; ``[1]``: the tool's error to the true target (mm); ``[2]``: the skills."""
+    if not samples:
+        raise SampleFormatError("<samples>", "samples", "no samples to plot")
+    ordered = sorted(samples, key=lambda s: s.t_s)
+    t_s = np.array([s.t_s for s in ordered])
+    sensed = np.array([_as_float(s.wrench[2]) for s in ordered])
+    error_mm = np.array([_error_m(s) for s in ordered]) * 1e3
+    spans = active_intervals(ordered)
+    with rc_context(_STYLE):
+        fig = Figure(figsize=(7.0, 4.6), dpi=200, layout="constrained")
+        ax_force, ax_err, ax_skill = fig.subplots(
+            3, 1, sharex=True, gridspec_kw={"height_ratios": [3.0, 2.0, 0.35 + 0.3 * len(spans)]}
+        )
+        ax_force.plot(t_s, sensed, color="#8C8C8C", linewidth=0.7, label=r"$F_z$ sensed")
+        if truth_force is not None:
+            true_n = np.array([_as_float(s.truth.get(truth_force)) for s in ordered])
+            ax_force.plot(t_s, true_n, color="black", label="true contact")
+        if force_target_n is not None:
+            ax_force.axhline(
+                force_target_n, color="#C44E52", linestyle="--", linewidth=0.8, label="asked"
+            )
+        ax_force.set_ylabel("normal force [N]")
+        lo, hi = ax_force.get_ylim()
+        ax_force.set_ylim(lo, hi + 0.3 * (hi - lo))  # room for the legend over the data
+        ax_force.legend(loc="upper right", frameon=False, ncols=3)
+        for i, axis in enumerate("xyz"):
+            ax_err.plot(t_s, error_mm[:, i], color=_AXIS_COLOURS[i], label=f"${axis}$")
+        ax_err.axhline(0.0, color="black", linewidth=0.5)
+        ax_err.set_ylabel("tool to true\ntarget [mm]")
+        ax_err.legend(loc="upper right", ncols=3, frameon=False)
+        _draw_bands(ax_skill, spans)
+        ax_skill.set_xlabel("time [s]")
+        ax_skill.set_xlim(t_s[0], _end_of(spans, t_s))
+        for ax in (ax_force, ax_err):
+            ax.grid(True)
+            _mark_onsets(ax, spans, float(t_s[0]))
+        _tick_axis(ax_force, t_s)
+        if title:
+            fig.suptitle(title)
+    return fig
+
+
+def plot_press(
+    samples: Sequence[TickSample],
+    path: str | os.PathLike[str],
+    *,
+    title: str | None = None,
+    force_target_n: float | None = None,
+    truth_force: str | None = None,
+) -> Path:
+    """Draw the force-task plot of ``samples`` (:func:`build_press`) and save it to
+    ``path`` (.png, .svg or .pdf). Returns the path written."""
+    out = Path(path)
+    if out.suffix.lower() not in SUFFIXES:
+        raise SampleFormatError(str(out), "suffix", f"expected one of {', '.join(SUFFIXES)}")
+    fig = build_press(samples, title=title, force_target_n=force_target_n, truth_force=truth_force)
     with rc_context(_STYLE):
         fig.savefig(out)
     return out

@@ -32,7 +32,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from motiontree.motion import Fault, MGOutput, MotionConfig, MotionGenerator, Platform
-from motiontree.robots.interface import Reference, Robot, RobotState, StateFloats
+from motiontree.robot.interface import Reference, Robot, RobotState, StateFloats
 from motiontree.safety.errors import SafetyError
 from motiontree.safety.events import (
     ESTOP,
@@ -113,6 +113,9 @@ class Supervisor:
         self.max_force_n = 0.0
         self._estop: str | None = None
         self.reset()
+        self.last_force: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        """The force of the last fresh, finite sample (N, world frame): what the run's
+        tick-filtered signals average."""
 
     # --- clock and state ------------------------------------------------------------------
     def now(self) -> float:
@@ -152,6 +155,9 @@ class Supervisor:
         self._anchor: Vec3 = self._trusted_p
         self._from: Vec3 = self._trusted_p
         self._hold_q: Quat = self._trusted_q
+        self.holding = False
+        """Holding after the tree finished (:meth:`finish`): the safe hold without a fault."""
+        self._hold_t_s: float | None = None
 
     @property
     def last_state(self) -> RobotState | None:
@@ -197,6 +203,24 @@ class Supervisor:
         """Use ``config`` (instead of the tree's) from the next period on; for tree-less loops."""
         self._config = config
 
+    def finish(self, *, config: MotionConfig | None = None) -> None:
+        """The tree finished (its root answered SUCCESS or FAILURE): no more heartbeats are
+        due, so the watchdog stops; the robot then holds where it is with bounded force (the
+        safe hold's relief, without a fault: the outcome stays as it is), or — with
+        ``config`` — goes to that config. Every sensor and force guard stays armed."""
+        self.watch_tree = False
+        if config is not None:
+            self._config = config
+            return
+        if self.stopped or self.holding:
+            return
+        self.holding = True
+        self._hold_t_s = self.now()
+        self.mg.hold(Fault("tree_finished", "the tree finished", self.mg.t_s))
+        self._from = self.mg.position
+        self._anchor = self._trusted_p
+        self._hold_q = self.mg.quaternion
+
     # --- the control period -------------------------------------------------------------------
     def step(self) -> Reference:
         """One control period: read and check the state, step the MG or hold, command the
@@ -238,6 +262,8 @@ class Supervisor:
         if self.outcome.stopped:
             if self._estop is not None and ESTOP not in self._kinds_logged:
                 self._fault(now, ESTOP, self._estop, {})  # logged even during a hold
+            return self._hold_floats(now)
+        if self.holding:
             return self._hold_floats(now)
         cfg = self.link.config if self._config is None else self._config
         out = self.mg.step(cfg or self.base_config, self._wrench)
@@ -320,6 +346,7 @@ class Supervisor:
             return True
         self._last_sample_t = float(t_s)
         self._last_fresh_s = now
+        self.last_force = (w[0], w[1], w[2])
         self._trusted_p = (p[0], p[1], p[2])
         self._trusted_q = (q[0], q[1], q[2], q[3])
         f = math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
@@ -391,7 +418,9 @@ class Supervisor:
         self._hold_q = self.mg.quaternion
 
     def _hold_floats(self, now: float) -> tuple[Vec3, Quat, Vec3, Vec3]:
-        t0 = self.fault_t_s if self.fault_t_s is not None else now
+        t0 = self.fault_t_s if self.fault_t_s is not None else self._hold_t_s
+        if t0 is None:
+            t0 = now
         a = math.exp(-max(0.0, now - t0) / self.limits.relief_time_constant_s)
         fx, fy, fz = self._from
         ax, ay, az = self._anchor

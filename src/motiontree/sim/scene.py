@@ -1,249 +1,266 @@
-"""The piston-insertion scene: generated MJCF, the MuJoCo model/data and the ground truth.
+"""Scene assembly with MuJoCo's MjSpec: an environment, a robot on its mount, a tool at the
+robot's flange, and the sensors a real cell has — one ``MjModel``/``MjData`` pair.
 
-A :class:`PistonScene` owns exactly one ``MjModel``/``MjData`` pair with one robot in it
-(``"iiwa"`` or ``"gantry"``); the robot backends in :mod:`motiontree.robots` drive it.
+The environment spec is the root of the scene: its ``<option>`` (timestep, integrator,
+contact settings), defaults, assets and bodies stay as they are, unprefixed. The robot's
+bodies are attached at a frame at the mount pose with names prefixed ``robot/``, the tool's
+root body at the robot's flange with names prefixed ``tool/`` (so a task file names the
+tool's TCP ``tool/tcp`` and the environment's bodies by their own names). The scene adds a
+force and a torque sensor at the tool's F/T site and frame sensors (position, orientation,
+linear and angular velocity) at its TCP: what the robot reports, nothing more.
 
 Example::
 
-    scene = PistonScene(PistonSceneParams(radial_clearance_m=0.0003), robot="gantry")
-    scene.set_misalignment((0.003, 0.0))   # the true block pose; the controller never sees it
-    truth = scene.truth()
+    scene = SimScene(environment_spec, IIWA, ToolModel(pad_spec, root="pad", tcp="tcp", ft="ft"))
+    scene.model.nbody, scene.tcp_site
 """
 
 from __future__ import annotations
 
-import math
-import time
-from typing import Literal
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from motiontree.sim.errors import ModelBuildError, SceneParameterError
-from motiontree.sim.mjcf_block import BLOCK_CONTACT_CLASS, _f, block_asset_xml, block_body_xml
-from motiontree.sim.mjcf_payload import PAYLOAD_CONTACT_CLASS, payload_xml
-from motiontree.sim.mjcf_robots import gantry_xml, iiwa_xml
-from motiontree.sim.params import PistonSceneParams, default_params
-from motiontree.sim.truth import Truth
+from motiontree.sim.robot_models import RobotModel
 
-RobotKind = Literal["iiwa", "gantry"]
-ROBOT_KINDS: tuple[RobotKind, ...] = ("iiwa", "gantry")
-GANTRY_HOME_HEIGHT_M = 0.45
-"""Gantry flange height above the deck at zero slide positions."""
+CONTROL_DT_S = 0.001
+"""Control period of the joint-torque controllers (1 kHz, as the KUKA FRI)."""
+ROBOT_PREFIX = "robot/"
+TOOL_PREFIX = "tool/"
+SENSORS = ("ft_force", "ft_torque", "tcp_pos", "tcp_quat", "tcp_linvel", "tcp_angvel")
+"""The scene's sensors, in this order (the backend reads them as consecutive blocks)."""
 
 
-def scene_xml(params: PistonSceneParams, robot: RobotKind) -> str:
-    """The complete MJCF document of the scene with ``robot`` holding the piston."""
-    c = params.contact
-    payload = payload_xml(params)
-    if robot == "iiwa":
-        body, actuators = iiwa_xml(payload)
-    elif robot == "gantry":
-        dx, dy, dz = params.deck_center_m
-        body, actuators = gantry_xml(payload, (dx, dy, dz + GANTRY_HOME_HEIGHT_M))
-    else:
-        raise SceneParameterError("PistonScene", "robot", f"unknown robot {robot!r}")
-    flags = '<flag multiccd="enable"/>' if c.multiccd else ""
-    solref = _f(c.solref_timeconst_s, c.solref_dampratio)
-    solimp = _f(*c.solimp)
-    # Contact classes: the block (contype 0, conaffinity 1) collides with anything whose
-    # contype has bit 1 (payload and arm); payload and arm never collide with each other or
-    # themselves, which the task does not need and which would only cost time.
-    return f"""<mujoco model="piston_insertion_{robot}">
-  <compiler angle="radian" autolimits="true"/>
-  <option timestep="{params.timestep_s}" integrator="implicitfast" cone="elliptic"
-          impratio="{params.contact.impratio}">
-    {flags}
-  </option>
-  <default>
-    <default class="{BLOCK_CONTACT_CLASS}">
-      <geom contype="0" conaffinity="1" friction="{c.friction} 0.005 0.0001"
-            solref="{solref}" solimp="{solimp}" margin="{c.margin_m}" rgba="0.55 0.6 0.65 1"/>
-    </default>
-    <default class="{PAYLOAD_CONTACT_CLASS}">
-      <geom contype="1" conaffinity="0" friction="{c.friction} 0.005 0.0001"
-            solref="{solref}" solimp="{solimp}" margin="{c.margin_m}"/>
-    </default>
-    <default class="arm">
-      <joint type="hinge" damping="0.5" armature="0.1" limited="true"/>
-    </default>
-    <default class="arm_collision">
-      <geom contype="1" conaffinity="0" rgba="1 0.5 0.1 1" mass="0"/>
-    </default>
-    <default class="gantry">
-      <joint damping="5" armature="0.5"/>
-    </default>
-    <default class="wrist">
-      <joint damping="0.2" armature="0.01" range="-0.5 0.5" limited="true"/>
-    </default>
-  </default>
-  <asset>
-    {block_asset_xml(params)}
-  </asset>
-  <worldbody>
-    <light pos="0.5 0 2" dir="0 0 -1"/>
-    {block_body_xml(params)}
-{body}
-  </worldbody>
-  <actuator>
-{actuators}
-  </actuator>
-  <sensor>
-    <force name="ft_force" site="ft"/>
-    <torque name="ft_torque" site="ft"/>
-    <framepos name="tool_pos" objtype="site" objname="tool"/>
-    <framequat name="tool_quat" objtype="site" objname="tool"/>
-    <framelinvel name="tool_linvel" objtype="site" objname="tool"/>
-    <frameangvel name="tool_angvel" objtype="site" objname="tool"/>
-  </sensor>
-</mujoco>
-"""
+@dataclass(frozen=True)
+class HangingPart:
+    """A tool part hanging on a free joint (a pendulum), compensated as hanging plumb below
+    its pivot: the robot's load data cannot know its swing. ``pivot_m`` is the pivot in the
+    TCP frame."""
+
+    body: str
+    pivot_m: tuple[float, float, float]
 
 
-class PistonScene:
-    """The MuJoCo model of the piston insertion with one robot, plus its ground truth.
+@dataclass(frozen=True)
+class ToolModel:
+    """A tool (end effector with what it holds) as MJCF: ``root`` is the body attached at
+    the flange (its frame = the flange frame), ``tcp`` and ``ft`` name its TCP site and the
+    F/T sensor's site (the sensor measures what the flange exerts on the tool). The static
+    load below the sensor (its "load data") is every tool body at its centre of mass, except
+    the ``hanging`` parts."""
 
-    The block's true pose is nominal + misalignment (:meth:`set_misalignment`); what a
-    controller may know is :meth:`nominal_target_position` only.
+    mjcf: Callable[[], mujoco.MjSpec] = field(repr=False, compare=False)
+    root: str
+    tcp: str
+    ft: str
+    hanging: tuple[HangingPart, ...] = ()
+    tcp_offset_m: tuple[float, float, float] | None = None
+    """The robot's tool data: the TCP in the flange frame, as a robot controller holds it
+    (the nominal tool length, not the simulator's). Used to move a Cartesian robot to a
+    start TCP position; None: read from the tool's MJCF."""
+
+    def spec(self) -> mujoco.MjSpec:
+        try:
+            s = self.mjcf()
+        except Exception as e:
+            raise ModelBuildError(f"tool: cannot build its MJCF: {e}") from e
+        if s.body(self.root) is None:
+            raise ModelBuildError(f"tool: no root body {self.root!r} in its MJCF")
+        for site in (self.tcp, self.ft):
+            if s.site(site) is None:
+                raise ModelBuildError(f"tool: no site {site!r} in its MJCF")
+        return s
+
+
+@dataclass(frozen=True)
+class Mount:
+    """Where the robot stands: its base frame in the world (m, quaternion w x y z)."""
+
+    position_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    quaternion: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+
+
+def assemble(
+    environment: mujoco.MjSpec, robot: RobotModel, tool: ToolModel, mount: Mount = Mount()
+) -> mujoco.MjSpec:
+    """The scene's spec: ``environment`` with the robot attached on ``mount`` and the tool
+    at its flange, plus the sensors (see the module docstring). ``environment`` is used."""
+    rspec = robot.spec()
+    frame = environment.worldbody.add_frame()
+    frame.pos = list(mount.position_m)
+    frame.quat = list(mount.quaternion)
+    try:
+        for body in list(rspec.worldbody.bodies):
+            frame.attach_body(body, ROBOT_PREFIX, "")
+        flange = environment.body(ROBOT_PREFIX + robot.flange)
+        flange.add_frame().attach_body(tool.spec().body(tool.root), TOOL_PREFIX, "")
+    except ValueError as e:  # name clashes and the like, in MuJoCo's words
+        raise ModelBuildError(f"attaching robot {robot.name!r} and the tool: {e}") from e
+    for name, kind, site in (
+        ("ft_force", mujoco.mjtSensor.mjSENS_FORCE, tool.ft),
+        ("ft_torque", mujoco.mjtSensor.mjSENS_TORQUE, tool.ft),
+        ("tcp_pos", mujoco.mjtSensor.mjSENS_FRAMEPOS, tool.tcp),
+        ("tcp_quat", mujoco.mjtSensor.mjSENS_FRAMEQUAT, tool.tcp),
+        ("tcp_linvel", mujoco.mjtSensor.mjSENS_FRAMELINVEL, tool.tcp),
+        ("tcp_angvel", mujoco.mjtSensor.mjSENS_FRAMEANGVEL, tool.tcp),
+    ):
+        s = environment.add_sensor()
+        s.name = name
+        s.type = kind
+        s.objtype = mujoco.mjtObj.mjOBJ_SITE
+        s.objname = TOOL_PREFIX + site
+    return environment
+
+
+class SimScene:
+    """One compiled scene (MjModel + MjData) and the ids its users need.
+
+    ``robot_qpos`` / ``robot_dofs`` / ``robot_actuators`` index the controlled joints in
+    the order of ``robot.joints``; ``tool_bodies`` is the range of the tool's bodies (its
+    root and descendants are consecutive in MuJoCo's depth-first order).
     """
 
-    def __init__(self, params: PistonSceneParams | None = None, robot: RobotKind = "iiwa") -> None:
-        self.params = params if params is not None else default_params(robot)
-        self.robot_kind: RobotKind = robot
-        self.xml = scene_xml(self.params, robot)
+    def __init__(
+        self,
+        environment: mujoco.MjSpec,
+        robot: RobotModel,
+        tool: ToolModel,
+        mount: Mount = Mount(),
+        *,
+        control_dt_s: float = CONTROL_DT_S,
+    ) -> None:
+        self.robot_model = robot
+        self.tool_model = tool
+        self.mount = mount
+        self.spec = assemble(environment, robot, tool, mount)
         try:
-            self.model = mujoco.MjModel.from_xml_string(self.xml)
-        except ValueError as exc:  # MuJoCo reports XML/compile errors as ValueError
-            raise ModelBuildError(f"generated MJCF for robot {robot!r} rejected: {exc}") from exc
+            self.model = self.spec.compile()
+        except ValueError as e:  # MuJoCo reports compile errors as ValueError
+            raise ModelBuildError(f"scene with robot {robot.name!r} rejected: {e}") from e
         self.data = mujoco.MjData(self.model)
         m = self.model
-        self.block_body = m.body("block").id
-        self.piston_body = m.body("piston").id
-        self.rod_body = m.body("rod").id
-        self.gripper_body = m.body("gripper").id
-        self.tool_site = m.site("tool").id
-        self.big_end_site = m.site("big_end_bottom").id
-        self.pin_qpos = int(m.jnt_qposadr[m.joint("pin").id])
-        self.pin_dof = int(m.jnt_dofadr[m.joint("pin").id])
-        if not (
-            self.piston_body == self.gripper_body + 1 and self.rod_body == self.gripper_body + 2
-        ):
-            raise ModelBuildError("payload bodies must be gripper, piston, rod in this order")
-        self._v_ext = self.data.cfrc_ext[self.gripper_body : self.gripper_body + 3]
-        self._nominal = np.array(self.params.deck_center_m, dtype=float)
-        self._offset = np.zeros(3)
-        self._yaw = 0.0
+        self.tcp_site = self.site_id(TOOL_PREFIX + tool.tcp)
+        self.ft_site = self.site_id(TOOL_PREFIX + tool.ft)
+        root = self.body_id(TOOL_PREFIX + tool.root)
+        last = root
+        while last + 1 < m.nbody and self._descends(last + 1, root):
+            last += 1
+        self.tool_bodies = range(root, last + 1)
+        self.robot_joints = [self.joint_id(ROBOT_PREFIX + j) for j in robot.joints]
+        self.robot_qpos = np.array([m.jnt_qposadr[j] for j in self.robot_joints])
+        self.robot_dofs = np.array([m.jnt_dofadr[j] for j in self.robot_joints])
+        self.robot_actuators = np.array([self._actuator_of(j) for j in self.robot_joints])
+        self.sensor_adr = {n: int(m.sensor_adr[m.sensor(n).id]) for n in SENSORS}
+        self.control_dt_s = float(control_dt_s)
+        ratio = self.control_dt_s / float(m.opt.timestep)
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise SceneParameterError(
+                "scene",
+                "timestep",
+                f"the physics timestep {m.opt.timestep:g} s must divide the control period "
+                f"{self.control_dt_s:g} s",
+            )
+        self.substeps = round(ratio)
+        """Physics steps per control period."""
         self.reset_truth_stats()
 
-    # --- the block's true pose ---------------------------------------------------------------
-    def set_misalignment(self, offset_m: ArrayLike, yaw_rad: float = 0.0) -> None:
-        """Place the block at nominal + ``offset_m`` (2 or 3 components), turned by ``yaw_rad``."""
-        off = np.asarray(offset_m, dtype=float).ravel()
-        if off.shape not in ((2,), (3,)) or not np.all(np.isfinite(off)):
-            raise SceneParameterError("PistonScene", "offset_m", "needs 2 or 3 finite values")
-        self._offset = np.zeros(3)
-        self._offset[: off.size] = off
-        self._yaw = float(yaw_rad)
-        self.model.body_pos[self.block_body] = self._nominal + self._offset
-        self.model.body_quat[self.block_body] = (
-            math.cos(yaw_rad / 2),
-            0.0,
-            0.0,
-            math.sin(yaw_rad / 2),
+    # --- names ----------------------------------------------------------------------------
+    def _lookup(self, kind: mujoco.mjtObj, name: str, what: str) -> int:
+        i = int(mujoco.mj_name2id(self.model, kind, name))
+        if i < 0:
+            raise SceneParameterError("scene", what, f"no {what} named {name!r}")
+        return i
+
+    def body_id(self, name: str) -> int:
+        return self._lookup(mujoco.mjtObj.mjOBJ_BODY, name, "body")
+
+    def site_id(self, name: str) -> int:
+        return self._lookup(mujoco.mjtObj.mjOBJ_SITE, name, "site")
+
+    def joint_id(self, name: str) -> int:
+        return self._lookup(mujoco.mjtObj.mjOBJ_JOINT, name, "joint")
+
+    def geom_id(self, name: str) -> int:
+        return self._lookup(mujoco.mjtObj.mjOBJ_GEOM, name, "geom")
+
+    def _descends(self, body: int, ancestor: int) -> bool:
+        parent = self.model.body_parentid
+        while body > ancestor:
+            body = int(parent[body])
+        return body == ancestor
+
+    def _actuator_of(self, joint: int) -> int:
+        m = self.model
+        for a in range(m.nu):
+            if (
+                m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
+                and m.actuator_trnid[a, 0] == joint
+            ):
+                return a
+        raise ModelBuildError(
+            f"robot {self.robot_model.name!r}: joint {m.joint(joint).name!r} has no actuator"
         )
-        mujoco.mj_kinematics(self.model, self.data)
 
-    def nominal_target_position(self) -> NDArray[np.float64]:
-        """The cylinder opening centre as the controller believes it (world frame)."""
-        return self._nominal.copy()
+    def geoms_of(self, names: Sequence[str]) -> frozenset[int]:
+        """Geom ids of ``names``: each a body (all its geoms) or, when no body has the
+        name, a geom (a body and its geom often share a name: the body wins)."""
+        out: set[int] = set()
+        m = self.model
+        for name in names:
+            b = int(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name))
+            if b >= 0:
+                out.update(i for i in range(m.ngeom) if m.geom_bodyid[i] == b)
+                continue
+            out.add(self.geom_id(name))
+        return frozenset(out)
 
-    def true_target_position(self) -> NDArray[np.float64]:
-        return self._nominal + self._offset
+    def remove_body(self, name: str) -> int:
+        """Take body ``name`` and its subtree out of the physics now: their geoms stop
+        colliding (and are drawn faint). A disturbance of the world — a surface pulled away,
+        a part falling out — that the controller only learns of through its sensors.
+        Returns the number of geoms removed."""
+        m = self.model
+        root = self.body_id(name)
+        n = 0
+        for g in range(m.ngeom):
+            b = int(m.geom_bodyid[g])
+            while b > 0 and b != root:
+                b = int(m.body_parentid[b])
+            if b == root:
+                m.geom_contype[g] = 0
+                m.geom_conaffinity[g] = 0
+                m.geom_rgba[g, 3] = 0.15
+                n += 1
+        return n
 
-    # --- per-step bookkeeping ----------------------------------------------------------------
+    # --- truth statistics at the control rate ------------------------------------------------
     def reset_truth_stats(self) -> None:
-        self._max_head = 0.0
-        self._max_rod = 0.0
-        self._max_any = 0.0
+        self._max_contact_sq = 0.0
+        lo, hi = self.tool_bodies.start, self.tool_bodies.stop
+        self._v_ext = self.data.cfrc_ext[lo:hi]
 
     def record_step(self) -> None:
-        """Update the force maxima from this step's contact forces (cheap: no contact loop).
+        """Update the largest contact force on the tool since the last reset (cheap: no
+        contact loop). ``cfrc_ext`` holds each body's external (contact) wrench; it is
+        filled because the scene has a force sensor (MuJoCo then runs
+        ``mj_rnePostConstraint``)."""
+        top = self._max_contact_sq
+        for _, _, _, fx, fy, fz in self._v_ext.tolist():
+            f = fx * fx + fy * fy + fz * fz
+            if f > top:
+                top = f
+        self._max_contact_sq = top
 
-        ``cfrc_ext`` holds each body's external (contact) wrench; it is filled because the
-        scene has a force sensor (MuJoCo then runs ``mj_rnePostConstraint``).
-        """
-        # gripper, piston, rod are consecutive bodies (depth-first order): one tolist().
-        (_, _, _, gx, gy, gz), (_, _, _, hx, hy, hz), (_, _, _, rx, ry, rz) = self._v_ext.tolist()
-        h = hx * hx + hy * hy + hz * hz
-        r = rx * rx + ry * ry + rz * rz
-        g = gx * gx + gy * gy + gz * gz
-        if h > self._max_head:
-            self._max_head = h
-        if r > self._max_rod:
-            self._max_rod = r
-        top = max(h, r, g)
-        if top > self._max_any:
-            self._max_any = top
+    @property
+    def max_tool_contact_force_n(self) -> float:
+        """Largest contact force on any tool body since :meth:`reset_truth_stats`, N."""
+        return float(np.sqrt(self._max_contact_sq))
 
-    def _contacts(self) -> tuple[bool, bool, float]:
-        d, m = self.data, self.model
-        head_geom, rod_geoms = m.geom("head").id, (m.geom("rod").id, m.geom("big_end").id)
-        head = rod = False
-        depth = 0.0
-        for i in range(d.ncon):
-            c = d.contact[i]
-            if c.dist > 0.0:
-                continue
-            depth = max(depth, -float(c.dist))
-            pair = (int(c.geom1), int(c.geom2))
-            if head_geom in pair:
-                head = True
-            if rod_geoms[0] in pair or rod_geoms[1] in pair:
-                rod = True
-        return head, rod, depth
-
-    def truth(self) -> Truth:
-        """The true state now (never hand this to the controller)."""
-        d, p = self.data, self.params
-        target = self.true_target_position()
-        head = d.site_xpos[self.tool_site].copy()
-        head_axis = d.site_xmat[self.tool_site].reshape(3, 3)[:, 2]
-        bottom = head - head_axis * (p.head_height_m / 2)
-        be = d.site_xpos[self.big_end_site]
-        ext = d.cfrc_ext
-        head_bore, rod_block, depth = self._contacts()
-        return Truth(
-            time_s=float(d.time),
-            target_position=target,
-            block_offset_m=self._offset.copy(),
-            block_yaw_rad=self._yaw,
-            head_position=head,
-            head_depth_m=float(target[2] - bottom[2]),
-            head_center_depth_m=float(target[2] - head[2]),
-            rod_angle_rad=float(d.qpos[self.pin_qpos]),
-            rod_rate_rad_s=float(d.qvel[self.pin_dof]),
-            big_end_offset_m=np.array(be[:2] - target[:2]),
-            big_end_height_m=float(be[2] - target[2]),
-            head_force_n=float(np.linalg.norm(ext[self.piston_body, 3:])),
-            rod_force_n=float(np.linalg.norm(ext[self.rod_body, 3:])),
-            gripper_force_n=float(np.linalg.norm(ext[self.gripper_body, 3:])),
-            max_head_force_n=math.sqrt(self._max_head),  # maxima are kept squared
-            max_rod_force_n=math.sqrt(self._max_rod),
-            max_contact_force_n=math.sqrt(self._max_any),
-            max_penetration_m=depth,
-            head_bore_contact=head_bore,
-            rod_block_contact=rod_block,
-        )
-
-    def measure_raw_step_rate(self, steps: int = 2000) -> float:
-        """``mj_step`` calls per wall-clock second on a copy of the current state (no
-        controller), the denominator of ``raw_step_ratio``."""
-        d = mujoco.MjData(self.model)
-        mujoco.mj_copyData(d, self.model, self.data)
-        ctrl = self.data.ctrl.copy()
-        d.ctrl[:] = ctrl
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            mujoco.mj_step(self.model, d)
-        return steps / (time.perf_counter() - t0)
+    def tool_contact_force_n(self) -> float:
+        """The largest contact force on a tool body now, N (ground truth)."""
+        ext: NDArray[np.float64] = self._v_ext
+        return max((float(np.linalg.norm(row[3:])) for row in ext), default=0.0)

@@ -1,61 +1,130 @@
-"""Ground truth of the piston insertion: what only the simulator knows.
+"""Ground truth: what only the simulator knows, read to judge a run — never by the controller.
 
-The controller side (tree, MG, robot backend) must never read this; the experiment
-harness uses it to decide success and to plot the error to the TRUE target.
+A :class:`TruthProbe` reads, at a tick, the world poses of named sites and bodies and
+whether named groups of geoms touch (penetrating contacts, MuJoCo ``dist <= 0``).
+
+Example::
+
+    probe = TruthProbe(scene, points={"deck": ("site", "target")},
+                       contacts={"rod_block": (("tool/rod", "tool/big_end"), None)})
+    probe.position("deck"), probe.touching()["rod_block"]
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
 
+import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-INSERTION_SUCCESS_DEPTH_M = 0.020
-"""The paper's success criterion as specified in issue 4: head >= 20 mm below the deck."""
+from motiontree.sim.errors import SceneParameterError
+from motiontree.sim.scene import SimScene
+
+PointKind = str  # "site" or "body"
 
 
-@dataclass(frozen=True)
-class Truth:
-    """One snapshot of the true scene state.
+class TruthProbe:
+    """Reads truth from ``scene``: ``points`` name -> (``"site"``/``"body"``, MuJoCo name),
+    ``contacts`` name -> (geoms or bodies of one side, of the other side or None: anything)."""
 
-    ``head_depth_m`` is how far the piston head's bottom face is below the true deck top
-    (negative while above it); ``head_center_depth_m`` the same for the head centre (the
-    tool point). Forces are magnitudes of the contact forces the block exerts on each part;
-    the ``max_*`` fields are maxima since the last reset.
-    """
+    def __init__(
+        self,
+        scene: SimScene,
+        *,
+        points: Mapping[str, tuple[PointKind, str]] | None = None,
+        contacts: Mapping[str, tuple[Sequence[str], Sequence[str] | None]] | None = None,
+    ) -> None:
+        self.scene = scene
+        self._points: dict[str, tuple[bool, int]] = {}
+        for name, (kind, ref) in (points or {}).items():
+            if kind == "site":
+                self._points[name] = (True, scene.site_id(ref))
+            elif kind == "body":
+                self._points[name] = (False, scene.body_id(ref))
+            else:
+                raise SceneParameterError("truth", name, f"a point is a site or a body, got {kind}")
+        self._contacts = {
+            name: (scene.geoms_of(a), None if b is None else scene.geoms_of(b))
+            for name, (a, b) in (contacts or {}).items()
+        }
+        self._scratch: mujoco.MjData | None = None
 
-    time_s: float
-    target_position: NDArray[np.float64]
-    """True bore opening centre on the deck top, world frame."""
-    block_offset_m: NDArray[np.float64]
-    """True minus nominal block position (the misalignment), world frame."""
-    block_yaw_rad: float
-    head_position: NDArray[np.float64]
-    head_depth_m: float
-    head_center_depth_m: float
-    rod_angle_rad: float
-    """Wrist-pin angle (the pin is along the piston's +y): positive turns the big end
-    towards the piston's −x."""
-    rod_rate_rad_s: float
-    big_end_offset_m: NDArray[np.float64]
-    """Big end bottom centre minus the true bore axis, horizontal (x, y)."""
-    big_end_height_m: float
-    """Big end bottom above the true deck top."""
-    head_force_n: float
-    rod_force_n: float
-    gripper_force_n: float
-    max_head_force_n: float
-    max_rod_force_n: float
-    max_contact_force_n: float
-    max_penetration_m: float
-    """Deepest current contact penetration of any piston part into the block."""
-    head_bore_contact: bool
-    """The piston head touches the block (bore, chamfer or deck)."""
-    rod_block_contact: bool
-    """The rod shaft or big end touches the block."""
+    def position(self, name: str) -> NDArray[np.float64]:
+        """World position of point ``name`` now (a copy)."""
+        is_site, i = self._points[name]
+        d = self.scene.data
+        return np.array(d.site_xpos[i] if is_site else d.xpos[i])
+
+    def quaternion(self, name: str) -> NDArray[np.float64]:
+        """World orientation (w, x, y, z) of point ``name`` now."""
+        is_site, i = self._points[name]
+        d = self.scene.data
+        if not is_site:
+            return np.array(d.xquat[i])
+        q = np.zeros(4)
+        mujoco.mju_mat2Quat(q, d.site_xmat[i])
+        return q
+
+    def touching(self) -> dict[str, bool]:
+        """Per contact probe: do its two sides touch now (a penetrating contact)?"""
+        out = dict.fromkeys(self._contacts, False)
+        if not self._contacts:
+            return out
+        d = self.scene.data
+        for k in range(d.ncon):
+            c = d.contact[k]
+            if c.dist > 0.0:
+                continue
+            g1, g2 = int(c.geom1), int(c.geom2)
+            for name, (a, b) in self._contacts.items():
+                if out[name]:
+                    continue
+                if (g1 in a and (b is None or g2 in b)) or (g2 in a and (b is None or g1 in b)):
+                    out[name] = True
+        return out
+
+    def contact_forces(self) -> dict[str, tuple[bool, float]]:
+        """Per contact probe: (touching now, the summed normal force of its contacts, N).
+
+        Between control periods the data holds the NEXT period's contacts (``mj_step1``
+        ran) but the constraint forces of the previous one, so the forces are solved on a
+        scratch copy of the state (``mj_forward``): the simulation itself is not touched."""
+        out = dict.fromkeys(self._contacts, (False, 0.0))
+        if not self._contacts:
+            return out
+        m = self.scene.model
+        if self._scratch is None:
+            self._scratch = mujoco.MjData(m)
+        d = self._scratch
+        mujoco.mj_copyData(d, m, self.scene.data)
+        mujoco.mj_forward(m, d)
+        f6 = np.zeros(6)
+        for k in range(d.ncon):
+            c = d.contact[k]
+            if c.dist > 0.0:
+                continue
+            g1, g2 = int(c.geom1), int(c.geom2)
+            for name, (a, b) in self._contacts.items():
+                if (g1 in a and (b is None or g2 in b)) or (g2 in a and (b is None or g1 in b)):
+                    mujoco.mj_contactForce(m, d, k, f6)
+                    out[name] = (True, out[name][1] + abs(float(f6[0])))
+        return out
+
+    def max_penetration_m(self) -> float:
+        """Deepest penetration of any contact now, m (0 without contact)."""
+        d = self.scene.data
+        deepest = 0.0
+        for k in range(d.ncon):
+            dist = float(d.contact[k].dist)
+            if dist < 0.0 and -dist > deepest:
+                deepest = -dist
+        return deepest
 
     @property
-    def inserted(self) -> bool:
-        """The success criterion: head >= 20 mm below the deck."""
-        return self.head_depth_m >= INSERTION_SUCCESS_DEPTH_M
+    def points(self) -> tuple[str, ...]:
+        return tuple(self._points)
+
+    @property
+    def contact_names(self) -> tuple[str, ...]:
+        return tuple(self._contacts)

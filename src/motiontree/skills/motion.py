@@ -182,7 +182,11 @@ class GuardedMotion(MotionSkill):
     """Guarded motion (§II): along ``axis`` the spring is off and ``force_n`` (signed, task
     frame: down is negative) drives the tool — k_axis = 0, c_F = force — at most at
     ``speed_m_s`` (v_max) when given. It approaches a surface and then presses on it with
-    that force; pair it with a WaitUntil on the contact force to know when it touched."""
+    that force; pair it with a WaitUntil on the contact force to know when it touched.
+
+    The MG's damping is b = m a_max / (2 v_max) (§II), so in free space the force drives
+    the tool at v_max · |force_n| / F_max, F_max = m a_max / 2: a 20 N approach with
+    ``speed_m_s: 0.05`` on the default platform (F_max 150 N) moves at ~7 mm/s."""
 
     params = (
         ParamSpec("force_n", "float", required=True, description="approach force, N (signed)"),

@@ -6,7 +6,7 @@ import dataclasses
 
 import pytest
 
-from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.runtime import RunSpecError
 from motiontree.tasks.piston.fault_runs import (
     HELD_WITHIN_M,
     RELIEVED_N,
@@ -56,6 +56,6 @@ def test_an_estop_in_the_push_run_is_survived_and_measured_from_the_simulator() 
 
 
 def test_an_unknown_kind_names_the_field() -> None:
-    with pytest.raises(ExperimentSpecError) as e:
+    with pytest.raises(RunSpecError) as e:
         run_piston_fault("meteor")
     assert e.value.field == "fault"

@@ -10,25 +10,19 @@ from typing import Any
 import pytest
 
 from motiontree.motion import MotionConfig, superpose
+from motiontree.runtime import HOLD_AFTER_STOP_S, Run, RunSpec, RunSpecError
 from motiontree.safety import TreeLink
-from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.experiment import HOLD_AFTER_STOP_S, Trial, TrialSpec
-from motiontree.tasks.piston.faults import (
-    EXTRA_PUSH_N,
-    PISTON_FAULTS,
-    FaultySink,
-    LinkLostError,
-    check_fault,
-)
-from motiontree.tasks.piston.limits import DEBOUNCE_PERIODS
+from motiontree.safety.faults import EXTRA_PUSH_N, FAULTS, FaultySink, LinkLostError, check_fault
 
+DEBOUNCE_PERIODS = 10
+"""The piston task's force_limit_samples (task.yaml, safety)."""
 FAULT_AT_S = 2.2
 """Mid-push: in this run (A, 2.5 mm at 30°, seed 0) the head lands on the deck at ~1.75 s
 and presses ~78 N from ~2.1 s on; it cannot enter (A has no Shake)."""
-PUSH_SPEC = TrialSpec(
-    experiment="A",
-    misalignment_mm=2.5,
-    direction_deg=30.0,
+PUSH_SPEC = RunSpec(
+    task="piston",
+    variant="A",
+    params={"misalignment_mm": 2.5, "direction_deg": 30.0},
     seed=0,
     robot="gantry",
     time_limit_s=4.0,
@@ -49,38 +43,35 @@ def _quiet_safety_log() -> Iterator[None]:
     logger.setLevel(level)
 
 
-@pytest.mark.parametrize("kind", list(PISTON_FAULTS))
+@pytest.mark.parametrize("kind", list(FAULTS))
 def test_a_fault_mid_push_stops_the_run_with_its_kind_and_relieves_the_push(kind: str) -> None:
-    pytest.importorskip("mujoco")
     from dataclasses import replace
 
-    trial = Trial(replace(PUSH_SPEC, fault=kind, fault_at_s=FAULT_AT_S))
-    r = trial.run(raw_replay=False)
-    assert r.outcome == f"stopped({PISTON_FAULTS[kind]})"
+    run = Run(replace(PUSH_SPEC, fault=kind, fault_at_s=FAULT_AT_S))
+    r = run.run()
+    assert r.outcome == f"stopped({FAULTS[kind]})" and r.ended == "safety_stop"
     first = r.safety_events[0]
-    assert first["kind"] == PISTON_FAULTS[kind] and first["cause"]
-    assert 0.0 <= first["t_s"] - FAULT_AT_S <= DETECT_WITHIN_S.get(kind, 0.0025)
-    assert trial.stop_t_s is not None
-    assert r.sim_time_s == pytest.approx(trial.stop_t_s + HOLD_AFTER_STOP_S, abs=1e-6)
-    assert not r.success  # physics says: still on the deck
+    assert first["kind"] == FAULTS[kind] and first["cause"]
+    bound = DETECT_WITHIN_S.get(kind, 0.0025 if kind != "tree_death" else 0.0525)
+    assert 0.0 <= first["t_s"] - FAULT_AT_S <= bound
+    assert run.stop_t_s is not None
+    assert r.sim_time_s == pytest.approx(run.stop_t_s + HOLD_AFTER_STOP_S, abs=1e-6)
+    assert not r.success and r.failure_mode == "safety_stop"  # physics: still on the deck
     # the safe hold: the 80 N (or 145 N) push has decayed by the end (simulator truth)
-    t = trial.scene.truth()
-    assert max(t.head_force_n, t.rod_force_n, t.gripper_force_n) < RELIEVED_N
+    assert run.scene.tool_contact_force_n() < RELIEVED_N
 
 
 def test_force_spike_is_stopped_by_the_debounced_force_limit_not_by_an_impact() -> None:
-    pytest.importorskip("mujoco")
     from dataclasses import replace
 
-    r = Trial(replace(PUSH_SPEC, fault="force_spike", fault_at_s=FAULT_AT_S)).run(raw_replay=False)
+    r = Run(replace(PUSH_SPEC, fault="force_spike", fault_at_s=FAULT_AT_S)).run()
     assert r.outcome == "stopped(force_limit)"
     assert r.max_over_force_periods == DEBOUNCE_PERIODS  # it took the whole window
     assert "periods" in r.safety_events[0]["cause"]
 
 
 def test_without_a_fault_the_touchdown_impacts_ride_through() -> None:
-    pytest.importorskip("mujoco")
-    r = Trial(PUSH_SPEC).run(raw_replay=False)
+    r = Run(PUSH_SPEC).run()
     assert r.outcome == "ok" and r.safety_events == []
     assert r.max_force_n > 300.0  # the impact spikes were there ...
     assert r.max_over_force_periods < DEBOUNCE_PERIODS  # ... and shorter than the window
@@ -127,7 +118,9 @@ def test_faulty_sink_force_spike_adds_the_extra_push_and_keeps_the_rest() -> Non
 )
 def test_bad_fault_specs_are_typed_errors(kind: str, at_s: float, field: str, needle: str) -> None:
     assert check_fault(kind, at_s) is not None
-    with pytest.raises(ExperimentSpecError) as e:
-        TrialSpec(fault=kind, fault_at_s=at_s).validate()
+    from dataclasses import replace
+
+    with pytest.raises(RunSpecError) as e:
+        Run(replace(PUSH_SPEC, fault=kind, fault_at_s=at_s))
     assert e.value.field == field and needle in e.value.reason
     assert check_fault(None, float("nan")) is None  # no fault: the time is not used

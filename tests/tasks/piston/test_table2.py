@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from motiontree.tasks.piston.errors import ExperimentSpecError
+from motiontree.runtime import RunSpecError
+from motiontree.sim.errors import SceneParameterError
 from motiontree.tasks.piston.table2 import BINS_MM, Table2, bin_of, run_table2, trial_specs
 from motiontree.tree import TreeDefinitionError
 
@@ -12,13 +13,18 @@ from motiontree.tree import TreeDefinitionError
 def test_a_b_c_see_identical_situations_and_magnitudes_fall_in_their_bin() -> None:
     specs = trial_specs(trials=5, seed=3)
     assert len(specs) == 3 * 3 * 5
-    by_exp = {e: [s for s in specs if s.experiment == e] for e in "ABC"}
-    key = [(s.misalignment_mm, s.direction_deg, s.seed) for s in by_exp["A"]]
-    assert key == [(s.misalignment_mm, s.direction_deg, s.seed) for s in by_exp["B"]]
-    assert key == [(s.misalignment_mm, s.direction_deg, s.seed) for s in by_exp["C"]]
+    by_exp = {e: [s for s in specs if s.variant == e] for e in "ABC"}
+    key = [(s.params["misalignment_mm"], s.params["direction_deg"], s.seed) for s in by_exp["A"]]
+    assert key == [
+        (s.params["misalignment_mm"], s.params["direction_deg"], s.seed) for s in by_exp["B"]
+    ]
+    assert key == [
+        (s.params["misalignment_mm"], s.params["direction_deg"], s.seed) for s in by_exp["C"]
+    ]
     for i, (name, lo, hi) in enumerate(BINS_MM):
         cell = by_exp["A"][5 * i : 5 * i + 5]
-        assert all(lo <= s.misalignment_mm < hi and bin_of(s.misalignment_mm) == name for s in cell)
+        mm = [s.params["misalignment_mm"] for s in cell]
+        assert all(lo <= m < hi and bin_of(m) == name for m in mm)
     assert len({s.seed for s in by_exp["A"]}) == 15  # start poses differ per trial
     assert trial_specs(trials=5, seed=3) == specs  # same seed, same grid
     assert trial_specs(trials=5, seed=4) != specs
@@ -26,9 +32,9 @@ def test_a_b_c_see_identical_situations_and_magnitudes_fall_in_their_bin() -> No
 
 def test_bins_and_counts_are_checked() -> None:
     assert bin_of(0.0) == "0-1" and bin_of(1.0) == "1-2" and bin_of(5.0) == "2-5"
-    with pytest.raises(ExperimentSpecError):
+    with pytest.raises(RunSpecError):
         bin_of(5.5)
-    with pytest.raises(ExperimentSpecError, match="trials"):
+    with pytest.raises(RunSpecError, match="must be >= 1"):
         trial_specs(trials=0)
 
 
@@ -62,8 +68,8 @@ def test_safety_stops_are_counted_under_the_table() -> None:
     ("overrides", "error", "needle"),
     [
         ({"tree_params": {"bogus": 1}}, TreeDefinitionError, "unknown tree param 'bogus'"),
-        ({"tree_params": {"force_threshold_n": "x"}}, TreeDefinitionError, "is not a float"),
-        ({"scene": {"bogus_m": 1.0}}, ExperimentSpecError, "unknown scene parameter"),
+        ({"tree_params": {"force_threshold_n": "x"}}, TreeDefinitionError, "expected float"),
+        ({"scene": {"bogus_m": 1.0}}, SceneParameterError, "unknown scene parameter"),
     ],
 )
 def test_a_bad_override_fails_before_the_pool_with_its_own_error(

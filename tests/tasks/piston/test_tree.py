@@ -11,21 +11,19 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motiontree.motion import Platform, check_config
-from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.tree import INSERT_TREE_PATH, load_insert_tree
-from motiontree.tasks.piston.world import InsertGeometry, TaskWorld
+from motiontree.runtime import Run, RunSpec
+from motiontree.runtime.run import RunSpecError
 from motiontree.tree import Status, TreeDefinitionError
 
-from .helpers import TARGET, insert_tree, place, sources
+from .helpers import TASK, insert_tree, place, sources
 
 
 def test_experiments_keep_one_two_three_branches_of_one_file() -> None:
-    tw = TaskWorld(InsertGeometry(), TARGET)
     branches = {}
     for exp in "ABC":
-        tree = load_insert_tree(exp, world=tw.world)
+        tree, _, _ = insert_tree(exp)
         branches[exp] = [p for p in tree.paths() if p.count("/") == 2]
-        assert tree.file == str(INSERT_TREE_PATH)
+        assert tree.file == str(TASK.tree.file)
     assert branches["A"] == ["Insert/Config/Branch1"]
     assert branches["B"] == ["Insert/Config/Branch1", "Insert/Config/Branch2"]
     assert branches["C"] == [
@@ -36,33 +34,34 @@ def test_experiments_keep_one_two_three_branches_of_one_file() -> None:
 
 
 def test_bad_experiment_and_unknown_param_are_typed_errors() -> None:
-    with pytest.raises(ExperimentSpecError, match="experiment"):
-        load_insert_tree("D")
+    with pytest.raises(RunSpecError) as info:
+        Run(RunSpec(task="piston", variant="D"))
+    assert info.value.field == "experiment" and "'A', 'B', 'C'" in info.value.reason
     with pytest.raises(TreeDefinitionError) as e:
-        load_insert_tree("A", params={"force_treshold_n": 5.0})
+        insert_tree("A", force_treshold_n=5.0)
     assert e.value.field == "params.force_treshold_n"
 
 
 def test_align_until_the_gripper_is_within_the_opening_then_push() -> None:
-    tree, tw, sink = insert_tree("A")
-    place(tw, 0.0013, 0.0, 0.2)  # 1.3 mm off on x: outside the 1.2 mm opening tolerance
+    tree, world, sink = insert_tree("A")
+    place(world, 0.0013, 0.0, 0.2)  # 1.3 mm off on x: outside the 1.2 mm opening tolerance
     tree.tick(0.0)
     assert sources(sink) == ["Align"]
-    place(tw, 0.0011, -0.0011, 0.2)  # inside on x and on y
+    place(world, 0.0011, -0.0011, 0.2)  # inside on x and on y
     tree.tick(0.05)
     assert sources(sink) == ["Push"]
     assert sink.last.config.c_F[2] == -80.0 and sink.last.config.k[2] == 0.0
     # pre-conditions are checked at activation only: Push keeps running when pushed aside
-    place(tw, 0.003, 0.0, 0.1)
+    place(world, 0.003, 0.0, 0.1)
     tree.tick(0.1)
     assert sources(sink) == ["Push"]
 
 
 def test_done_preempts_push_at_depth() -> None:
-    tree, tw, sink = insert_tree("A")
-    place(tw, 0.0, 0.0, 0.2)
+    tree, world, sink = insert_tree("A")
+    place(world, 0.0, 0.0, 0.2)
     tree.tick(0.0)
-    place(tw, 0.0, 0.0, -0.001)  # head centre below the estimated deck: inserted
+    place(world, 0.0, 0.0, -0.001)  # head centre below the estimated deck: inserted
     tree.tick(0.05)
     assert sources(sink) == ["Done"]
     assert tree.node("Insert/Config/Branch1/Push").status is Status.IDLE  # preempted
@@ -70,10 +69,10 @@ def test_done_preempts_push_at_depth() -> None:
 
 
 def test_shake_joins_push_near_the_deck_under_force_and_stays() -> None:
-    tree, tw, sink = insert_tree("B")
-    place(tw, 0.0, 0.0, 0.2)
+    tree, world, sink = insert_tree("B")
+    place(world, 0.0, 0.0, 0.2)
     tree.tick(0.0)
-    place(tw, 0.0, 0.0, 0.025, force_n=80.0)  # head resting on the deck
+    place(world, 0.0, 0.0, 0.025, force_n=80.0)  # head resting on the deck
     tree.tick(0.05)
     assert sources(sink) == ["Push", "Shake"]
     terms = sink.last.config.force_excitation
@@ -82,25 +81,25 @@ def test_shake_joins_push_near_the_deck_under_force_and_stays() -> None:
         (2, 10.0, 2.0),
     ]
     assert terms[1].phase_rad - terms[0].phase_rad == pytest.approx(1.5707963267948966)
-    place(tw, 0.0, 0.0, 0.01, force_n=2.0)  # force gone: Shake was activated, keeps running
+    place(world, 0.0, 0.0, 0.01, force_n=2.0)  # force gone: Shake was activated, keeps running
     tree.tick(0.1)
     assert sources(sink) == ["Push", "Shake"]
 
 
 def test_shake_not_far_above_and_check_collision_not_near() -> None:
-    tree, tw, sink = insert_tree("C")
-    place(tw, 0.0, 0.0, 0.2)
+    tree, world, sink = insert_tree("C")
+    place(world, 0.0, 0.0, 0.2)
     tree.tick(0.0)
-    place(tw, 0.0, 0.0, 0.06, force_n=50.0)  # between 4 and 8 cm: neither branch
+    place(world, 0.0, 0.0, 0.06, force_n=50.0)  # between 4 and 8 cm: neither branch
     tree.tick(0.05)
     assert sources(sink) == ["Push"]
 
 
 def test_check_collision_lifts_for_the_wait_then_lets_push_resume() -> None:
-    tree, tw, sink = insert_tree("C", wait_s=1.0)
-    place(tw, 0.0, 0.0, 0.2)
+    tree, world, sink = insert_tree("C", wait_s=1.0)
+    place(world, 0.0, 0.0, 0.2)
     tree.tick(0.0)
-    place(tw, 0.0, 0.0, 0.15, force_n=30.0)  # rod on the deck, head 15 cm up
+    place(world, 0.0, 0.0, 0.15, force_n=30.0)  # rod on the deck, head 15 cm up
     tree.tick(0.05)
     assert sources(sink) == ["Push", "Lift"]
     cfg = sink.last.config
@@ -111,7 +110,7 @@ def test_check_collision_lifts_for_the_wait_then_lets_push_resume() -> None:
     t = 0.05
     while t < 1.0:  # force gone while lifting: CheckCollision keeps running (§III-B)
         t = round(t + 0.05, 10)
-        place(tw, 0.0, 0.0, 0.2, force_n=0.0)
+        place(world, 0.0, 0.0, 0.2, force_n=0.0)
         tree.tick(t)
         assert "Lift" in sources(sink)
     cc = tree.node("Insert/Config/Branch3/CheckCollision")
@@ -141,10 +140,10 @@ def test_check_collision_lifts_for_the_wait_then_lets_push_resume() -> None:
 def test_every_tick_publishes_one_config_that_passes_the_safety_check(
     states: list[tuple[float, float, float, float]],
 ) -> None:
-    tree, tw, sink = insert_tree("C", wait_s=0.5)
+    tree, world, sink = insert_tree("C", wait_s=0.5)
     platform = Platform()
     for k, (dx, dy, dz, f) in enumerate(states):
-        place(tw, dx, dy, dz, force_n=f)
+        place(world, dx, dy, dz, force_n=f)
         assert tree.tick(0.05 * k) is Status.RUNNING  # Insert never finishes by itself
         assert len(sink.published) == k + 1
         issues = check_config(sink.last.config, platform)

@@ -2,7 +2,7 @@
 
 The run is experiment A at 2.5 mm (30°, seed 0): the head lands on the deck at ~1.75 s and
 presses the full 80 N push from ~2.1 s on, unable to enter; each fault of
-:data:`~motiontree.tasks.piston.faults.PISTON_FAULTS` is injected at 2.2 s, mid-push. The
+:data:`~motiontree.safety.faults.FAULTS` is injected at 2.2 s, mid-push. The
 result says whether the supervisor stopped with the right kind, how fast, and — from the
 simulator's truth, which the controller never sees — whether the push was relieved and the
 tool at rest at the end of the hold. ``motiontree faults --piston`` prints one line each.
@@ -23,22 +23,29 @@ from typing import Final
 
 import numpy as np
 
-from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.experiment import Trial, TrialSpec
-from motiontree.tasks.piston.faults import PISTON_FAULTS
+from motiontree.runtime import Run, RunSpec
+from motiontree.runtime.run import RunSpecError
+from motiontree.safety.faults import FAULTS
 
 FAULT_AT_S: Final = 2.2
-PUSH_RUN: Final = TrialSpec(
-    experiment="A", misalignment_mm=2.5, direction_deg=30.0, seed=0, time_limit_s=4.0
+PUSH_RUN: Final = RunSpec(
+    task="piston",
+    variant="A",
+    params={"misalignment_mm": 2.5, "direction_deg": 30.0},
+    seed=0,
+    time_limit_s=4.0,
 )
 DETECT_WITHIN_S: Final[dict[str, float]] = {
     "tree_stall": 0.30,
     "force_spike": 0.10,
     "dropout": 0.02,
+    "tree_death": 0.0525,
 }
 """Detection bounds: the watchdog's 0.2 s deadline after the last completed tick; the mis-set
-push must first build up past 120 N, then the 10 ms debounce; the 10 ms stale deadline.
-Every other fault: 2.5 ms (caught in the first or second control period)."""
+push must first build up past 120 N, then the 10 ms debounce; the 10 ms stale deadline; the
+tree dies in its first tick at or after the fault time (ticks come every 50 ms), and the
+dead thread is seen in the next control period. Every other fault: 2.5 ms (caught in the
+first or second control period)."""
 DEFAULT_DETECT_S: Final = 0.0025
 RELIEVED_N: Final = 10.0
 """At the end of the hold the true contact force must be below this (the 80 N push gone)."""
@@ -91,25 +98,24 @@ def run_piston_fault(
     kind: str, *, robot: str = "gantry", fault_at_s: float = FAULT_AT_S
 ) -> PistonFaultResult:
     """Inject ``kind`` into the piston push run on ``robot`` and measure it (module doc)."""
-    if kind not in PISTON_FAULTS:
-        raise ExperimentSpecError("fault", f"unknown {kind!r}; known: {', '.join(PISTON_FAULTS)}")
+    if kind not in FAULTS:
+        raise RunSpecError(f"unknown {kind!r}; known: {', '.join(FAULTS)}", field="fault")
     from dataclasses import replace
 
     spec = replace(PUSH_RUN, robot=robot, fault=kind, fault_at_s=fault_at_s)
-    trial = Trial(spec)
+    run = Run(spec)
     logger = logging.getLogger("motiontree.safety")
     level = logger.level
     logger.setLevel(logging.CRITICAL)  # the result line says it
     try:
-        r = trial.run(raw_replay=False)
+        r = run.run()
     finally:
         logger.setLevel(level)
-    expected = PISTON_FAULTS[kind]
+    expected = FAULTS[kind]
     events = [e for e in r.safety_events if e["kind"] == expected]
     first_t = r.safety_events[0]["t_s"] if r.safety_events else math.inf
-    truth = trial.scene.truth()
-    end = trial.sim_robot.state()
-    anchor = trial.supervisor.hold_anchor
+    end = run.sim_robot.state()
+    anchor = run.supervisor.hold_anchor
     drift = float(np.linalg.norm(end.position - np.asarray(anchor))) if anchor else math.inf
     return PistonFaultResult(
         kind=kind,
@@ -120,7 +126,7 @@ def run_piston_fault(
         cause=str(events[0]["cause"]) if events else "",
         detect_delay_s=first_t - fault_at_s,
         detect_bound_s=DETECT_WITHIN_S.get(kind, DEFAULT_DETECT_S),
-        final_force_n=max(truth.head_force_n, truth.rod_force_n, truth.gripper_force_n),
+        final_force_n=run.scene.tool_contact_force_n(),
         final_speed_m_per_s=float(np.linalg.norm(end.linear_velocity)),
         drift_m=drift,
     )

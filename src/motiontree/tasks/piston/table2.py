@@ -1,9 +1,10 @@
 """Table II of the paper: success rate per experiment (A, B, C) and misalignment bin.
 
-Every cell runs ``trials`` seeded trials. Trial ``i`` of a bin has the same misalignment
-(magnitude uniform in the bin, direction uniform) and the same start pose in A, B and C, so
-the three experiments are compared on identical situations; only the tree differs. The
-grid runs in a process pool (each trial builds its own MuJoCo model).
+Every cell runs ``trials`` seeded runs of the piston task (:mod:`motiontree.runtime`).
+Trial ``i`` of a bin has the same misalignment (magnitude uniform in the bin, direction
+uniform) and the same start pose in A, B and C, so the three experiments are compared on
+identical situations; only the tree differs. The grid runs in a process pool (each run
+builds its own MuJoCo model).
 
 Example::
 
@@ -21,9 +22,10 @@ from typing import Any
 
 import numpy as np
 
-from motiontree.tasks.piston.errors import ExperimentSpecError
-from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
-from motiontree.tasks.piston.tree import EXPERIMENTS
+from motiontree.runtime import Run, RunSpec
+from motiontree.runtime.run import RunSpecError
+
+EXPERIMENTS = ("A", "B", "C")
 
 BINS_MM: tuple[tuple[str, float, float], ...] = (
     ("0-1", 0.0, 1.0),
@@ -47,11 +49,11 @@ def trial_specs(
     experiments: Sequence[str] = EXPERIMENTS,
     tree_params: Mapping[str, Any] | None = None,
     scene: Mapping[str, Any] | None = None,
-) -> list[TrialSpec]:
-    """The grid's trial specs, experiment-major, in a fixed order."""
+) -> list[RunSpec]:
+    """The grid's run specs, experiment-major, in a fixed order."""
     if trials < 1:
-        raise ExperimentSpecError("trials", f"must be >= 1, got {trials}")
-    specs: list[TrialSpec] = []
+        raise RunSpecError(f"must be >= 1, got {trials}", field="trials")
+    specs: list[RunSpec] = []
     for exp in experiments:
         for b, (_, lo, hi) in enumerate(BINS_MM):
             for i in range(trials):
@@ -61,10 +63,10 @@ def trial_specs(
                 direction = float(rng.uniform(0.0, 360.0))
                 start_seed = int(rng.integers(0, 2**31 - 1))
                 specs.append(
-                    TrialSpec(
-                        experiment=exp,
-                        misalignment_mm=magnitude,
-                        direction_deg=direction,
+                    RunSpec(
+                        task="piston",
+                        variant=exp,
+                        params={"misalignment_mm": magnitude, "direction_deg": direction},
                         seed=start_seed,
                         robot=robot,
                         time_limit_s=time_limit_s,
@@ -79,7 +81,7 @@ def bin_of(misalignment_mm: float) -> str:
     for name, lo, hi in BINS_MM:
         if lo <= misalignment_mm < hi or (hi == BINS_MM[-1][2] and misalignment_mm == hi):
             return name
-    raise ExperimentSpecError("misalignment_mm", f"{misalignment_mm} mm is in no bin")
+    raise RunSpecError(f"{misalignment_mm} mm is in no bin", field="misalignment_mm")
 
 
 @dataclass
@@ -128,20 +130,19 @@ class Table2:
         return "\n".join(rows)
 
 
-def _check_overrides(specs: Sequence[TrialSpec]) -> None:
-    """Build (not run) the first trial of each experiment here, so a bad tree param or
-    scene override raises its own error in this process before any worker starts: an
-    exception raised in a worker does not always survive the trip back (its message
-    re-wrapped, or ``BrokenProcessPool``). About 10 ms per experiment."""
-    seen: set[str] = set()
+def _check_overrides(specs: Sequence[RunSpec]) -> None:
+    """Build (not run) the first run of each experiment here, so a bad tree param or
+    scene override raises its own error in this process before any worker starts. About
+    10 ms per experiment."""
+    seen: set[str | None] = set()
     for spec in specs:
-        if spec.experiment not in seen:
-            seen.add(spec.experiment)
-            Trial(spec)
+        if spec.variant not in seen:
+            seen.add(spec.variant)
+            Run(spec)
 
 
-def _run_summary(spec: TrialSpec) -> dict[str, Any]:
-    return run_trial(spec, raw_replay=False).summary()
+def _run_summary(spec: RunSpec) -> dict[str, Any]:
+    return Run(spec).run().summary()
 
 
 def run_table2(
@@ -159,7 +160,7 @@ def run_table2(
     import time
 
     if workers < 1:
-        raise ExperimentSpecError("workers", f"must be >= 1, got {workers}")
+        raise RunSpecError(f"must be >= 1, got {workers}", field="workers")
     specs = trial_specs(
         trials=trials,
         robot=robot,
@@ -181,8 +182,8 @@ def run_table2(
     wall = time.perf_counter() - t0
     counts: dict[str, dict[str, tuple[int, int]]] = {}
     for spec, res in zip(specs, results, strict=True):
-        cell = counts.setdefault(spec.experiment, {b: (0, 0) for b, _, _ in BINS_MM})
-        b = bin_of(spec.misalignment_mm)
+        cell = counts.setdefault(str(spec.variant), {b: (0, 0) for b, _, _ in BINS_MM})
+        b = bin_of(spec.params["misalignment_mm"])
         ok, n = cell[b]
         cell[b] = (ok + int(bool(res["success"])), n + 1)
     rates = {
