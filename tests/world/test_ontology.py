@@ -1,4 +1,4 @@
-"""Ontology: reflexive, transitive subclass checks from a precomputed closure."""
+"""Ontology: reflexive, transitive subclass checks from a closure cached per class."""
 
 from __future__ import annotations
 
@@ -88,3 +88,26 @@ def test_closure_equals_reachability(pairs: list[tuple[str, str]]) -> None:
                     stack.append(p)
         for b in o.classes():
             assert o.is_subclass(a, b) == (b in seen)
+
+
+def test_the_root_takes_no_parent_from_edges_either() -> None:
+    # Thing above Gripper above Thing would make every class a Gripper
+    with pytest.raises(OntologyError, match="root class cannot be a subclass") as info:
+        ontology_from_edges([("Gripper", "Thing"), ("Thing", "Gripper")])
+    assert info.value.class_name == "Thing"
+    assert ontology_from_edges([("Thing", None), ("A", None)]).classes() == ["A", "Thing"]
+
+
+@given(st.permutations([(f"C{i}", f"C{i - 1}" if i else None) for i in range(40)]))
+def test_edges_in_any_order_give_the_same_ontology(edges: list[tuple[str, str | None]]) -> None:
+    chain = ontology_from_edges(sorted(edges, key=lambda e: int(e[0][1:])))
+    assert ontology_from_edges(edges) == chain
+
+
+def test_a_chain_deeper_than_the_recursion_limit_answers() -> None:
+    # a 10,000-class chain is a valid file (issue 11); the closure walk must not recurse
+    depth = 10_000
+    onto = ontology_from_edges([(f"C{i}", f"C{i - 1}" if i else None) for i in range(depth)])
+    assert onto.is_subclass(f"C{depth - 1}", "C0")
+    assert not onto.is_subclass("C0", f"C{depth - 1}")
+    assert len(onto.ancestors(f"C{depth - 1}")) == depth + 1  # itself, the chain, Thing

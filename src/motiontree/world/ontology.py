@@ -1,9 +1,9 @@
 """Type hierarchy of world objects (the paper's ontology, §III-A.2).
 
 The ontology answers one question in the hot path: "is type ``t`` a kind of ``ancestor``?"
-(``isType(x, Workpiece)`` holds for a ``Piston``). The answer comes from a precomputed
-closure dict, so conditions never touch rdflib while the tree ticks; Turtle I/O lives in
-:mod:`motiontree.world.turtle`.
+(``isType(x, Workpiece)`` holds for a ``Piston``). The answer comes from a closure cached
+per class on its first query, so conditions never touch rdflib while the tree ticks;
+Turtle I/O lives in :mod:`motiontree.world.turtle`.
 """
 
 from __future__ import annotations
@@ -31,8 +31,9 @@ class Ontology:
 
     def __init__(self) -> None:
         self._parents: dict[str, set[str]] = {ROOT_CLASS: set()}
-        # name -> every ancestor including itself; rebuilt lazily after edits.
-        self._closure: dict[str, frozenset[str]] | None = None
+        # name -> every ancestor including itself, filled per class on its first query:
+        # the whole closure of a 10,000-class chain would hold 50 million names
+        self._closure: dict[str, frozenset[str]] = {}
 
     def add_class(self, name: str, parent: str | None = None) -> None:
         """Declare ``name`` as a subclass of ``parent`` (``Thing`` when ``None``)."""
@@ -48,7 +49,7 @@ class Ontology:
                 f"making it a subclass of {parent!r} creates a cycle", class_name=name
             )
         self._parents.setdefault(name, set()).add(parent)
-        self._closure = None
+        self._closure.clear()
 
     def has_class(self, name: str) -> bool:
         """Whether ``name`` is a declared class."""
@@ -66,7 +67,9 @@ class Ontology:
     def ancestors(self, name: str) -> frozenset[str]:
         """``name`` and every class it is (transitively) a subclass of."""
         self._require(name)
-        return self._get_closure()[name]
+        got = self._ancestors(name)
+        assert got is not None  # _require: a known class
+        return got
 
     def is_subclass(self, t: str, ancestor: str) -> bool:
         """Whether ``t`` is ``ancestor`` or a transitive subclass of it (reflexive).
@@ -77,7 +80,7 @@ class Ontology:
         """
         if t == ancestor:
             return True
-        anc = self._get_closure().get(t)
+        anc = self._ancestors(t)
         return anc is not None and ancestor in anc
 
     def edges(self) -> list[tuple[str, str]]:
@@ -96,50 +99,67 @@ class Ontology:
         if name not in self._parents:
             raise OntologyError("unknown class", class_name=name)
 
-    def _get_closure(self) -> dict[str, frozenset[str]]:
-        if self._closure is None:
-            closure: dict[str, frozenset[str]] = {}
-
-            def visit(n: str) -> frozenset[str]:
-                got = closure.get(n)
-                if got is None:
-                    acc = {n}
-                    for p in self._parents[n]:
-                        acc |= visit(p)
-                    got = closure[n] = frozenset(acc)
-                return got
-
-            for n in self._parents:
-                visit(n)
-            self._closure = closure
-        return self._closure
+    def _ancestors(self, name: str) -> frozenset[str] | None:
+        got = self._closure.get(name)
+        if got is None:
+            if name not in self._parents:
+                return None
+            # an iterative walk: a chain deeper than Python's recursion limit is a valid file
+            seen = {name}
+            stack = [name]
+            while stack:
+                for p in self._parents[stack.pop()]:
+                    if p not in seen:
+                        seen.add(p)
+                        stack.append(p)
+            got = self._closure[name] = frozenset(seen)
+        return got
 
 
 def ontology_from_edges(edges: Iterable[tuple[str, str | None]]) -> Ontology:
-    """Build an ontology from ``(class, parent)`` pairs given in any order."""
-    pending: list[tuple[str, str | None]] = list(edges)
-    onto = Ontology()
-    while pending:
-        rest: list[tuple[str, str | None]] = []
-        progressed = False
-        for name, parent in pending:
-            if parent is None or parent in onto:
-                if name != ROOT_CLASS:
-                    onto.add_class(name, parent)
-                progressed = True
-            else:
-                rest.append((name, parent))
-        if not progressed:
-            waiting = {name for name, _ in rest}
-            dangling = [(name, parent) for name, parent in rest if parent not in waiting]
-            if dangling:
-                name, parent = dangling[0]
-                raise OntologyError(f"parent {parent!r} is never declared", class_name=name)
-            # every parent is itself waiting for its own parent: the edges form a cycle
+    """Build an ontology from ``(class, parent)`` pairs given in any order.
+
+    Linear in the number of edges (Kahn's topological sort); a parent never declared,
+    the root given a parent, or a cycle is an :class:`OntologyError` naming a class.
+    """
+    order: list[str] = []
+    parents: dict[str, set[str]] = {}
+    for name, parent in edges:
+        if name == ROOT_CLASS:
+            if parent is None:
+                continue  # "Thing is a class": true, nothing to add
             raise OntologyError(
-                f"subclass edges form a cycle among {sorted(waiting)}", class_name=rest[0][0]
+                f"the root class cannot be a subclass of {parent!r}", class_name=name
             )
-        pending = rest
+        if not isinstance(name, str) or not name:
+            raise OntologyError("class name must be a non-empty string", class_name=str(name))
+        if name not in parents:
+            parents[name] = set()
+            order.append(name)
+        parents[name].add(ROOT_CLASS if parent is None else parent)
+    for name in order:
+        for parent in sorted(parents[name]):
+            if parent != ROOT_CLASS and parent not in parents:
+                raise OntologyError(f"parent {parent!r} is never declared", class_name=name)
+    children: dict[str, list[str]] = {}
+    waiting = {name: len(ps) for name, ps in parents.items()}
+    for name in order:
+        for parent in parents[name]:
+            children.setdefault(parent, []).append(name)
+    ready = [ROOT_CLASS]
+    placed = 0
+    while ready:
+        for child in children.get(ready.pop(), ()):
+            waiting[child] -= 1
+            if waiting[child] == 0:
+                ready.append(child)
+                placed += 1
+    if placed < len(order):
+        # what is left waits on itself: a cycle (and every class below it)
+        left = [name for name in order if waiting[name] > 0]
+        raise OntologyError(f"subclass edges form a cycle among {sorted(left)}", class_name=left[0])
+    onto = Ontology()
+    onto._parents.update(parents)  # acyclic and complete: checked above
     return onto
 
 
