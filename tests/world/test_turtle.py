@@ -168,3 +168,52 @@ def test_foreign_ontology_with_restrictions_and_owl_thing() -> None:
     assert onto.is_subclass("Piston", "Workpiece") and onto.is_subclass("Rod", "Thing")
     with pytest.raises(TurtleFormatError, match="no class"):
         ontology_from_turtle(PREFIXES)
+
+
+def individual(i: int, extra: str = "") -> str:
+    return f"mt:T-{i} a owl:NamedIndividual, mt:T ; rdfs:label 'o{i}' ; mt:objectId {i}{extra} .\n"
+
+
+def test_a_deep_contain_chain_loads_parents_first() -> None:
+    # objects listed child-first; each contains the next: 3,000 levels, one pass
+    n = 3000
+    body = "".join(
+        individual(i, f" ; mt:contain mt:T-{i + 1}" if i + 1 < n else "")
+        for i in reversed(range(n))
+    )
+    wm = scene_from_turtle(PREFIXES + body)
+    assert wm.parent(n - 1) == n - 2 and wm.parent(0) is None
+    assert len(wm.children(0)) == 1 and wm.parent_relation(1) == "contain"
+
+
+@pytest.mark.parametrize(
+    ("extra", "field", "match"),
+    [
+        # an ill-typed literal used to become the string "ten": a guard comparing it with a
+        # number would raise at tick time instead of the file being refused
+        (' ;\n  mt:WrenchNorm "ten"^^xsd:double', "mt:WrenchNorm", "not a valid xsd:double"),
+        (' ;\n  mt:Inspected "tru"^^xsd:boolean', "mt:Inspected", "not a valid xsd:boolean"),
+        # two values: rdflib's triple order would pick one at random
+        (' ;\n  mt:Batch "A", "B"', "mt:Batch", "given more than once"),
+        (" ;\n  mt:PositionX 1e999 ; mt:PositionY 0 ; mt:PositionZ 0", "mt:PositionX", "finite"),
+    ],
+)
+def test_bad_values_name_line_node_and_field(extra: str, field: str, match: str) -> None:
+    text = (
+        PREFIXES
+        + "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+        + individual(0)
+        + individual(1, extra)
+    )
+    with pytest.raises(TurtleFormatError, match=match) as info:
+        scene_from_turtle(text, file="s.ttl")
+    err = info.value
+    assert (err.node, err.field, err.line) == ("mt:T-1", field, 8)  # the line of the field
+    assert str(err).startswith(f"s.ttl:8: node mt:T-1: field {field}: ")
+    assert "rdflib" not in str(err) and "Literal(" not in str(err)
+
+
+def test_owl_thing_cannot_be_made_a_subclass() -> None:
+    text = PREFIXES + "mt:Gripper a owl:Class .\nowl:Thing rdfs:subClassOf mt:Gripper .\n"
+    with pytest.raises(TurtleFormatError, match="root class cannot be a subclass of mt:Gripper"):
+        ontology_from_turtle(text, file="o.ttl")

@@ -46,15 +46,32 @@ class OntologyError(WorldError):
 class TurtleFormatError(WorldError):
     """A Turtle file (scene or ontology) cannot be read or written.
 
-    ``file`` is the path (or ``"<string>"``), ``node`` the RDF subject concerned.
+    ``file`` is the path (or ``"<string>"``); ``line`` the 1-based line of the offending
+    text (0 when unknown, e.g. for a scene being written); ``node`` the RDF subject
+    concerned, as Turtle (``mt:Piston-3``); ``field`` the predicate or property at fault.
+    ``str()`` gives ``file:line: node N: field F: reason`` so editors can jump to the spot.
     """
 
-    def __init__(self, reason: str, *, file: str = "<string>", node: str | None = None) -> None:
+    def __init__(
+        self,
+        reason: str,
+        *,
+        file: str = "<string>",
+        node: str | None = None,
+        line: int = 0,
+        field: str | None = None,
+    ) -> None:
         self.reason = reason
         self.file = file
         self.node = node
-        where = file + (f", node {node}" if node else "")
-        super().__init__(f"{where}: {reason}")
+        self.line = line
+        self.field = field
+        where = f"{file}:{line}:" if line else f"{file}:"
+        if node:
+            where += f" node {node}:"
+        if field:
+            where += f" field {field}:"
+        super().__init__(f"{where} {reason}")
 
 
 class ConditionSpecError(WorldError):

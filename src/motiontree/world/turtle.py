@@ -21,16 +21,15 @@ Scalar properties are typed literals; lists and mappings are JSON strings typed
 from __future__ import annotations
 
 import json
-import logging
 import math
 import re
+from collections.abc import Iterable
 from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rdflib import OWL, RDF, RDFS, XSD, BNode, Graph, Literal, Namespace, URIRef
-from rdflib.term import Node
+from rdflib import OWL, RDF, RDFS, XSD, Graph, Literal, Namespace, URIRef
 
 from motiontree.world.errors import OntologyError, TurtleFormatError, WorldModelError
 from motiontree.world.model import (
@@ -42,6 +41,20 @@ from motiontree.world.model import (
     WorldObject,
 )
 from motiontree.world.ontology import ROOT_CLASS, Ontology, ontology_from_edges
+from motiontree.world.turtle_text import (
+    MT_JSON,
+    RDF_TYPE,
+    Blank,
+    Lit,
+    Subject,
+    Term,
+    Triples,
+    locate,
+    read_triples,
+    show,
+    subject_key,
+    triples_from_graph,
+)
 
 MT = Namespace("https://motiontree.dev/ns#")
 JSON_DATATYPE = MT["json"]
@@ -57,30 +70,14 @@ RESERVED_NAMES = frozenset({"objectId", "json", *TREE_RELATIONS, *_GEOMETRY_BY_L
 _LOCAL = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
-def local_name(node: Node) -> str:
+def local_name(node: str) -> str:
     """The part of a URI after ``#`` or the last ``/`` (``owl:Thing`` -> ``Thing``)."""
     text = str(node)
-    return re.split(r"[#/]", text)[-1]
+    return text[max(text.rfind("#"), text.rfind("/")) + 1 :]
 
 
 def _class_uri(name: str) -> URIRef:
     return OWL.Thing if name == ROOT_CLASS else MT[name]
-
-
-def _parse(text: str, file: str) -> Graph:
-    g = Graph()
-    # rdflib logs a full traceback for every ill-typed literal ("abc"^^xsd:integer); we
-    # report those ourselves as TurtleFormatError, so keep the user's terminal clean
-    term_log = logging.getLogger("rdflib.term")
-    level = term_log.level
-    term_log.setLevel(logging.CRITICAL)
-    try:
-        g.parse(data=text, format="turtle")
-    except Exception as exc:  # rdflib raises many unrelated types for syntax errors
-        raise TurtleFormatError(f"not valid Turtle: {exc}", file=file) from None
-    finally:
-        term_log.setLevel(level)
-    return g
 
 
 # -- ontology ---------------------------------------------------------------------------
@@ -103,33 +100,57 @@ def ontology_to_turtle(onto: Ontology) -> str:
 
 
 def ontology_from_graph(g: Graph, file: str = "<string>") -> Ontology | None:
-    """The ontology declared in ``g`` (``None`` if it declares no class)."""
-    names: dict[str, Node] = {}
+    """The ontology declared in the rdflib graph ``g`` (``None`` if it declares no class)."""
+    return ontology_from_triples(triples_from_graph(g), file)
 
-    def name_of(node: Node) -> str:
+
+def ontology_from_triples(t: Triples, file: str = "<string>", text: str = "") -> Ontology | None:
+    """The ontology declared in ``t`` (``None`` if it declares no class); ``text`` is the
+    Turtle it was read from, for the line numbers of errors."""
+
+    def fail(reason: str, node: str, field: str | None = str(RDFS.subClassOf)) -> Exception:
+        line = locate(text, node, field) if text else 0
+        return TurtleFormatError(
+            reason, file=file, node=show(node, t.prefixes), line=line, field=_short(field, t)
+        )
+
+    names: dict[str, str] = {}
+
+    def name_of(node: str) -> str:
         n = local_name(node)
-        if names.setdefault(n, node) != node:
-            raise TurtleFormatError(
-                f"two classes share the local name {n!r}", file=file, node=str(node)
+        first = names.setdefault(n, node)
+        if first != node:
+            raise fail(
+                f"two classes share the local name {n!r}: {show(first, t.prefixes)} and "
+                f"{show(node, t.prefixes)}",
+                node,
+                None,
             )
         return n
 
     edges: list[tuple[str, str | None]] = []
-    declared = set(g.subjects(RDF.type, OWL.Class)) | set(g.subjects(RDF.type, RDFS.Class))
-    for child, parent in g.subject_objects(RDFS.subClassOf):
-        if isinstance(child, BNode) or isinstance(parent, BNode):
+    with_parent: set[str] = set()
+    for child in t.subjects_with(str(RDFS.subClassOf)):
+        if isinstance(child, Blank):
             continue  # OWL restrictions: not part of the type hierarchy we reason over
-        if isinstance(child, Literal) or isinstance(parent, Literal):
-            bad = child if isinstance(child, Literal) else parent
-            raise TurtleFormatError(
-                f"rdfs:subClassOf needs classes, got the literal {str(bad)!r}",
-                file=file,
-                node=str(child),
-            )
-        edges.append((name_of(child), name_of(parent)))
-    with_parent = {c for c, _ in edges}
+        for parent in _ordered(t.objects(child, str(RDFS.subClassOf))):
+            if isinstance(parent, Blank):
+                continue
+            if isinstance(parent, Lit):
+                raise fail(f"rdfs:subClassOf needs a class, got the literal {show(parent)}", child)
+            if name_of(child) == ROOT_CLASS:
+                raise fail(
+                    f"the root class cannot be a subclass of {show(parent, t.prefixes)}: every "
+                    "class is under it",
+                    child,
+                )
+            edges.append((name_of(child), name_of(parent)))
+            with_parent.add(child)
+    declared = t.subjects_with(RDF_TYPE, str(OWL.Class)) + t.subjects_with(
+        RDF_TYPE, str(RDFS.Class)
+    )
     for node in declared:
-        if not isinstance(node, BNode) and name_of(node) not in with_parent:
+        if isinstance(node, str) and node not in with_parent:
             edges.append((name_of(node), None))
     if not edges:
         return None
@@ -139,12 +160,32 @@ def ontology_from_graph(g: Graph, file: str = "<string>") -> Ontology | None:
     try:
         return ontology_from_edges(edges)
     except OntologyError as exc:
-        raise TurtleFormatError(str(exc), file=file, node=exc.class_name) from None
+        node = names.get(exc.class_name or "", exc.class_name or "")
+        raise fail(exc.reason, node) from None
+
+
+def _ordered(terms: Iterable[Term]) -> list[Term]:
+    """``terms`` in one order whichever parser read them (errors name the same one)."""
+    terms = list(terms)
+    if len(terms) < 2:
+        return terms
+    return sorted(
+        terms,
+        key=lambda o: (
+            (2, o.lexical)
+            if isinstance(o, Lit)
+            else ((1, o.id) if isinstance(o, Blank) else (0, o))
+        ),
+    )
+
+
+def _short(predicate: str | None, t: Triples) -> str | None:
+    return None if predicate is None else show(predicate, t.prefixes)
 
 
 def ontology_from_turtle(text: str, *, file: str = "<string>") -> Ontology:
     """Parse an ontology from Turtle text."""
-    onto = ontology_from_graph(_parse(text, file), file)
+    onto = ontology_from_triples(read_triples(text, file), file, text)
     if onto is None:
         raise TurtleFormatError("declares no class", file=file)
     return onto
@@ -194,20 +235,23 @@ def _no_constant(name: str) -> Any:
     raise ValueError(f"{name} is not allowed (numbers in scene files must be finite)")
 
 
-def _python(lit: Literal) -> Any:
-    """The Python value of a property literal; ValueError for bad JSON or a non-finite
-    number (a NaN property makes every comparison false and silently disables a guard)."""
-    if lit.datatype == JSON_DATATYPE:
+def _python(lit: Lit) -> Any:
+    """The Python value of a property literal; ValueError for an ill-typed literal, bad
+    JSON or a non-finite number (a NaN property makes every comparison false and silently
+    disables a guard)."""
+    if lit.ill_typed:
+        raise ValueError(f"not a valid {show(lit.datatype)}")
+    if lit.datatype == MT_JSON:
         try:
-            return json.loads(str(lit), parse_constant=_no_constant)
+            return json.loads(lit.lexical, parse_constant=_no_constant)
         except RecursionError:
             raise ValueError("nested too deeply") from None
-    value = lit.toPython()
-    if isinstance(value, Decimal):
-        value = float(value)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"not JSON: {exc.msg} at character {exc.pos}") from None
+    value = lit.value
     if isinstance(value, float) and not math.isfinite(value):
-        raise ValueError(f"non-finite number {lit!s}")
-    return str(value) if isinstance(value, Literal) else value
+        raise ValueError("numbers in scene files must be finite")
+    return value
 
 
 def scene_to_graph(world: WorldModel, *, include_ontology: bool = True) -> Graph:
@@ -264,9 +308,9 @@ def scene_from_turtle(
     The ontology is ``ontology`` if given, else the classes declared in the same text,
     else none (types are then free strings).
     """
-    g = _parse(text, file)
-    onto = ontology if ontology is not None else ontology_from_graph(g, file)
-    return _SceneReader(g, file).build(WorldModel(onto))
+    t = read_triples(text, file)
+    onto = ontology if ontology is not None else ontology_from_triples(t, file, text)
+    return _SceneReader(t, file, text).build(WorldModel(onto))
 
 
 def load_scene(path: str | Path, ontology: Ontology | None = None) -> WorldModel:
@@ -277,51 +321,84 @@ def load_scene(path: str | Path, ontology: Ontology | None = None) -> WorldModel
 def _read(path: str | Path) -> str:
     try:
         size = Path(path).stat().st_size
-        if size > MAX_TURTLE_FILE_BYTES:  # bounded memory: rdflib holds the whole graph
+        if size > MAX_TURTLE_FILE_BYTES:  # bounded memory: a graph of the whole file is held
             raise TurtleFormatError(
                 f"file is {size} bytes, more than {MAX_TURTLE_FILE_BYTES}", file=str(path)
             )
-        return Path(path).read_text(encoding="utf-8")
+        raw = Path(path).read_bytes()
     except OSError as exc:
         raise TurtleFormatError(f"cannot read: {exc.strerror}", file=str(path)) from None
+    try:
+        return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
+        hint = " (it looks like UTF-16: save it as UTF-8)" if raw[:2] in _UTF16_BOMS else ""
         raise TurtleFormatError(
-            f"not UTF-8 text: {exc.reason} at byte {exc.start}", file=str(path)
+            f"not UTF-8 text: {exc.reason} 0x{raw[exc.start]:02x} at byte offset {exc.start}{hint}",
+            file=str(path),
+            line=raw.count(b"\n", 0, exc.start) + 1,
         ) from None
+
+
+_UTF16_BOMS = (b"\xff\xfe", b"\xfe\xff")
+_OBJECT_ID = str(MT.objectId)
+_NAMED_INDIVIDUAL = str(OWL.NamedIndividual)
+_LABEL = str(RDFS.label)
+_MT = str(MT)
+# the Turtle predicate a WorldModelError's field was read from
+_FIELD_PREDICATE = {
+    "id": str(MT.objectId),
+    "label": str(RDFS.label),
+    "type": RDF_TYPE,
+    **{key: str(MT[names[0]]) for key, names in _GEOMETRY.items()},
+}
 
 
 class _SceneReader:
     """Turns the individuals of a graph into objects, then wires the tree parents-first."""
 
-    def __init__(self, g: Graph, file: str) -> None:
-        self.g = g
+    def __init__(self, t: Triples, file: str, text: str = "") -> None:
+        self.t = t
         self.file = file
-        self.objects: dict[Node, WorldObject] = {}
-        self.edges: list[tuple[Node, str, Node]] = []
+        self.text = text
+        self.objects: dict[Subject, WorldObject] = {}
+        self.edges: list[tuple[Subject, str, Subject]] = []
+        self.links: list[tuple[Subject, str, Term]] = []
+        self.names: dict[str, str | None] = {}
 
-    def fail(self, reason: str, node: Node | None = None) -> TurtleFormatError:
-        return TurtleFormatError(reason, file=self.file, node=None if node is None else str(node))
+    def fail(
+        self, reason: str, node: Subject | None = None, field: str | None = None
+    ) -> TurtleFormatError:
+        """The error about ``node`` (and its predicate ``field``), with its line."""
+        line = locate(self.text, node, field) if self.text else 0
+        return TurtleFormatError(
+            reason,
+            file=self.file,
+            node=None if node is None else show(node, self.t.prefixes),
+            line=line,
+            field=_short(field, self.t),
+        )
 
     def build(self, world: WorldModel) -> WorldModel:
-        individuals = set(self.g.subjects(MT.objectId, None))
-        individuals |= set(self.g.subjects(RDF.type, OWL.NamedIndividual))
-        for s in sorted(individuals, key=str):
+        individuals = set(self.t.subjects_with(_OBJECT_ID))
+        individuals |= set(self.t.subjects_with(RDF_TYPE, _NAMED_INDIVIDUAL))
+        for s in sorted(individuals, key=subject_key):
             self.objects[s] = self.read_object(s)
-        for s, obj in self.objects.items():
-            self.read_links(s, obj)
-        parent: dict[Node, tuple[Node, str]] = {}
+        self.check_links()
+        parent: dict[Subject, tuple[Subject, str]] = {}
+        children: dict[Subject, list[Subject]] = {}
         for s, p, o in self.edges:
             if p in TREE_RELATIONS:
                 if o in parent:
                     raise self.fail("has two parents in the scene graph", o)
                 parent[o] = (s, p)
-        added: set[Node] = set()
-        pending = sorted(self.objects, key=lambda n: self.objects[n].id)
-        while pending:
-            ready = [n for n in pending if n not in parent or parent[n][0] in added]
-            if not ready:
-                raise self.fail("contain/hasA edges form a cycle", pending[0])
-            for n in ready:
+                children.setdefault(s, []).append(o)
+        # parents first, level by level, by id within a level: one pass, linear in the
+        # objects (a chain of 50,000 contain edges is as cheap as a flat scene)
+        by_id = lambda n: self.objects[n].id  # noqa: E731
+        level = sorted((n for n in self.objects if n not in parent), key=by_id)
+        done: set[Subject] = set()
+        while level:
+            for n in level:
                 edge = parent.get(n)
                 try:
                     if edge is None:
@@ -329,62 +406,103 @@ class _SceneReader:
                     else:
                         world.add(self.objects[n], self.objects[edge[0]].id, edge[1])
                 except WorldModelError as exc:
-                    raise self.fail(str(exc), n) from None
-                added.add(n)
-            pending = [n for n in pending if n not in added]
+                    raise self.fail(exc.reason, n, _FIELD_PREDICATE.get(exc.field or "")) from None
+                done.add(n)
+            level = sorted((c for n in level for c in children.get(n, ())), key=by_id)
+        if len(done) < len(self.objects):
+            # never reached from a root: on a cycle, or below one
+            stuck = min((n for n in self.objects if n not in done), key=by_id)
+            raise self.fail("contain/hasA edges form a cycle", stuck)
         for s, p, o in self.edges:
             if p not in TREE_RELATIONS:
                 world.add_relation(self.objects[s].id, p, self.objects[o].id)
         return world
 
-    def read_object(self, s: Node) -> WorldObject:
-        ids = list(self.g.objects(s, MT.objectId))
-        labels = list(self.g.objects(s, RDFS.label))
-        types = [t for t in self.g.objects(s, RDF.type) if t != OWL.NamedIndividual]
+    def read_object(self, s: Subject) -> WorldObject:
+        """The object of individual ``s``; its links to other individuals are kept in
+        ``self.links`` until every object is known."""
+        po = self.t.by_subject.get(s, {})
+        ids = _ordered(po.get(_OBJECT_ID, ()))
+        oid = ids[0] if len(ids) == 1 else None
         if (
-            len(ids) != 1
-            or not isinstance(ids[0], Literal)
-            or not isinstance(ids[0].toPython(), int)
-            or isinstance(ids[0].toPython(), bool)  # `mt:objectId true` is not object 1
+            not isinstance(oid, Lit)
+            or oid.ill_typed
+            or not isinstance(oid.value, int)
+            or isinstance(oid.value, bool)  # `mt:objectId true` is not object 1
         ):
-            raise self.fail(f"needs exactly one integer mt:objectId, got {ids}", s)
+            got = ", ".join(show(i, self.t.prefixes) for i in ids) or "none"
+            raise self.fail(f"needs exactly one integer mt:objectId, got {got}", s, _OBJECT_ID)
+        labels = _ordered(po.get(_LABEL, ()))
         if len(labels) != 1:
-            raise self.fail(f"needs exactly one rdfs:label, got {len(labels)}", s)
-        if len(types) != 1:
+            raise self.fail(f"needs exactly one rdfs:label, got {len(labels)}", s, _LABEL)
+        label = labels[0]
+        if not isinstance(label, Lit):
+            got = show(label, self.t.prefixes)
+            raise self.fail(f"rdfs:label must be a string, got {got}", s, _LABEL)
+        types = [c for c in _ordered(po.get(RDF_TYPE, ())) if c != _NAMED_INDIVIDUAL]
+        if len(types) != 1 or not isinstance(types[0], str):
             raise self.fail(
-                f"needs exactly one class besides owl:NamedIndividual, got {len(types)}", s
+                f"needs exactly one class besides owl:NamedIndividual, got {len(types)}",
+                s,
+                RDF_TYPE,
             )
         props: dict[str, Any] = {}
         geometry: dict[str, list[float | None]] = {}
-        for p, o in self.g.predicate_objects(s):
-            if not str(p).startswith(str(MT)) or not isinstance(o, Literal) or p == MT.objectId:
+        for p in sorted(po):
+            name = self.mt_name(p)
+            if name is None or p == _OBJECT_ID:
                 continue
-            name = local_name(p)
+            objs = _ordered(po[p])
             if name in _GEOMETRY_BY_LOCAL:
                 key, i = _GEOMETRY_BY_LOCAL[name]
                 slot = geometry.setdefault(key, [None] * len(_GEOMETRY[key]))
-                if slot[i] is not None:  # rdflib's triple order would pick one at random
-                    raise self.fail(f"{name} is given more than once", s)
-                value = o.toPython()
-                if isinstance(value, bool) or not isinstance(value, int | float | Decimal):
-                    raise self.fail(f"{name} must be a number, got {o!r}", s)
-                slot[i] = float(value)
-            else:
+                slot[i] = self.number(s, p, objs)
+                continue
+            lits = [o for o in objs if isinstance(o, Lit)]
+            if len(lits) > 1:  # rdflib's triple order would pick one at random
+                raise self.fail(f"{name} is given more than once", s, p)
+            if lits:
                 try:
-                    props[name] = _python(o)
+                    props[name] = _python(lits[0])
                 except ValueError as exc:
-                    raise self.fail(f"property {name!r} has an invalid value: {exc}", s) from None
+                    got = show(lits[0], self.t.prefixes)
+                    raise self.fail(f"invalid value {got}: {exc}", s, p) from None
+            if len(lits) < len(objs):
+                self.links += [(s, p, o) for o in objs if not isinstance(o, Lit)]
         for key, slot in geometry.items():
             missing = [n for n, v in zip(_GEOMETRY[key], slot, strict=True) if v is None]
             if missing:
-                raise self.fail(f"{key} is incomplete: missing {', '.join(missing)}", s)
+                raise self.fail(
+                    f"{key} is incomplete: missing {', '.join(missing)}", s, _MT + _GEOMETRY[key][0]
+                )
             props[key] = tuple(slot)
-        return WorldObject(int(ids[0].toPython()), local_name(types[0]), str(labels[0]), props)
+        return WorldObject(oid.value, local_name(types[0]), label.lexical, props)
 
-    def read_links(self, s: Node, obj: WorldObject) -> None:
-        for p, o in self.g.predicate_objects(s):
-            if isinstance(o, Literal) or not str(p).startswith(str(MT)):
-                continue
+    def number(self, s: Subject, p: str, objs: list[Term]) -> float:
+        """The one finite number ``s`` has for the geometry predicate ``p``."""
+        if len(objs) > 1:  # rdflib's triple order would pick one at random
+            raise self.fail(f"{local_name(p)} is given more than once", s, p)
+        o = objs[0]
+        value = o.value if isinstance(o, Lit) and not o.ill_typed else None
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise self.fail(f"must be a number, got {show(o, self.t.prefixes)}", s, p)
+        if not math.isfinite(value):  # 1e999, "NaN"^^xsd:double
+            raise self.fail(f"must be a finite number, got {show(o, self.t.prefixes)}", s, p)
+        return float(value)
+
+    def mt_name(self, p: str) -> str | None:
+        """The local name of an ``mt:`` predicate (``None`` for any other), cached: a
+        file has a handful of predicates and many subjects."""
+        try:
+            return self.names[p]
+        except KeyError:
+            name = self.names[p] = local_name(p) if p.startswith(_MT) else None
+            return name
+
+    def check_links(self) -> None:
+        for s, p, o in self.links:
             if o not in self.objects:
-                raise self.fail(f"{local_name(p)} points to {o}, which is not a scene object", s)
+                raise self.fail(
+                    f"points to {show(o, self.t.prefixes)}, which is not a scene object", s, p
+                )
             self.edges.append((s, local_name(p), o))
