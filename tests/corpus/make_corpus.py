@@ -538,6 +538,72 @@ def scene_cases() -> Iterator[tuple[str, str | bytes]]:
         "encoding__utf8_bom_then_latin1",
         b"\xef\xbb\xbf" + ("# Gr\xfc\xdfe\n" + v).encode("latin-1"),
     )
+    yield from scene_cases_issue14(v)
+
+
+def scene_cases_issue14(v: str) -> Iterator[tuple[str, str | bytes]]:
+    """Issue 14 item 4: a refusal says the line and what was expected, with no rdflib
+    repr or Python internals in the message; the ontology root takes no parent."""
+    # truncated inside every kind of token (rdflib says "string index out of range" or
+    # "Quote expected" for most of these)
+    cuts = {
+        "in_prefixed_name": v.index("mt:PositionZ 1.12") + 7,
+        "in_number": v.index("0.074 ;") + 3,
+        "after_semicolon": v.index("mt:objectId 1 ;") + 15,
+        "after_comma": v.index("owl:NamedIndividual, mt:Gripper") + 20,
+        "in_label": v.index('"gripper"') + 4,
+        "in_iri": v.index("<http://www.w3.org/2002") + 12,
+        "after_predicate": v.index("mt:contain mt:Piston-3") + 11,
+        "in_keyword_a": v.index("mt:Cylinder-7 a") + 14,
+    }
+    for case, at in cuts.items():
+        yield f"truncated__{case}", v[:at]
+    literals = {
+        "property_ill_typed_double": ' ; mt:WrenchNorm "ten"^^xsd:double',
+        "property_ill_typed_boolean": ' ; mt:Inspected "tru"^^xsd:boolean',
+        "property_ill_typed_integer": ' ; mt:Serial "12a"^^xsd:integer',
+        "property_given_twice": ' ; mt:Batch "A-17", "A-18"',
+        "property_huge_integer": " ; mt:Serial " + "7" * 5000,
+        "position_huge_double": "",
+        "label_is_iri": "",
+    }
+    for case, extra in literals.items():
+        body = piston(extra=extra)
+        if case == "label_is_iri":
+            body = piston(label="mt:Label")
+        if case == "position_huge_double":
+            body = piston(sx='"1e400"^^xsd:double')
+        yield f"literal__{case}", PREFIX + ONTO + GRIPPER + body + CYLINDER
+    yield (
+        "type__root_subclass_of_gripper",
+        PREFIX + ONTO + "owl:Thing rdfs:subClassOf mt:Gripper .\n" + GRIPPER + piston() + CYLINDER,
+    )
+    yield (
+        "type__local_thing_subclass",
+        PREFIX
+        + ONTO
+        + "mt:Thing a owl:Class ; rdfs:subClassOf mt:Object .\n"
+        + GRIPPER
+        + piston()
+        + CYLINDER,
+    )
+    syntax = {
+        "lang_tag_empty": 'mt:Gripper-1 mt:Note "x"@ .\n',
+        "datatype_missing": 'mt:Gripper-1 mt:Note "x"^^ .\n',
+        "stray_brace": "mt:Gripper-1 mt:near mt:Cylinder-7 . }\n",
+        "base_without_iri": "@base .\n",
+        "prefix_without_colon": "@prefix zz <urn:x> .\n",
+        "long_string_open": 'mt:Gripper-1 mt:Note """never closed\n',
+        "nbsp_as_space": "mt:Gripper-1\u00a0mt:near mt:Cylinder-7 .\n",
+        "utf8_bom_mid_file": "\ufeffmt:Gripper-1 mt:near mt:Cylinder-7 .\n",
+        "object_missing": "mt:Gripper-1 mt:near .\n",
+        "predicate_is_literal": 'mt:Gripper-1 "near" mt:Cylinder-7 .\n',
+        "subject_is_literal": '"gripper" mt:near mt:Cylinder-7 .\n',
+        "two_dots": "mt:Gripper-1 mt:near mt:Cylinder-7 . .\n",
+        "comma_after_semicolon": "mt:Gripper-1 mt:near mt:Cylinder-7 ; , mt:Piston-3 .\n",
+    }
+    for case, tail in syntax.items():
+        yield f"syntax__{case}", v + tail
 
 
 def ontology_cases() -> Iterator[tuple[str, str | bytes]]:
@@ -580,6 +646,44 @@ def ontology_cases() -> Iterator[tuple[str, str | bytes]]:
     yield "ontology__utf16", (PREFIX + ONTO).encode("utf-16")
     yield "ontology__invalid_utf8", (PREFIX + ONTO).encode() + b"# \xff\xfe\n"
     yield "ontology__garbage", "class Piston(Workpiece): pass\n"
+    # issue 14 item 4: the root takes no parent; errors say line and what was expected
+    yield (
+        "ontology__root_subclass_of_gripper",
+        PREFIX + ONTO + "owl:Thing rdfs:subClassOf mt:Gripper .\n",
+    )
+    yield (
+        "ontology__root_subclass_of_itself",
+        PREFIX + ONTO + "owl:Thing rdfs:subClassOf owl:Thing .\n",
+    )
+    yield (
+        "ontology__root_declared_with_parent",
+        PREFIX + "owl:Thing a owl:Class ; rdfs:subClassOf mt:Object .\n" + ONTO,
+    )
+    yield (
+        "ontology__local_thing_subclass",
+        PREFIX + "mt:Thing a owl:Class ; rdfs:subClassOf mt:A .\n",
+    )
+    o = PREFIX + ONTO
+    cuts = {
+        "in_prefixed_name": o.index("mt:Workpiece a") + 6,
+        "after_semicolon": o.index("owl:Class ; rdfs:subClassOf mt:Object") + 11,
+        "after_subclass_of": o.index("rdfs:subClassOf mt:Workpiece") + 16,
+        "in_prefix_iri": o.index("<http://www.w3.org/2002") + 10,
+        "in_keyword_a": o.index("mt:Piston a") + 10,
+    }
+    for case, at in cuts.items():
+        yield f"ontology__truncated_{case}", o[:at]
+    yield (
+        "ontology__typed_literal_parent",
+        PREFIX + 'mt:A a owl:Class ; rdfs:subClassOf "abc"^^xsd:integer .\n',
+    )
+    yield "ontology__huge_integer", o + "mt:Piston mt:rank " + "1" * 5000 + " .\n"
+    yield "ontology__undefined_prefix", o + "mt:Rod a owl:Class ; rdfs:subClassOf ex:Part .\n"
+    yield (
+        "ontology__deep_blank_nodes",
+        o + "mt:Rod rdfs:subClassOf " + "[ mt:n " * 2000 + "1" + " ]" * 2000 + " .\n",
+    )
+    yield "ontology__two_parents_one_cycle", o + "mt:Object rdfs:subClassOf mt:Piston .\n"
 
 
 # --------------------------------------------------------------------------- motion files
