@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import tracemalloc
 
 import pytest
 from hypothesis import given
@@ -104,10 +105,17 @@ def test_edges_in_any_order_give_the_same_ontology(edges: list[tuple[str, str | 
     assert ontology_from_edges(edges) == chain
 
 
-def test_a_chain_deeper_than_the_recursion_limit_answers() -> None:
-    # a 10,000-class chain is a valid file (issue 11); the closure walk must not recurse
+def test_a_10000_class_chain_answers_without_the_whole_closure() -> None:
+    # the closure is built per queried class: one query on a 10,000-class chain holds
+    # 10,001 names, where the whole closure would hold 50 million (~2 GB)
     depth = 10_000
     onto = ontology_from_edges([(f"C{i}", f"C{i - 1}" if i else None) for i in range(depth)])
-    assert onto.is_subclass(f"C{depth - 1}", "C0")
+    tracemalloc.start()
+    try:
+        assert onto.is_subclass(f"C{depth - 1}", "C0")
+        peak_mb = tracemalloc.get_traced_memory()[1] / 1e6
+    finally:
+        tracemalloc.stop()
+    assert peak_mb < 10.0
     assert not onto.is_subclass("C0", f"C{depth - 1}")
     assert len(onto.ancestors(f"C{depth - 1}")) == depth + 1  # itself, the chain, Thing
