@@ -19,6 +19,7 @@ from motiontree.record.mcap_recorder import (
     read_samples,
     status_at,
 )
+from motiontree.record.mcap_recover import Recovery, recover_recording
 from motiontree.record.schemas import TOPICS
 from motiontree.record.signals import TerminationRequested, terminate_gracefully
 from motiontree.record.trace import TickSample
@@ -47,6 +48,7 @@ __all__ = [
     "Recording",
     "RecordingError",
     "RecordingFileError",
+    "Recovery",
     "SampleFormatError",
     "TerminationRequested",
     "TickSample",
@@ -55,6 +57,7 @@ __all__ = [
     "plot_fig8",
     "read_recording",
     "read_samples",
+    "recover_recording",
     "status_at",
     "terminate_gracefully",
 ]

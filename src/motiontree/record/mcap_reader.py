@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any, Final
 
 from mcap.exceptions import EndOfFile, McapError
+from mcap.opcode import Opcode
 from mcap.records import Channel, Chunk, Footer, Message, Metadata
 from mcap.stream_reader import StreamReader, breakup_chunk
 
@@ -83,12 +84,13 @@ class Recording:
     orphan_messages: int = 0
 
 
-def _records(path: Path) -> Iterator[Any]:
-    """Yield the MCAP records of ``path``, chunks opened and CRC-checked.
+def walk_records(path: Path) -> Iterator[Any]:
+    """Yield the MCAP records of ``path``, chunks opened and CRC-checked (any MCAP file).
 
-    A chunk that fails its CRC or does not decompress yields a ``_BadChunk`` and reading goes
-    on with the next one (its length field is intact, or the next read fails); a file that
-    ends inside a record, as a killed run leaves it, yields a final ``_Truncated``.
+    A chunk that fails its CRC or does not decompress yields a :class:`DamagedChunk` and
+    reading goes on with the next one (its length field is intact, or the next read fails);
+    a file without its footer, as a killed run leaves it, yields a final
+    :class:`TruncatedTail` saying exactly where and how it ends.
     """
     try:
         stream = open(path, "rb")  # noqa: SIM115 - closed below
@@ -111,32 +113,68 @@ def _walk(view: mmap.mmap) -> Iterator[Any]:
     )
     records = iter(reader.records)
     while True:
+        # the stream reader reads the map sequentially, no read-ahead: where the map stands
+        # is where the next record starts (after the magic, read with the first one)
+        start = max(view.tell(), len(MCAP_MAGIC))
         try:
             record = next(records)
         except StopIteration:
             return
         except _TAIL_ERRORS as exc:
-            cut = isinstance(exc, EndOfFile | EOFError | struct.error)
-            yield _Truncated("file ends inside a record" if cut else f"corrupt tail: {exc}")
+            yield TruncatedTail(_why_it_stops(view, start, exc))
             return
         if isinstance(record, Chunk):
             try:
                 inner = breakup_chunk(record, validate_crc=True)
             except _TAIL_ERRORS as exc:
-                yield _BadChunk(f"{type(exc).__name__}: {exc}")
+                yield DamagedChunk(f"{type(exc).__name__}: {exc}")
                 continue
             yield from inner
         else:
             yield record
 
 
+def _why_it_stops(view: mmap.mmap, start: int, exc: Exception) -> str:
+    """The exact reason reading stopped at the record starting at byte ``start``."""
+    size = len(view)
+    if not isinstance(exc, EndOfFile | EOFError | struct.error):
+        return f"corrupt record at byte offset {start}: {exc}"
+    if start >= size:
+        return (
+            f"file ends on a record boundary at byte {size} without the footer and summary "
+            "of a finished recording (the writer did not reach close(): killed?)"
+        )
+    if size - start < _RECORD_HEADER_BYTES:
+        return (
+            f"file ends inside a record: {size - start} bytes of a record header at byte "
+            f"offset {start}"
+        )
+    opcode = view[start]
+    (length,) = struct.unpack_from("<Q", view, start + 1)
+    try:
+        name = Opcode(opcode).name.lower().replace("_", " ")
+    except ValueError:
+        name = f"0x{opcode:02x}"
+    return (
+        f"file ends inside a record: the {name} record at byte offset {start} has "
+        f"{_RECORD_HEADER_BYTES + length} bytes, {size - start} are in the file"
+    )
+
+
+_RECORD_HEADER_BYTES: Final = 9  # opcode (1) + length (8)
+
+
 @dataclass(frozen=True, slots=True)
-class _Truncated:
+class TruncatedTail:
+    """The end of a file that stops before its footer: ``reason`` says where and how."""
+
     reason: str
 
 
 @dataclass(frozen=True, slots=True)
-class _BadChunk:
+class DamagedChunk:
+    """A chunk skipped because it failed its CRC or did not decompress."""
+
     reason: str
 
 
@@ -151,7 +189,7 @@ def read_recording(path: str | os.PathLike[str]) -> Recording:
     """
     where = Path(path)
     gathered = _Gathered(where)
-    for record in _records(where):
+    for record in walk_records(where):
         gathered.take(record)
     gathered.close_group()
     return gathered.recording()
@@ -172,12 +210,13 @@ class _Gathered:
         self.group: dict[str, dict[str, Any]] = {}
         self.group_key: tuple[int, int] | None = None
         self.messages = self.partial = self.bad_chunks = self.orphans = 0
+        # the stream reader stops at the footer or with an error, which sets the reason
         self.footer, self.reason = False, "file ends without an MCAP footer"
 
     def take(self, record: Any) -> None:
-        if isinstance(record, _Truncated):
+        if isinstance(record, TruncatedTail):
             self.reason = record.reason
-        elif isinstance(record, _BadChunk):
+        elif isinstance(record, DamagedChunk):
             self.bad_chunks += 1
             _LOG.warning("recording %s: skipped a damaged chunk (%s)", self.where, record.reason)
         elif isinstance(record, Channel):
@@ -257,7 +296,7 @@ def status_at(path: str | os.PathLike[str], t_s: float) -> dict[str, str]:
     status_channels: set[int] = set()
     best: tuple[int, dict[str, str]] | None = None
     first_ns: int | None = None
-    for record in _records(where):
+    for record in walk_records(where):
         if isinstance(record, Channel) and record.topic == TOPIC_STATUS:
             status_channels.add(record.id)
         elif isinstance(record, Message) and record.channel_id in status_channels:

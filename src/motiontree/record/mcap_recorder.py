@@ -8,9 +8,11 @@ Crash safety (issue 6): the recorder closes the current MCAP chunk, ``flush()``-
 the *wall* clock (checked on every write and by a small background thread, so a tree that
 stalls does not hold data back). A run killed with SIGKILL therefore loses at most
 ``flush_interval_s`` + one thread period (0.5 s + 0.1 s by default) of samples, and the file
-it leaves is a valid MCAP data section without a footer: :func:`read_samples` (and Foxglove,
-and ``mcap recover``) read every complete chunk. Leaving a ``with`` block by any exception,
-Ctrl-C included, writes the footer and summary so the file is complete and indexed.
+it leaves is a valid MCAP data section without footer and summary: :func:`read_samples`
+reads every complete chunk, and ``motiontree record recover``
+(:mod:`motiontree.record.mcap_recover`) makes it a finished file for tools that need the
+summary. Leaving a ``with`` block by any exception, Ctrl-C included, writes the footer and
+summary so the file is complete and indexed.
 
 Example::
 
