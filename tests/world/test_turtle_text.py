@@ -1,6 +1,6 @@
 """The linear-time Turtle scanner reads exactly what rdflib reads, or hands over to it.
 
-``turtle_text._scan`` accepts only plain Turtle; whenever it accepts a text, rdflib must
+``turtle_scan.scan`` accepts only plain Turtle; whenever it accepts a text, rdflib must
 accept it too and produce the same triples (differential test over generated and mutated
 texts). Errors from the rdflib side say the line and what was expected.
 """
@@ -18,16 +18,9 @@ from rdflib import Graph
 
 from motiontree.world.errors import TurtleFormatError
 from motiontree.world.piston import build_piston_world
-from motiontree.world.turtle import scene_to_turtle
-from motiontree.world.turtle_text import (
-    Blank,
-    Lit,
-    Term,
-    Triples,
-    _scan,
-    read_triples,
-    triples_from_graph,
-)
+from motiontree.world.turtle import scene_from_turtle, scene_to_turtle
+from motiontree.world.turtle_scan import Blank, Lit, Term, Triples, scan
+from motiontree.world.turtle_text import read_triples, triples_from_graph
 
 PREFIXES = (
     "@prefix mt: <https://motiontree.dev/ns#> .\n"
@@ -123,7 +116,7 @@ def mutated(draw: st.DrawFn) -> str:
 
 
 def check_agreement(text: str) -> None:
-    fast, _ = _scan(text)
+    fast, _ = scan(text)
     if fast is None:
         return  # handed to rdflib: nothing to compare
     slow = rdflib_triples(text)
@@ -146,7 +139,7 @@ def test_damaged_turtle_is_never_read_differently(text: str) -> None:
 def test_the_files_we_write_take_the_fast_path() -> None:
     # what save_scene writes is what must load fast (50,000 objects within 5 s)
     text = scene_to_turtle(build_piston_world())
-    fast, _ = _scan(text)
+    fast, _ = scan(text)
     assert fast is not None
     assert keyed(fast) == keyed(rdflib_triples(text) or Triples())
 
@@ -164,7 +157,7 @@ def test_the_files_we_write_take_the_fast_path() -> None:
 )
 def test_other_turtle_goes_to_rdflib_and_reads_the_same(body: str) -> None:
     text = PREFIXES + body
-    assert _scan(text)[0] is None
+    assert scan(text)[0] is None
     expected = rdflib_triples(text)
     assert expected is not None
     assert keyed(read_triples(text, "f.ttl")) == keyed(expected)
@@ -193,3 +186,35 @@ def test_syntax_errors_say_line_and_what_was_expected(body: str, line: int, expe
     assert str(err).startswith(f"bad.ttl:{line}: ")
     for internal in ("rdflib", "index out of range", "sys.set_int_max_str_digits", "b'"):
         assert internal not in str(err)
+
+
+SCENE = scene_to_turtle(build_piston_world())
+JUNK = [*".;,:#<>\"'\\_[](){}@^ \n-+eE0a\u00a0\ufeff\x00", '"""', "1e999", "^^xsd:double"]
+
+
+@st.composite
+def damaged_scene(draw: st.DrawFn) -> str:
+    text = SCENE
+    for _ in range(draw(st.integers(1, 3))):
+        at = draw(st.integers(0, len(text)))
+        op = draw(st.sampled_from(["insert", "delete", "cut"]))
+        if op == "insert":
+            text = text[:at] + draw(st.sampled_from(JUNK)) + text[at:]
+        elif op == "delete":
+            text = text[:at] + text[at + draw(st.integers(1, 5)) :]
+        else:
+            text = text[:at]
+    return text
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(damaged_scene())
+def test_a_damaged_scene_loads_or_is_refused_with_a_line(text: str) -> None:
+    try:
+        scene_from_turtle(text, file="d.ttl")
+    except TurtleFormatError as err:
+        message = str(err)
+        assert err.file == "d.ttl"
+        assert err.line >= 1 or err.reason == "declares no class", message
+        for internal in ("rdflib", "Literal(", "index out of range", "sys.set_int", "Traceback"):
+            assert internal not in message

@@ -41,7 +41,7 @@ from motiontree.world.model import (
     WorldObject,
 )
 from motiontree.world.ontology import ROOT_CLASS, Ontology, ontology_from_edges
-from motiontree.world.turtle_text import (
+from motiontree.world.turtle_scan import (
     MT_JSON,
     RDF_TYPE,
     Blank,
@@ -49,12 +49,9 @@ from motiontree.world.turtle_text import (
     Subject,
     Term,
     Triples,
-    locate,
-    read_triples,
-    show,
     subject_key,
-    triples_from_graph,
 )
+from motiontree.world.turtle_text import locate, read_triples, show, triples_from_graph
 
 MT = Namespace("https://motiontree.dev/ns#")
 JSON_DATATYPE = MT["json"]
@@ -420,7 +417,8 @@ class _SceneReader:
 
     def read_object(self, s: Subject) -> WorldObject:
         """The object of individual ``s``; its links to other individuals are kept in
-        ``self.links`` until every object is known."""
+        ``self.links`` until every object is known. Runs once per object: measured by
+        ``benchmarks/loaders.py``, kept as one pass over the subject's predicates."""
         po = self.t.by_subject.get(s, {})
         ids = _ordered(po.get(_OBJECT_ID, ()))
         oid = ids[0] if len(ids) == 1 else None
