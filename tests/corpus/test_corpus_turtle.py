@@ -8,6 +8,7 @@ each refusal must also point at a line and speak Turtle: no rdflib reprs
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -24,7 +25,6 @@ INTERNALS = (
     "index out of range",
     "sys.set_int_max_str_digits",
     "Quote expected",
-    "b'",
     "Traceback",
     "ancient N3",
 )
@@ -41,6 +41,7 @@ def test_refusal_names_a_line_and_no_internals(path: Path) -> None:
     message = str(err)
     for internal in INTERNALS:
         assert internal not in message, message
+    assert re.search(r"(?<![A-Za-z0-9])b'", message) is None, message  # a bytes repr
     if err.reason not in WHOLE_FILE:
         assert err.line >= 1, message
         assert message.startswith(f"{path}:{err.line}: "), message
