@@ -3,33 +3,57 @@
 from __future__ import annotations
 
 from motiontree.interop.btcpp_ids import (
-    BTCPP_NODE_IDS,
-    DECORATOR_IDS,
+    BTCPP_BUILTINS,
     EXPLICIT,
     IGNORED,
     MT_ATTRS,
     SCRIPT_ATTRS,
-    SEQUENTIAL,
-    SUPPORTED,
-    TICKS_DIFFERENTLY,
-    UNSUPPORTED_BUILTINS,
+    processor_ids,
+    supported_ids,
 )
-from motiontree.tree import Selector, SelectorStar, Sequence, SerialStar
+from motiontree.tree import (
+    ParallelFf,
+    ParallelFfStar,
+    ParallelFs,
+    Registry,
+    Selector,
+    SelectorStar,
+    Sequence,
+    SerialStar,
+)
 from motiontree.tree.processors import Processor
 
 
 def test_bt_cpp_control_nodes_map_onto_our_processors() -> None:
-    assert SEQUENTIAL["Sequence"] is SerialStar and SEQUENTIAL["SequenceWithMemory"] is SerialStar
-    assert SEQUENTIAL["ReactiveSequence"] is Sequence
-    assert SEQUENTIAL["Fallback"] is SelectorStar and SEQUENTIAL["ReactiveFallback"] is Selector
-    assert all(issubclass(p, Processor) for p in SEQUENTIAL.values())
+    ids = processor_ids(Registry())
+    assert ids["Sequence"] == [SerialStar] and ids["SequenceWithMemory"] == [SerialStar]
+    assert ids["ReactiveSequence"] == [Sequence]
+    assert ids["Fallback"] == [SelectorStar] and ids["ReactiveFallback"] == [Selector]
+    assert ids["Parallel"] == [ParallelFs, ParallelFfStar] and ids["ParallelFf"] == [ParallelFf]
+    assert all(issubclass(p, Processor) for ps in ids.values() for p in ps)
 
 
 def test_supported_and_unsupported_ids_do_not_overlap() -> None:
-    mapped = set(SEQUENTIAL) | set(DECORATOR_IDS) | {"Parallel", "SubTree"}
-    assert set(SUPPORTED) <= mapped
-    assert not UNSUPPORTED_BUILTINS & mapped
-    assert not set(EXPLICIT) & (mapped | UNSUPPORTED_BUILTINS)
+    reg = Registry()
+    mapped = set(processor_ids(reg)) | {"SubTree"}
+    supported = set(supported_ids(reg))
+    assert supported == {
+        "Sequence",
+        "SequenceWithMemory",
+        "ReactiveSequence",
+        "Fallback",
+        "ReactiveFallback",
+        "Parallel",
+        "Inverter",
+        "ForceSuccess",
+        "RetryUntilSuccessful",
+        "Repeat",
+        "Timeout",
+        "SubTree",
+    }
+    assert supported <= mapped and supported <= BTCPP_BUILTINS
+    assert {"ForceFailure", "Sleep", "Switch2", "ParallelAll"} <= BTCPP_BUILTINS - mapped
+    assert not set(EXPLICIT) & (mapped | BTCPP_BUILTINS)
 
 
 def test_attribute_classes_are_disjoint() -> None:
@@ -39,5 +63,9 @@ def test_attribute_classes_are_disjoint() -> None:
 
 
 def test_node_ids_and_the_differences_are_of_supported_nodes() -> None:
-    assert {"Sequence", "Parallel", "SubTree", "Sleep"} <= BTCPP_NODE_IDS
-    assert set(TICKS_DIFFERENTLY) <= set(SUPPORTED)
+    assert {"Sequence", "Parallel", "SubTree", "Sleep"} <= BTCPP_BUILTINS
+    supported = set(supported_ids(Registry()))
+    differing = {tag for p in Registry().processors() for tag in p.btcpp.differs}
+    assert differing == {"SequenceWithMemory", "RetryUntilSuccessful", "Repeat"}
+    assert differing <= supported
+    assert all(set(p.btcpp.differs) <= set(p.btcpp.ids) for p in Registry().processors())

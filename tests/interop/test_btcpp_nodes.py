@@ -9,7 +9,7 @@ import pytest
 from motiontree.interop import InteropError, InteropWarning, load_btcpp_text
 from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.xml import Elem
-from motiontree.tree import Node, ParallelFfStar, ParallelFs, Repeat, Timeout
+from motiontree.tree import Node, ParallelFfStar, ParallelFs, Processor, Repeat, Timeout
 from tests.analysis.prims import registry
 
 
@@ -27,13 +27,17 @@ def _load(body: str) -> Node:
 
 def test_parallel_counts_choose_the_processor() -> None:
     m = _Leaves("t.xml", registry())
-    assert isinstance(m.parallel(Elem("Parallel", {}, 1), "p", 3), ParallelFfStar)
-    el = Elem("Parallel", {"success_count": "3", "failure_count": "1"}, 1)
-    assert isinstance(m.parallel(el, "p", 3), ParallelFfStar)
-    el = Elem("Parallel", {"success_count": "1", "failure_count": "1"}, 1)
-    assert isinstance(m.parallel(el, "p", 1), ParallelFs)
+    classes = [ParallelFs, ParallelFfStar]  # the processors that claim BT.CPP's Parallel
+
+    def par(attrs: dict[str, str], n: int) -> Processor:
+        el = Elem("Parallel", attrs, 1, [Elem("Wait", {}, 2) for _ in range(n)])
+        return m.processor(el, "Parallel", "p", classes)
+
+    assert isinstance(par({}, 3), ParallelFfStar)
+    assert isinstance(par({"success_count": "3", "failure_count": "1"}, 3), ParallelFfStar)
+    assert isinstance(par({"success_count": "1", "failure_count": "1"}, 1), ParallelFs)
     with pytest.raises(InteropError, match="must be an integer"):
-        m.parallel(Elem("Parallel", {"failure_count": "x"}, 1), "p", 2)
+        par({"failure_count": "x"}, 2)
 
 
 def test_leaf_ports_become_values_and_remaps() -> None:

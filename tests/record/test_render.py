@@ -9,13 +9,12 @@ import pytest
 
 from motiontree.record.render import (
     STATUS_COLOURS,
-    SYMBOLS,
     UNKNOWN_COLOUR,
     RenderError,
     render_tree,
     tree_graph,
 )
-from motiontree.tree import load_tree_text
+from motiontree.tree import ParallelFf, ParallelFs, Selector, load_tree_text
 from tests.analysis.prims import INSERT_YAML, registry
 
 
@@ -25,8 +24,8 @@ def tree():  # type: ignore[no-untyped-def]
 
 def test_processor_symbols_conditions_and_motion_fields() -> None:
     src = tree_graph(tree()).source
-    for proc in ("ParallelFf", "Selector", "ParallelFs"):
-        assert f">{SYMBOLS[proc].replace('>', '&gt;')}<" in src or SYMBOLS[proc] in src
+    for proc in (ParallelFf, Selector, ParallelFs):
+        assert f">{proc.symbol.replace('>', '&gt;')}<" in src or proc.symbol in src
     assert '<B>Branch1</B><BR/><FONT POINT-SIZE="18">?</FONT>' in src
     assert "<B>ForceSuccess</B>" in src  # decorators by their kind, then their name
     assert "pre: allen(piston during target on x)" in src  # one line per condition

@@ -8,6 +8,7 @@ import pytest
 
 from motiontree.tree import (
     ParamSpec,
+    Processor,
     Registry,
     Status,
     TreeDefinitionError,
@@ -415,3 +416,59 @@ def test_remap_on_a_compound_reaches_conditions_in_its_subtree() -> None:
     assert tree.node("Root/ForceSuccess/Plain/Check").status is Status.FAILURE  # src: 0 N
     # src -> other inside the remapped subtree: 50 N
     assert tree.node("Root/ForceSuccess[1]/Remapped/Check").status is Status.RUNNING
+
+
+class _Quorum(Processor):
+    """SUCCESS once ``needed`` children succeeded in one tick (a user's control node)."""
+
+    __slots__ = ("needed",)
+    name = "Quorum"
+    arguments = (ParamSpec("needed", "int", required=True), ParamSpec("strict", "bool"))
+
+    def __init__(self, needed: int, strict: bool = False) -> None:
+        self.configure(needed=needed)
+
+    def configure(self, **arguments: object) -> None:
+        needed = arguments.get("needed")
+        if not isinstance(needed, int) or needed < 1:
+            raise ValueError(f"Quorum needed must be an integer >= 1, got {needed!r}")
+        self.needed = needed
+
+    def args(self) -> dict[str, object]:
+        return {"needed": self.needed}
+
+    def tick(self, children, ctx):  # type: ignore[no-untyped-def]
+        done = sum(c.tick(ctx) is Status.SUCCESS for c in children)
+        return Status.SUCCESS if done >= self.needed else Status.RUNNING
+
+
+def test_a_registered_control_node_takes_its_arguments_like_a_decorator() -> None:
+    lib = _lib()
+    lib.register(_Quorum)
+
+    def load(text: str):  # type: ignore[no-untyped-def]
+        return load_tree_text(textwrap.dedent(text), lib, file="t.yaml")
+
+    tree = load("tree: {processor: Quorum, needed: 2, children: [Counter, Counter]}")
+    assert tree.root.processor.needed == 2  # type: ignore[attr-defined]
+    # in a definition, and as a $param read at every activation
+    tree = load("""\
+        params: {n: {type: int, default: 1}}
+        skills:
+          Q: {processor: Quorum, needed: $n, children: [Counter, Counter]}
+        tree: {skill: Q}
+    """)
+    assert tree.root.arg_refs == {"needed": "n"}  # type: ignore[attr-defined]
+    tree.blackboard.set("n", 2)
+    tree.tick(0.0)
+    assert tree.root.processor.needed == 2  # type: ignore[attr-defined]
+    for text, field in (
+        ("tree: {processor: Quorum, needed: 1.5, children: [Counter]}", "needed"),
+        ("tree: {processor: Quorum, children: [Counter]}", "needed"),
+        ("tree: {processor: Quorum, needed: 0, children: [Counter]}", "needed,strict"),
+        ("tree: {processor: Quorum, needed: 1, quorum: 1, children: [Counter]}", "quorum"),
+        ("tree: {processor: Quorum, needed: 1, strict: 3, children: [Counter]}", "strict"),
+    ):
+        with pytest.raises(TreeDefinitionError) as e:
+            load(text)
+        assert (e.value.line, e.value.field) == (1, field), text

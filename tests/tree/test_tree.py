@@ -115,3 +115,15 @@ def test_tree_level_params_are_declared_on_the_blackboard() -> None:
     )
     assert tree.blackboard["force_threshold_n"] == 10.0
     assert tree.node("c") is tree.root and list(tree.nodes()) == [tree.root]
+
+
+def test_a_primitive_given_children_is_refused_naming_it() -> None:
+    """A control node written as a primitive would tick, export and analyse without its
+    children; the tree refuses it (a control node is a Processor)."""
+    log: list = []
+    leaf = Scripted("Leaf", [S], log)
+    leaf.children.append(Scripted("Inner", [S], log))
+    with pytest.raises(TreeDefinitionError) as e:
+        Tree(Skill("Root", Selector(), children=[leaf]))
+    assert (e.value.node_path, e.value.field) == ("Root/Leaf", "children")
+    assert "primitive Scripted has 1 children" in e.value.reason

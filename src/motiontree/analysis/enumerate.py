@@ -11,14 +11,23 @@ A node is *fresh* in a tick when it is not RUNNING at the start of it (so it is 
 and its pre-conditions are checked) and *continuing* when it is (hold conditions checked,
 pre-conditions not; §III-B). A node that is not RUNNING has no RUNNING descendant (every
 processor halts running children when it finishes), so a fresh node's children are fresh;
-which children of a continuing node may be continuing follows each processor's memory
-(docs/analysis.md, "Semantics"). World states of different ticks are unrelated, so only
-literals of one tick are checked together.
+which children of a continuing node may be continuing follows each processor's memory.
+Each processor states that itself: the :class:`Enumerator` is the
+:class:`~motiontree.tree.processor.TickAnalysis` its ``fresh_outcomes`` /
+``continuing_outcomes`` combine their children's outcomes with (docs/analysis.md). World
+states of different ticks are unrelated, so only literals of one tick are checked together.
+
+Cost: near-linear in the tree (benchmarks/check.py). Inside, the active primitives of an
+outcome are a bit set (an ``int``, one bit per motion primitive: a union is one ``|``, not a
+copy of a growing frozenset), the folds over a processor's children keep their partial
+outcomes in insertion-ordered dicts, and a serial processor's continuing tick is one pass over
+its children, not one per child that may be the running one.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+import contextlib
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 from motiontree.analysis.constraints import consistent, join
@@ -26,14 +35,16 @@ from motiontree.analysis.errors import AnalysisError
 from motiontree.analysis.literals import TRUE, Conj, Dnf, Grounder, negate_dnf
 from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of, written_params_of
 from motiontree.tree import Node, Status, Tree
-from motiontree.tree import decorators as d
-from motiontree.tree import processors as p
 
 S, F, R = Status.SUCCESS, Status.FAILURE, Status.RUNNING
 EMPTY_SET: frozenset[str] = frozenset()
 EMPTY_CONJ: Conj = frozenset()
 Outcome = tuple[Status, frozenset[str], Conj, bool]
-State = tuple[frozenset[str], Conj, bool, bool]  # active, conj, stale, flag
+"""An outcome as :meth:`Enumerator.root_outcomes` gives it: the active node paths."""
+Out = tuple[Status, int, Conj, bool]
+"""An outcome inside the analysis: the active primitives as a bit set."""
+Partial = tuple[int, Conj, bool]  # a fold's partial outcome: active, conj, stale
+NOTHING: Partial = (0, EMPTY_CONJ, False)
 
 #: default bound on the outcomes of one node (a guard against exponential trees)
 MAX_OUTCOMES = 50_000
@@ -64,25 +75,58 @@ class Enumerator:
         )
         self.max_outcomes = max_outcomes
         self.grounder = _grounder(tree)
-        self._fresh: dict[str, list[Outcome]] = {}
-        self._cont: dict[str, list[Outcome]] = {}
+        # one bit per motion primitive, in tree order
+        self._order = [n.path for n in tree.nodes() if n.path in self.motion]
+        self._bit = {p: 1 << i for i, p in enumerate(self._order)}
+        self._fresh: dict[str, list[Out]] = {}
+        self._cont: dict[str, list[Out]] = {}
+        self._can: dict[str, frozenset[Status]] = {}
+        self._failed: dict[tuple[str, bool], AnalysisError] = {}
         self._dnf: dict[tuple[str, str, bool], Dnf] = {}
         self._chosen: dict[str, set[str]] = {}
+        self._where: list[str] = []  # the nodes whose body is being analysed, innermost last
+        self._warm = False
 
     # ------------------------------------------------------------------ results
     def root_outcomes(self) -> list[Outcome]:
-        root = self.tree.root
-        return _dedupe([*self.fresh(root), *self.cont(root)])
+        return [(s, self.paths(a), c, st) for s, a, c, st in self._root()]
 
     def active_sets(self) -> dict[frozenset[str], tuple[bool, Conj]]:
         """Every reachable active set -> (reachable with all its skills activated in one
-        tick, the conditions of one witness tick — a non-stale one when there is)."""
-        out: dict[frozenset[str], tuple[bool, Conj]] = {}
-        for _, active, conj, stale in self.root_outcomes():
-            prev = out.get(active)
-            if prev is None or (prev[0] is False and not stale):
-                out[active] = (not stale, conj)
-        return out
+        tick, the conditions of one witness tick). The witness is a non-stale one when
+        there is one, then the one with the fewest literals (then the first in sorted
+        text), so it does not depend on the order the outcomes were found in."""
+        best: dict[int, tuple[bool, Conj]] = {}
+        for _, active, conj, stale in self._root():
+            prev = best.get(active)
+            if prev is None or _better(not stale, conj, prev):
+                best[active] = (not stale, conj)
+        return {self.paths(a): v for a, v in best.items()}
+
+    def paths(self, active: int) -> frozenset[str]:
+        """The node paths of a bit set of active primitives."""
+        if not active:
+            return EMPTY_SET
+        order = self._order
+        # bin() is linear in the bits; testing them one by one would be quadratic
+        return frozenset(order[i] for i, b in enumerate(reversed(bin(active))) if b == "1")
+
+    def _root(self) -> list[Out]:
+        root = self.tree.root
+        if not self._warm:
+            self._warm = True
+            self._warm_up()
+        return _dedupe([*self.fresh(root), *self.cont(root)])
+
+    def _warm_up(self) -> None:
+        """Analyse every node children first (reversed depth-first order), so the
+        recursion of a rule asking for its children's outcomes is one level deep even in a
+        deep tree. What the root never asks for is computed too; an error there is kept
+        and raised only if the root's analysis needs that node."""
+        for node in reversed(list(self.tree.nodes())):
+            for fresh in (True, False):
+                with contextlib.suppress(AnalysisError):  # remembered in _failed
+                    self.fresh(node) if fresh else self.cont(node)
 
     # ------------------------------------------------------------------ conditions
     def _conds(self, node: Node, field: str, positive: bool) -> Dnf:
@@ -98,28 +142,51 @@ class Enumerator:
         return hit
 
     # ------------------------------------------------------------------ nodes
-    def fresh(self, node: Node) -> list[Outcome]:
+    def fresh(self, node: Node) -> list[Out]:
+        """Outcomes when ``node`` is activated in the tick."""
         hit = self._fresh.get(node.path)
         if hit is None:
-            hit = self._wrap(node, self._body(node, fresh=True), fresh=True)
-            self._fresh[node.path] = self._bounded(node, hit)
-        return self._fresh[node.path]
+            hit = self._memo(node, fresh=True)
+        return hit
 
-    def cont(self, node: Node) -> list[Outcome]:
+    def cont(self, node: Node) -> list[Out]:
         """Outcomes when ``node`` is RUNNING at the start of the tick ([] if it never runs)."""
         hit = self._cont.get(node.path)
         if hit is None:
-            if not any(o[0] is R for o in self.fresh(node)):
-                hit = []
+            hit = self._memo(node, fresh=False)
+        return hit
+
+    def _memo(self, node: Node, *, fresh: bool) -> list[Out]:
+        failed = self._failed.get((node.path, fresh))
+        if failed is not None:
+            raise failed
+        try:
+            if not fresh and not any(o[0] is R for o in self.fresh(node)):
+                hit: list[Out] = []
             else:
-                hit = self._wrap(node, self._body(node, fresh=False), fresh=False)
-            self._cont[node.path] = self._bounded(node, hit)
-        return self._cont[node.path]
+                self._where.append(node.path)
+                try:
+                    hit = self._wrap(node, self._body(node, fresh=fresh), fresh=fresh)
+                finally:
+                    self._where.pop()
+                self._bounded(node, hit)
+        except AnalysisError as e:
+            self._failed[(node.path, fresh)] = e
+            raise
+        (self._fresh if fresh else self._cont)[node.path] = hit
+        return hit
+
+    def fresh_or_cont(self, node: Node) -> list[Out]:
+        return _dedupe([*self.fresh(node), *self.cont(node)])
 
     def can(self, node: Node, status: Status) -> bool:
-        return any(o[0] is status for o in (*self.fresh(node), *self.cont(node)))
+        got = self._can.get(node.path)
+        if got is None:
+            got = frozenset(o[0] for o in (*self.fresh(node), *self.cont(node)))
+            self._can[node.path] = got
+        return status in got
 
-    def _bounded(self, node: Node, outs: list[Outcome]) -> list[Outcome]:
+    def _bounded(self, node: Node, outs: list[Out]) -> None:
         if len(outs) > self.max_outcomes:
             raise AnalysisError(
                 f"more than {self.max_outcomes} distinct outcomes in one tick: the conditions "
@@ -127,128 +194,123 @@ class Enumerator:
                 file=self.tree.file,
                 node_path=node.path,
             )
-        return outs
 
-    def _wrap(self, node: Node, body: list[Outcome], *, fresh: bool) -> list[Outcome]:
+    def _wrap(self, node: Node, body: list[Out], *, fresh: bool) -> list[Out]:
         """Pre-conditions at activation, hold conditions while running, post on SUCCESS."""
-        out: list[Outcome] = []
+        out: dict[Out, None] = {}
         gate = "pre" if fresh else "hold"
         if getattr(node, gate):
             for conj in self._conds(node, gate, False):
-                out.append((F, EMPTY_SET, conj, False))
+                out[(F, 0, conj, False)] = None
         gates = self._conds(node, gate, True) if getattr(node, gate) else [EMPTY_CONJ]
         # a continuing node whose pre-conditions were checked at an earlier tick is stale
         # (not when the hold conditions re-check every pre-condition each tick)
         stale_here = not fresh and bool(node.pre) and not set(node.pre) <= set(node.hold)
+        post = bool(node.post)
         for g in gates:
             for status, active, conj, stale in body:
                 j = join(g, conj)
                 if j is None:
                     continue
                 st = stale or stale_here
-                if status is S and node.post:
-                    out.extend(
-                        (S, active, join_, st)
-                        for c in self._conds(node, "post", True)
-                        if (join_ := join(j, c)) is not None
-                    )
-                    out.extend(
-                        (F, active, join_, st)
-                        for c in self._conds(node, "post", False)
-                        if (join_ := join(j, c)) is not None
-                    )
+                if status is S and post:
+                    for positive, answer in ((True, S), (False, F)):
+                        for c in self._conds(node, "post", positive):
+                            jc = join(j, c)
+                            if jc is not None:
+                                out[(answer, active, jc, st)] = None
                 else:
-                    out.append((status, active, j, st))
-        return _dedupe(out)
+                    out[(status, active, j, st)] = None
+        return list(out)
 
-    def _body(self, node: Node, *, fresh: bool) -> list[Outcome]:
+    def _body(self, node: Node, *, fresh: bool) -> list[Out]:
         if node.kind == "primitive":
-            active = frozenset({node.path}) if node.path in self.motion else EMPTY_SET
+            active = self._bit.get(node.path, 0)
             return [
-                (s, active if s is not F else EMPTY_SET, EMPTY_CONJ, False)
+                (s, active if s is not F else 0, EMPTY_CONJ, False)
                 for s in sorted(tick_statuses_of(node), key=lambda s: s.value)
             ]
         if node.kind == "procedure":
             return self._procedure(node, fresh)
         proc = getattr(node, "processor", None)
-        kids = node.children
-        if isinstance(proc, d.Decorator):
-            return self._decorator(proc, kids[0], fresh)
-        if isinstance(proc, p.SerialStar | p.Sequence):
-            return self._sequential(kids, fresh, go_on=S, memory=isinstance(proc, p.SerialStar))
-        if isinstance(proc, p.SelectorStar | p.Selector):
-            return self._sequential(kids, fresh, go_on=F, memory=isinstance(proc, p.SelectorStar))
-        if isinstance(proc, p.ParallelFs):
-            lists = [self.fresh(c) if fresh else self.cont(c) for c in kids]
-            return self._parallel(lists, first_decides=True, where=node.path)
-        if isinstance(proc, p.ParallelFfStar):
-            if fresh:
-                return self._parallel(
-                    [self.fresh(c) for c in kids], first_decides=False, where=node.path
-                )
-            # a child that succeeded earlier in this activation is skipped (done); the others
-            # all answered RUNNING last tick
-            skip: Outcome = (S, EMPTY_SET, EMPTY_CONJ, False)
-            lists = [([skip] if self.can(c, S) else []) + self.cont(c) for c in kids]
-            return self._parallel(lists, first_decides=False, where=node.path)
-        if isinstance(proc, p.ParallelFf):
-            lists = [
-                self.fresh(c) if fresh else _dedupe([*self.fresh(c), *self.cont(c)]) for c in kids
-            ]
-            return self._parallel(lists, first_decides=False, where=node.path)
-        return self._unknown(kids)
+        if proc is None:  # a node kind we do not know: the sound fallback
+            return self.anything(node.children)
+        # the processor's own rule (motiontree.tree.processor.TickAnalysis)
+        rule = proc.fresh_outcomes if fresh else proc.continuing_outcomes
+        return list(rule(self, node.children))
 
-    # ------------------------------------------------------------------ processors
-    def _sequential(
-        self, kids: Sequence[Node], fresh: bool, *, go_on: Status, memory: bool
-    ) -> list[Outcome]:
-        end = S if go_on is S else F
-        if fresh:
-            return self._fold_seq([self.fresh(c) for c in kids], go_on, end)
-        out: list[Outcome] = []
-        # exactly one child was RUNNING at the end of the last tick: child j
-        for j, c in enumerate(kids):
-            cj = self.cont(c)
-            # child j can only have been left RUNNING if the tick reached it: every child
-            # before it answered go_on (SUCCESS for sequences, FAILURE for selectors)
-            if not cj or not all(self.can(k, go_on) for k in kids[:j]):
-                continue
-            before = [] if memory else [self.fresh(k) for k in kids[:j]]
-            lists = [*before, cj, *(self.fresh(k) for k in kids[j + 1 :])]
-            out.extend(self._fold_seq(lists, go_on, end))
-        return _dedupe(out)
+    # ------------------------------------------------------------------ TickAnalysis
+    def skipped(self) -> list[Out]:
+        return [(S, 0, EMPTY_CONJ, False)]
 
-    def _fold_seq(self, lists: list[list[Outcome]], go_on: Status, end: Status) -> list[Outcome]:
-        out: list[Outcome] = []
-        states: list[tuple[frozenset[str], Conj, bool]] = [(EMPTY_SET, EMPTY_CONJ, False)]
+    def halted(self) -> list[Out]:
+        return [(F, 0, EMPTY_CONJ, False)]
+
+    def union(self, *outcomes: list[Out]) -> list[Out]:
+        return _dedupe(o for outs in outcomes for o in outs)
+
+    def relabel(
+        self, outcomes: list[Out], statuses: Mapping[Status, tuple[Status, ...]]
+    ) -> list[Out]:
+        return _dedupe((t, a, c, st) for s, a, c, st in outcomes for t in statuses.get(s, (s,)))
+
+    def serial(self, lists: Sequence[list[Out]], *, go_on: Status) -> list[Out]:
+        out: dict[Out, None] = {}
+        states: dict[Partial, None] = {NOTHING: None}
         for lst in lists:
-            nxt = []
-            for active, conj, stale in states:
-                for s, a, c, st in lst:
-                    j = join(conj, c)
-                    if j is None:
-                        continue
-                    item = (active | a, j, stale or st)
-                    if s is go_on:
-                        nxt.append(item)
-                    else:
-                        out.append((s, *item))
-            states = _dedupe(nxt)
+            nxt: dict[Partial, None] = {}
+            _step(states, lst, go_on, nxt, out)
+            states = nxt
             if not states:
                 break
-        out.extend((end, *st) for st in states)
-        return _dedupe(out)
+        for active, conj, stale in states:
+            out[(go_on, active, conj, stale)] = None
+        return list(out)
 
-    def _parallel(
-        self, lists: list[list[Outcome]], *, first_decides: bool, where: str = ""
-    ) -> list[Outcome]:
+    def resume(self, children: Sequence[Node], *, go_on: Status, memory: bool) -> list[Out]:
+        """One pass left to right over two kinds of partial outcomes: ``before`` the running
+        child (the children so far ticked fresh, or skipped with memory) and ``after`` it
+        (it continued, the ones since ticked fresh). At each child a ``before`` may make
+        that child the running one. Per child that may be the running one this is the same
+        fold as ticking the children once, with the shared prefix and suffix done once."""
+        n = len(children)
+        # child j can only have been left RUNNING if the tick reached it: every child before
+        # it answered go_on (SUCCESS for sequences, FAILURE for selectors)
+        reach = next((k for k, c in enumerate(children) if not self.can(c, go_on)), n - 1)
+        conts = [self.cont(c) for c in children[: reach + 1]]
+        last = max((k for k, cj in enumerate(conts) if cj), default=-1)
+        out: dict[Out, None] = {}
+        before: dict[Partial, None] = {NOTHING: None}
+        after: dict[Partial, None] = {}
+        for k, child in enumerate(children):
+            if not (before or after):
+                break
+            nxt: dict[Partial, None] = {}
+            if after:
+                _step(after, self.fresh(child), go_on, nxt, out)
+            if before and k <= last and conts[k]:
+                _step(before, conts[k], go_on, nxt, out)  # child k is the running one
+            if k >= last:
+                before = {}  # no running child further right
+            elif not memory:
+                # re-ticked fresh before the running one: one that now answers otherwise
+                # ends the tick there (and the running child is halted)
+                nxt_before: dict[Partial, None] = {}
+                _step(before, self.fresh(child), go_on, nxt_before, out)
+                before = nxt_before
+            after = nxt
+        for active, conj, stale in after:
+            out[(go_on, active, conj, stale)] = None
+        return list(out)
+
+    def parallel(self, lists: Sequence[list[Out]], *, first_decides: bool) -> list[Out]:
         """ParallelFf (fail on the first failure, SUCCESS when all succeeded) or ParallelFs
         (the first child that finishes decides); children are folded left to right and
         every partial combination is pruned as soon as its conditions contradict."""
-        out: list[Outcome] = []
-        states: list[State] = [(EMPTY_SET, EMPTY_CONJ, False, True)]
+        out: dict[Out, None] = {}
+        states: dict[tuple[int, Conj, bool, bool], None] = {(0, EMPTY_CONJ, False, True): None}
         for lst in lists:
-            nxt: list[State] = []
+            nxt: dict[tuple[int, Conj, bool, bool], None] = {}
             for active, conj, stale, all_done in states:
                 for s, a, c, st in lst:
                     j = join(conj, c)
@@ -257,14 +319,14 @@ class Enumerator:
                     act, stl = active | a, stale or st
                     if first_decides:
                         if s is R:
-                            nxt.append((act, j, stl, False))
+                            nxt[(act, j, stl, False)] = None
                         else:
-                            out.append((s, act, j, stl))
+                            out[(s, act, j, stl)] = None
                     elif s is F:
-                        out.append((F, act, j, stl))
+                        out[(F, act, j, stl)] = None
                     else:
-                        nxt.append((act, j, stl, all_done and s is S))
-            states = _dedupe(nxt)
+                        nxt[(act, j, stl, all_done and s is S)] = None
+            states = nxt
             if len(states) > self.max_outcomes:
                 raise AnalysisError(
                     f"more than {self.max_outcomes} partial combinations in a parallel: its "
@@ -272,51 +334,30 @@ class Enumerator:
                     "that keep running are unconstrained: give them hold conditions, or "
                     "declare tick_statuses on their primitives)",
                     file=self.tree.file,
-                    node_path=where,
+                    node_path=self._where[-1] if self._where else "",
                 )
             if not states:
                 break
         for active, conj, stale, all_done in states:
-            out.append((R if first_decides or not all_done else S, active, conj, stale))
-        return _dedupe(out)
+            out[(R if first_decides or not all_done else S, active, conj, stale)] = None
+        return list(out)
 
-    def _decorator(self, proc: d.Decorator, child: Node, fresh: bool) -> list[Outcome]:
-        f, c = self.fresh(child), self.cont(child)
-        out: list[Outcome] = []
-        if isinstance(proc, d.Inverter):
-            swap = {S: F, F: S, R: R}
-            return _dedupe((swap[s], a, cj, st) for s, a, cj, st in (f if fresh else c))
-        if isinstance(proc, d.ForceSuccess):
-            return _dedupe((S if s is F else s, a, cj, st) for s, a, cj, st in (f if fresh else c))
-        if isinstance(proc, d.Timeout):
-            if fresh:
-                return list(f)
-            # the window may have passed: the child is halted, FAILURE, nothing active
-            return _dedupe([*c, (F, EMPTY_SET, EMPTY_CONJ, False)])
-        if isinstance(proc, d.Retry | d.Repeat):
-            # Retry restarts its child fresh on the next tick after a FAILURE, Repeat after a
-            # SUCCESS; the last allowed run (or a continuing one) answers that status itself
-            again, runs = (F, proc.attempts) if isinstance(proc, d.Retry) else (S, proc.count)
-            src = f if fresh else _dedupe([*f, *c])
-            for s, a, cj, st in src:
-                if s is again:
-                    if runs > 1:
-                        out.append((R, a, cj, st))
-                    if runs == 1 or not fresh:
-                        out.append((again, a, cj, st))
-                else:
-                    out.append((s, a, cj, st))
-            return _dedupe(out)
-        return self._unknown([child])
+    def anything(self, children: Sequence[Node]) -> list[Out]:
+        """A processor without a rule: any child may or may not run, any status (sound)."""
+        none: Out = (S, 0, EMPTY_CONJ, False)
+        lists = [[none, *self.fresh(c), *self.cont(c)] for c in children]
+        folded = self.parallel(lists, first_decides=False)
+        return _dedupe((s, a, c, st) for _, a, c, st in folded for s in (S, F, R))
 
-    def _procedure(self, node: Node, fresh: bool) -> list[Outcome]:
+    # ------------------------------------------------------------------ procedures
+    def _procedure(self, node: Node, fresh: bool) -> list[Out]:
         impls = node.children
         if not fresh:
             # only an implementation that can be chosen at activation can be running
             self.fresh(node)
             chosen = self._chosen.get(node.path, set())
             return _dedupe(o for impl in impls if impl.path in chosen for o in self.cont(impl))
-        out: list[Outcome] = []
+        out: dict[Out, None] = {}
         chosen_paths = self._chosen.setdefault(node.path, set())
         # the first implementation whose pre-conditions hold is chosen (in order)
         prefix: list[Conj] = [EMPTY_CONJ]
@@ -327,11 +368,10 @@ class Enumerator:
                     if j is None:
                         continue
                     chosen_paths.add(impl.path)
-                    out.extend(
-                        (s, a, jj, st)
-                        for s, a, c, st in self.fresh(impl)
-                        if (jj := join(j, c)) is not None
-                    )
+                    for s, a, c, st in self.fresh(impl):
+                        jj = join(j, c)
+                        if jj is not None:
+                            out[(s, a, jj, st)] = None
             if not impl.pre:
                 prefix = []
                 break
@@ -341,15 +381,39 @@ class Enumerator:
                 for n in self._conds(impl, "pre", False)
                 if (jj := join(pc, n)) is not None
             )
-        out.extend((F, EMPTY_SET, pc, False) for pc in prefix)
-        return _dedupe(out)
+        for pc in prefix:
+            out[(F, 0, pc, False)] = None
+        return list(out)
 
-    def _unknown(self, kids: Sequence[Node]) -> list[Outcome]:
-        """A processor we do not know: any child may or may not run, any status (sound)."""
-        none: Outcome = (S, EMPTY_SET, EMPTY_CONJ, False)
-        lists = [[none, *self.fresh(c), *self.cont(c)] for c in kids]
-        folded = self._parallel(lists, first_decides=False)
-        return _dedupe((s, a, c, st) for _, a, c, st in folded for s in (S, F, R))
+
+def _step(
+    states: Iterable[Partial],
+    outcomes: list[Out],
+    go_on: Status,
+    keep: dict[Partial, None],
+    out: dict[Out, None],
+) -> None:
+    """One child of a serial fold: every partial outcome with every outcome of the child
+    whose conditions fit; those answering ``go_on`` go on (``keep``), the others are the
+    fold's answer (``out``)."""
+    for active, conj, stale in states:
+        for s, a, c, st in outcomes:
+            j = join(conj, c)
+            if j is None:
+                continue
+            if s is go_on:
+                keep[(active | a, j, stale or st)] = None
+            else:
+                out[(s, active | a, j, stale or st)] = None
+
+
+def _better(simultaneous: bool, conj: Conj, prev: tuple[bool, Conj]) -> bool:
+    """Is (simultaneous, conj) a better witness than ``prev`` (see active_sets)?"""
+    if simultaneous != prev[0]:
+        return simultaneous
+    if len(conj) != len(prev[1]):
+        return len(conj) < len(prev[1])
+    return sorted(map(str, conj)) < sorted(map(str, prev[1]))
 
 
 def _grounder(tree: Tree) -> Grounder:

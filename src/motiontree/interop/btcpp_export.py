@@ -1,11 +1,11 @@
 """Export a tree to BehaviorTree.CPP v4 XML, with a ``<TreeNodesModel>`` for Groot2.
 
-Mapping (``docs/interop.md``): our processors become the BT.CPP control node with the same
-semantics where one exists (``Sequence`` → ``ReactiveSequence``, ``SerialStar`` →
-``Sequence``, ``Selector`` → ``ReactiveFallback``, ``SelectorStar`` → ``Fallback``,
-``ParallelFs`` / ``ParallelFfStar`` → ``Parallel`` with success/failure counts) and a custom
+Mapping (``docs/interop.md``): each processor is written as its class says
+(``Processor.btcpp``): the BT.CPP control node or decorator with the same semantics where one
+exists (``Sequence`` → ``ReactiveSequence``, ``SerialStar`` → ``Sequence``, ...), a custom
 control declared in the model otherwise (``ParallelFf`` re-ticks finished children, which
-BT.CPP's Parallel never does; ``Procedure``). Primitives are leaves whose element name is
+BT.CPP's Parallel never does; a user's control node; ``Procedure``), with its children.
+Primitives are leaves whose element name is
 their registry ID; literal params are ports with values, blackboard-bound params are ports
 ``{key}``. What BT.CPP has no place for (pre/post/hold conditions, a compound skill's param
 declarations and values, tree-level params) goes into ``_mt_*`` attributes, which BT.CPP
@@ -15,34 +15,17 @@ and Groot2 do not treat as ports.
 from __future__ import annotations
 
 import json
-import math
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
-from motiontree.interop.btcpp_ids import BTCPP_NODE_IDS
+from motiontree.interop.btcpp_ids import BTCPP_BUILTINS, PROCEDURE
 from motiontree.interop.values import encode
-from motiontree.tree import Node, ParamSpec, Registry, Tree
-from motiontree.tree import decorators as d
-from motiontree.tree import processors as p
+from motiontree.tree import BUILTIN_PROCESSORS, Node, ParamSpec, Registry, Tree
+from motiontree.tree.processor import Processor
 
-#: motiontree processor -> (BT.CPP ID, fixed attributes)
-CONTROLS: dict[str, tuple[str, dict[str, str]]] = {
-    "Sequence": ("ReactiveSequence", {}),
-    "SerialStar": ("Sequence", {}),
-    "Selector": ("ReactiveFallback", {}),
-    "SelectorStar": ("Fallback", {}),
-    "ParallelFs": ("Parallel", {"success_count": "1", "failure_count": "1"}),
-    "ParallelFfStar": ("Parallel", {"success_count": "-1", "failure_count": "1"}),
-    "ParallelFf": ("ParallelFf", {}),
-}
-#: custom controls we emit, for the TreeNodesModel
-CUSTOM_CONTROLS = {
-    "ParallelFf": "parallel that re-ticks finished children every tick "
-    "(fails on the first failure, succeeds when all succeed "
-    "in one tick)",
-    "Procedure": "abstract procedure: the first child whose pre-conditions "
-    "hold is chosen at activation",
-}
+PROCEDURE_DOC = (
+    "abstract procedure: the first child whose pre-conditions hold is chosen at activation"
+)
 COND_FIELDS = ("pre", "post", "hold")
 
 
@@ -71,6 +54,13 @@ class _Exporter:
             for name in registry:
                 self.names.setdefault(registry.get(name), name)
         self.leaves: dict[str, Node] = {}
+        # the custom controls the model declares: the built-in ones always (as before a
+        # user could add any: the model says what a runtime must register), a user's
+        # processor when the tree uses it
+        self.customs: dict[str, type[Processor] | None] = {
+            c.btcpp.id: c for c in BUILTIN_PROCESSORS if c.btcpp.custom
+        }
+        self.customs[PROCEDURE] = None
         self.lines: list[str] = []
 
     def leaf_id(self, node: Node) -> str:
@@ -120,13 +110,13 @@ class _Exporter:
             self.lines.append(f"{pad}<{tag} {self.attrs(node, tag, {})}/>")
             return
         if node.kind == "procedure":
-            tag, extra = "Procedure", dict[str, str]()
-        elif isinstance(proc, d.Decorator):
-            tag, extra = _decorator(proc)
-        elif isinstance(proc, p.Processor) and proc.name in CONTROLS:
-            tag, extra = CONTROLS[proc.name]
+            tag, extra = PROCEDURE, dict[str, str]()
+        elif isinstance(proc, Processor):
+            tag, extra = type(proc).btcpp.id, proc.btcpp_attrs()
+            if type(proc).btcpp.custom:
+                self.customs.setdefault(tag, type(proc))
         else:
-            raise ValueError(f"{node.path}: processor {type(proc).__name__} has no BT.CPP mapping")
+            raise ValueError(f"{node.path}: node kind {node.kind!r} has no BT.CPP mapping")
         self.lines.append(f"{pad}<{tag} {self.attrs(node, tag, extra)}>")
         for c in node.children:
             self.node(c, indent + 1)
@@ -134,10 +124,8 @@ class _Exporter:
 
     def model(self) -> list[str]:
         out = ["  <TreeNodesModel>"]
-        for tag, doc in CUSTOM_CONTROLS.items():
-            out.append(f"    <Control ID={quoteattr(tag)}>")
-            out.append(f"      <description>{_esc(doc)}</description>")
-            out.append("    </Control>")
+        for tag, proc in self.customs.items():
+            out.extend(_custom_model(tag, proc))
         for tag, node in sorted(self.leaves.items()):
             cls = type(node)
             kind = "Condition" if getattr(cls, "btcpp_kind", "Action") == "Condition" else "Action"
@@ -160,43 +148,33 @@ class _Exporter:
         return out
 
 
-def _decorator(proc: d.Decorator) -> tuple[str, dict[str, str]]:
-    if isinstance(proc, d.Retry):
-        return "RetryUntilSuccessful", {"num_attempts": str(proc.attempts)}
-    if isinstance(proc, d.Repeat):
-        return "Repeat", {"num_cycles": str(proc.count)}
-    if isinstance(proc, d.Timeout):
-        return "Timeout", {"msec": _msec(proc.timeout_s)}
-    if isinstance(proc, d.Inverter | d.ForceSuccess):
-        return proc.name, {}
-    raise ValueError(f"decorator {type(proc).__name__} has no BT.CPP mapping")
-
-
-MAX_MSEC = 2**32 - 1  # BT.CPP reads Timeout's msec as an unsigned int
-
-
-def _msec(seconds: float) -> str:
-    # BT.CPP parses msec as an unsigned int and stops at a '.', so "1.5" would run as a
-    # 1 ms timeout (test_btcpp_runtime.py::test_btcpp_truncates_a_fractional_msec)
-    ms = seconds * 1000.0
-    whole = round(ms) if math.isfinite(ms) else -1
-    if not (math.isclose(ms, whole, rel_tol=1e-12, abs_tol=1e-9) and 0 < whole <= MAX_MSEC):
-        raise ValueError(
-            f"Timeout of {seconds!r} s: BT.CPP's msec is a whole number of milliseconds "
-            f"(1 to {MAX_MSEC})"
+def _custom_model(tag: str, proc: type[Processor] | None) -> list[str]:
+    """The TreeNodesModel entry of a custom control (``None``: the procedure's)."""
+    if proc is None:
+        doc = f"      <description>{_esc(PROCEDURE_DOC)}</description>"
+        return [f"    <Control ID={quoteattr(tag)}>", doc, "    </Control>"]
+    kind = "Decorator" if proc.is_decorator else "Control"
+    out = [f"    <{kind} ID={quoteattr(tag)}>"]
+    for arg in proc.arguments:
+        port = proc.btcpp.ports.get(arg.name, arg.name)
+        out.append(
+            f"      <input_port name={quoteattr(port)} type={quoteattr(arg.type)}>"
+            f"{_esc(arg.description)}</input_port>"
         )
-    return str(whole)
+    out.append(f"      <description>{_esc(proc.btcpp.custom)}</description>")
+    out.append(f"    </{kind}>")
+    return out
 
 
 def _esc(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
-def _tree_id(name: str, leaf_ids: set[str]) -> str:
+def _tree_id(name: str, leaf_ids: set[str], custom_ids: set[str]) -> str:
     """The root's name, unless it is a node ID: BT.CPP refuses a BehaviorTree ID that
     names a registered node ("must not use the name of a registered Node"), e.g. a tree
     whose root is a leaf ``Wait`` or a skill named ``Sequence``."""
-    taken = leaf_ids | BTCPP_NODE_IDS | set(CUSTOM_CONTROLS)
+    taken = leaf_ids | BTCPP_BUILTINS | custom_ids
     while name in taken:
         name += "Tree"
     return name
@@ -208,7 +186,8 @@ def export_btcpp(tree: Tree, *, registry: Registry | None = None) -> str:
     and a ``TreeNodesModel`` declaring every leaf and custom control with its ports.
 
     ``registry`` maps primitive classes back to the IDs they are registered under (default:
-    the class name). Raises ``ValueError`` for a processor without a BT.CPP mapping.
+    the class name). Raises ``ValueError`` for an argument without a BT.CPP form (a Timeout
+    that is not a whole number of milliseconds).
     """
     ex = _Exporter(tree, registry)
     params = ""
@@ -217,7 +196,7 @@ def export_btcpp(tree: Tree, *, registry: Registry | None = None) -> str:
             f" _mt_params={quoteattr(_json({n: spec_json(s) for n, s in tree.params.items()}))}"
         )
     ex.node(tree.root, 2)
-    tree_id = _tree_id(tree.root.name, set(ex.leaves))
+    tree_id = _tree_id(tree.root.name, set(ex.leaves), set(ex.customs))
     head = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<root BTCPP_format="4" main_tree_to_execute={quoteattr(tree_id)}>',

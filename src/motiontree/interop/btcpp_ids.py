@@ -1,40 +1,31 @@
-"""The BT.CPP v4 node IDs and attributes the importer knows: which control nodes and
-decorators map onto motiontree processors, which built-ins have no equivalent (a clear
-error instead of "unknown ID"), and which attributes are ours, scripts or ignored."""
+"""BehaviorTree.CPP v4's own node IDs and the attribute names the importer knows: which
+attributes are ours, scripts or ignored. Which BT.CPP ID is which motiontree processor each
+processor class says itself (``Processor.btcpp``); :func:`processor_ids` collects that
+from a registry, so a user's control node is found like a built-in one."""
 
 from __future__ import annotations
 
-from motiontree.tree import ParallelFf, Selector, SelectorStar, Sequence, SerialStar
-from motiontree.tree.processors import Processor
+from motiontree.tree import Registry
+from motiontree.tree.processor import Processor
 
-SEQUENTIAL: dict[str, type[Processor]] = {
-    "Sequence": SerialStar,  # BT.CPP Sequence resumes at the running child: our SerialStar
-    "SequenceWithMemory": SerialStar,  # nearest only: TICKS_DIFFERENTLY
-    "ReactiveSequence": Sequence,
-    "Fallback": SelectorStar,
-    "ReactiveFallback": Selector,
-    "ParallelFf": ParallelFf,
-}
-#: BT.CPP nodes whose nearest processor ticks differently (checked against the real
-#: runtime, tests/interop/test_btcpp_runtime.py): importing them warns with this difference
-TICKS_DIFFERENTLY = {
-    "SequenceWithMemory": "is imported as SerialStar, which restarts at the first child after "
-    "a failure or a halt and goes on to the next child in the same tick; BT.CPP resumes at "
-    "the failed or halted child and returns RUNNING after a child that started and "
-    "succeeded in one tick (docs/interop.md)",
-    "RetryUntilSuccessful": "num_attempts > 1 is imported as Retry, which restarts a failed "
-    "child on the next tick; BT.CPP restarts a child that was RUNNING before it failed in "
-    "the same tick (docs/interop.md)",
-    "Repeat": "num_cycles > 1 is imported as Repeat, which restarts a succeeded child on the "
-    "next tick; BT.CPP restarts a child that was RUNNING before it succeeded in the same "
-    "tick (docs/interop.md)",
-}
-DECORATOR_IDS = ("Inverter", "ForceSuccess", "RetryUntilSuccessful", "Repeat", "Timeout")
-EXPLICIT = ("Action", "Condition", "Control", "Decorator")
-#: BT.CPP v4 built-ins we do not map (a clear error instead of "unknown ID")
-UNSUPPORTED_BUILTINS = frozenset(
+#: every node ID BT.CPP v4 registers itself (a BehaviorTree ID must not be one of them);
+#: those no registered processor claims have no motiontree equivalent (a clear error
+#: instead of "unknown ID")
+BTCPP_BUILTINS = frozenset(
     {
+        "Sequence",
+        "SequenceWithMemory",
+        "ReactiveSequence",
+        "Fallback",
+        "ReactiveFallback",
+        "Parallel",
+        "ParallelAll",
+        "Inverter",
+        "ForceSuccess",
         "ForceFailure",
+        "RetryUntilSuccessful",
+        "Repeat",
+        "Timeout",
         "KeepRunningUntilFailure",
         "Delay",
         "RunOnce",
@@ -46,7 +37,6 @@ UNSUPPORTED_BUILTINS = frozenset(
         "AlwaysSuccess",
         "AlwaysFailure",
         "Sleep",
-        "ParallelAll",
         "IfThenElse",
         "WhileDoElse",
         "Switch2",
@@ -64,25 +54,13 @@ UNSUPPORTED_BUILTINS = frozenset(
         "WaitValueUpdate",
         "EntryUpdated",
         "ReactiveSequenceWithMemory",
+        "SubTree",
         "SubTreePlus",
     }
 )
-SUPPORTED = (
-    "Sequence",
-    "SequenceWithMemory",
-    "ReactiveSequence",
-    "Fallback",
-    "ReactiveFallback",
-    "Parallel",
-    "Inverter",
-    "ForceSuccess",
-    "RetryUntilSuccessful",
-    "Repeat",
-    "Timeout",
-    "SubTree",
-)
-#: every node ID BT.CPP v4 registers itself (a BehaviorTree ID must not be one of them)
-BTCPP_NODE_IDS = frozenset(SUPPORTED) | UNSUPPORTED_BUILTINS
+#: our custom control for an abstract procedure (a node kind, not a processor)
+PROCEDURE = "Procedure"
+EXPLICIT = ("Action", "Condition", "Control", "Decorator")
 #: BT.CPP scripted pre/post conditions: we cannot evaluate BT.CPP scripts
 SCRIPT_ATTRS = (
     "_skipIf",
@@ -96,3 +74,18 @@ SCRIPT_ATTRS = (
 )
 MT_ATTRS = ("_mt_pre", "_mt_post", "_mt_hold", "_mt_params", "_mt_values", "_mt_remap", "_mt_type")
 IGNORED = ("name", "ID", "_description", "_uid", "_fullpath")
+
+
+def processor_ids(registry: Registry) -> dict[str, list[type[Processor]]]:
+    """BT.CPP ID -> the registered processors imported from it, in registration order
+    (several share ``Parallel``; their ``btcpp_accepts`` chooses by the attributes)."""
+    out: dict[str, list[type[Processor]]] = {}
+    for cls in registry.processors():
+        for tag in cls.btcpp.ids:
+            out.setdefault(tag, []).append(cls)
+    return out
+
+
+def supported_ids(registry: Registry) -> list[str]:
+    """The BT.CPP built-ins the importer maps (for the "no equivalent" error)."""
+    return sorted((set(processor_ids(registry)) & BTCPP_BUILTINS) | {"SubTree"})

@@ -13,11 +13,11 @@ from pathlib import Path
 from typing import Any
 
 from motiontree.interop.btcpp_ids import (
-    DECORATOR_IDS,
+    BTCPP_BUILTINS,
     EXPLICIT,
-    SEQUENTIAL,
-    SUPPORTED,
-    UNSUPPORTED_BUILTINS,
+    PROCEDURE,
+    processor_ids,
+    supported_ids,
 )
 from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.errors import InteropError
@@ -48,6 +48,11 @@ def load_btcpp_text(
 
 class _Importer(NodeMapper):
     """One import of a document: the ``<root>`` level, node dispatch and SubTrees."""
+
+    def __init__(self, file: str, registry: Registry) -> None:
+        super().__init__(file, registry)
+        #: BT.CPP ID -> the registered processors (built-in and the user's) it names
+        self.processors = processor_ids(registry)
 
     # ------------------------------------------------------------------ document
     def run(self, root: Elem, world: Any) -> Tree:
@@ -114,17 +119,18 @@ class _Importer(NodeMapper):
         path = f"{prefix}/{name}" if prefix else name
         if tag == "SubTree":
             return self.subtree(el, prefix, keys, stack)
-        if tag in DECORATOR_IDS:
-            return self.decorator(el, tag, name, path, keys, stack)
-        if tag in SEQUENTIAL or tag in ("Parallel", "Procedure"):
-            return self.compound(el, tag, name, path, keys, stack)
+        if tag == PROCEDURE:
+            return self.procedure(el, name, path, keys, stack)
+        classes = self.processors.get(tag)
+        if classes:
+            return self.control(el, tag, name, path, keys, stack, classes)
         if tag in self.registry:
             return self.leaf(el, tag, name, path, keys)
-        if tag in UNSUPPORTED_BUILTINS:
+        if tag in BTCPP_BUILTINS:
             raise self.err(
                 el,
                 f"BT.CPP node {tag!r} has no motiontree equivalent (supported: "
-                f"{', '.join(SUPPORTED)})",
+                f"{', '.join(supported_ids(self.registry))})",
                 path,
                 "ID",
             )

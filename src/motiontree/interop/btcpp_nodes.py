@@ -1,30 +1,18 @@
-"""Mapping BT.CPP elements onto motiontree nodes, per kind: control nodes onto compound
-skills (``Parallel`` by its counts), decorators onto decorator skills, leaves onto the
-registered primitive of the same ID with ``{key}`` ports as remaps and literal ports as
-typed param values."""
+"""Mapping BT.CPP elements onto motiontree nodes, per kind: control nodes and decorators
+onto the registered processor that claims their ID (``Processor.btcpp``; ``Parallel`` by
+its counts), ``Procedure`` onto a procedure, leaves onto the registered primitive of the
+same ID with ``{key}`` ports as remaps and literal ports as typed param values."""
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from typing import Any
 
-from motiontree.interop.btcpp_ids import SEQUENTIAL, TICKS_DIFFERENTLY
 from motiontree.interop.btcpp_ports import PortReader
 from motiontree.interop.values import decode, is_remap
 from motiontree.interop.xml import Elem
-from motiontree.tree import (
-    ForceSuccess,
-    Inverter,
-    Node,
-    ParallelFfStar,
-    ParallelFs,
-    Procedure,
-    Repeat,
-    Retry,
-    Skill,
-    Timeout,
-)
-from motiontree.tree.processors import Processor
+from motiontree.tree import Node, Procedure, Skill
+from motiontree.tree.processor import Processor
 
 
 class NodeMapper(PortReader, ABC):
@@ -67,86 +55,74 @@ class NodeMapper(PortReader, ABC):
             "keys": keys | {remap.get(n, n) for n in spec_map},
         }
 
-    def compound(
-        self, el: Elem, tag: str, name: str, path: str, keys: set[str], stack: tuple[str, ...]
+    def procedure(
+        self, el: Elem, name: str, path: str, keys: set[str], stack: tuple[str, ...]
     ) -> Node:
-        allowed = {"success_count", "failure_count"} if tag == "Parallel" else set()
-        self.check_attrs(el, path, allowed)
+        self.check_attrs(el, path, set())
         parts = self.compound_parts(el, path, keys)
         kids = self.children(el, path, parts.pop("keys"), stack)
-        if tag in TICKS_DIFFERENTLY:
-            self.warn(el, TICKS_DIFFERENTLY[tag], path)
-        if tag == "Procedure":
-            return Procedure(name, kids, skill_type=parts["skill_type"] or name)
-        proc = self.parallel(el, path, len(kids)) if tag == "Parallel" else SEQUENTIAL[tag]()
-        return Skill(name, proc, children=kids, **parts)
+        return Procedure(name, kids, skill_type=parts["skill_type"] or name)
 
-    def parallel(self, el: Elem, path: str, n: int) -> Processor:
-        def count(attr: str, default: int) -> int:
-            text = el.attrs.get(attr, str(default))
-            try:
-                v = int(text)
-            except ValueError:
-                raise self.err(el, f"{attr} must be an integer, got {text!r}", path, attr) from None
-            return n if v < 0 else v
-
-        s, f = count("success_count", -1), count("failure_count", 1)
-        every = el.attrs.get("success_count", "-1").strip() == "-1"
-        if f == 1 and (every or (s == n and s != 1)):
-            return ParallelFfStar()  # BT.CPP does not re-tick children that finished
-        if f == 1 and s == 1:
-            return ParallelFs()  # with one child both mean the same; keep what was written
-        raise self.err(
-            el,
-            f"Parallel with success_count={s}, failure_count={f} (of {n} "
-            "children) has no motiontree processor; supported: all/1 and 1/1",
-            path,
-            "success_count",
-        )
-
-    def decorator(
-        self, el: Elem, tag: str, name: str, path: str, keys: set[str], stack: tuple[str, ...]
+    def control(
+        self,
+        el: Elem,
+        tag: str,
+        name: str,
+        path: str,
+        keys: set[str],
+        stack: tuple[str, ...],
+        classes: list[type[Processor]],
     ) -> Node:
-        arg = {
-            "RetryUntilSuccessful": "num_attempts",
-            "Repeat": "num_cycles",
-            "Timeout": "msec",
-        }.get(tag)
-        self.check_attrs(el, path, {arg} if arg else set())
-        proc: Processor
-        if arg is None:
-            proc = Inverter() if tag == "Inverter" else ForceSuccess()
-        else:
-            text = el.attrs.get(arg)
-            if text is None:
-                raise self.err(el, f"{tag} needs {arg}", path, arg)
-            if is_remap(text):
-                raise self.err(el, f"{arg} from the blackboard is not supported", path, arg)
-            if tag == "Timeout" and not text.strip().isdigit():
-                # BT.CPP parses msec as an unsigned int and stops at a '.': "1.5" runs as
-                # 1 ms there (test_btcpp_runtime.py::test_btcpp_truncates_a_fractional_msec)
-                raise self.err(
-                    el,
-                    f"bad msec {text!r}: BT.CPP reads a whole number of milliseconds",
-                    path,
-                    arg,
-                )
-            try:
-                v = int(text)
-                proc = (
-                    Timeout(v / 1000.0)
-                    if tag == "Timeout"
-                    else Retry(int(v))
-                    if tag == "RetryUntilSuccessful"
-                    else Repeat(int(v))
-                )
-            except ValueError as e:
-                raise self.err(el, f"bad {arg} {text!r}: {e}", path, arg) from None
-            if tag in TICKS_DIFFERENTLY and v > 1:
-                self.warn(el, TICKS_DIFFERENTLY[tag], path)
+        """A control node or decorator: the first of ``classes`` (the processors that
+        claim ``tag``) that accepts the element's attributes, with its ports as
+        arguments; a warning when it ticks differently from BT.CPP's node."""
+        proc = self.processor(el, tag, path, classes)
         parts = self.compound_parts(el, path, keys)
-        kids = self.children(el, path, parts.pop("keys"), stack, exactly_one=True)
+        kids = self.children(el, path, parts.pop("keys"), stack, exactly_one=proc.is_decorator)
         return Skill(name, proc, children=kids, **parts)
+
+    def processor(self, el: Elem, tag: str, path: str, classes: list[type[Processor]]) -> Processor:
+        """The processor of element ``el`` (see :meth:`control`)."""
+        fixed = list(dict.fromkeys(a for cls in classes for a in cls.btcpp.fixed))
+        self.check_attrs(el, path, {*fixed, *(p for c in classes for p in c.btcpp.ports.values())})
+        n = len(el.children)
+        try:
+            chosen = next((c for c in classes if c.btcpp_accepts(el.attrs, n)), None)
+        except ValueError as e:
+            attr, reason = e.args if len(e.args) == 2 else ("", str(e))
+            raise self.err(el, reason, path, attr) from None
+        if chosen is None:
+            written = ", ".join(f"{a}={el.attrs.get(a, '(default)')}" for a in fixed)
+            forms = "; ".join(c.btcpp.form or c.name for c in classes)
+            raise self.err(
+                el,
+                f"{tag} with {written} (of {n} children) has no motiontree processor; "
+                f"supported: {forms}",
+                path,
+                fixed[0] if fixed else "",
+            )
+        ports = chosen.btcpp.ports
+        args: dict[str, Any] = {}
+        for arg, port in ports.items():
+            text = el.attrs.get(port)
+            if text is None:
+                raise self.err(el, f"{tag} needs {port}", path, port)
+            if is_remap(text):
+                raise self.err(el, f"{port} from the blackboard is not supported", path, port)
+            try:
+                args[arg] = chosen.port_value(arg, text)
+            except ValueError as e:
+                raise self.err(el, f"bad {port} {text!r}: {e}", path, port) from None
+        try:
+            proc = chosen(**args)
+        except (TypeError, ValueError) as e:
+            where = ",".join(ports.values())
+            texts = ", ".join(repr(el.attrs[p]) for p in ports.values())
+            raise self.err(el, f"bad {where} {texts}: {e}", path, where) from None
+        note = proc.btcpp_difference(tag)
+        if note:
+            self.warn(el, note, path)
+        return proc
 
     def leaf(self, el: Elem, tag: str, name: str, path: str, keys: set[str]) -> Node:
         cls = self.registry.get(tag)

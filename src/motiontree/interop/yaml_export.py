@@ -78,6 +78,7 @@ class _Writer:
             out = {"processor": proc.name}
             if node.name != proc.name:
                 out["name"] = node.name
+            out.update(proc.args())
             self.conds(node, out)
             out["children"] = children
             return out
@@ -85,6 +86,7 @@ class _Writer:
         if node.specs:
             body["params"] = {n: spec_json(s) for n, s in node.specs.items()}
         body["processor"] = proc.name
+        body.update(proc.args())
         body["children"] = children
         if node.skill_type != node.name:
             # the loader gives a compound instance its own name as type unless told

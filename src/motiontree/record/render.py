@@ -1,9 +1,9 @@
 """Draw a tree in the paper's notation (Fig. 4 / Fig. 6) with Graphviz, optionally coloured
 by the node statuses of one tick of a recording.
 
-Compound skills show their processor symbol (``->`` Sequence, ``->*`` SerialStar, ``?``
-Selector, ``?*`` SelectorStar, ``||`` ParallelFf, ``||fs`` ParallelFs, ``||*``
-ParallelFfStar) under their name, and every skill lists its pre-, hold- and post-conditions;
+Compound skills show their processor's symbol (``Processor.symbol``: ``->`` Sequence,
+``->*`` SerialStar, ``?`` Selector, ... ; a user's control node its name) under their name,
+decorators their name and arguments, and every skill lists its pre-, hold- and post-conditions;
 motion primitives list the Table I fields they contribute. ``.dot`` output needs only the
 ``graphviz`` Python package; ``.svg``/``.png``/``.pdf`` need the Graphviz ``dot`` program
 and raise :class:`RenderError` saying so when it is missing.
@@ -20,15 +20,6 @@ import graphviz
 
 from motiontree.tree import Node, Tree
 
-SYMBOLS: dict[str, str] = {
-    "Sequence": "->",
-    "SerialStar": "->*",
-    "Selector": "?",
-    "SelectorStar": "?*",
-    "ParallelFf": "||",
-    "ParallelFs": "||fs",
-    "ParallelFfStar": "||*",
-}
 #: fill colour per status name (IDLE: white; a node missing from the recording: grey)
 STATUS_COLOURS: dict[str, str] = {
     "RUNNING": "#f7dc6f",
@@ -78,11 +69,12 @@ def _short(v: Any) -> str:
 def _label(node: Node) -> str:
     rows = [f"<B>{_esc(node.name)}</B>"]
     proc = getattr(node, "processor", None)
+    args = ", ".join(f"{k}={v}" for k, v in proc.args().items()) if proc is not None else ""
     if node.kind == "skill" and proc is not None:
-        rows.append(f'<FONT POINT-SIZE="18">{_esc(SYMBOLS.get(proc.name, proc.name))}</FONT>')
+        symbol = f'<FONT POINT-SIZE="18">{_esc(proc.symbol)}</FONT>'
+        rows.append(symbol + (f" ({_esc(args)})" if args else ""))
     elif node.kind == "decorator" and proc is not None:
-        args = ", ".join(f"{k}={v}" for k, v in proc.args().items())
-        rows = [f"<B>{_esc(proc.name)}</B>" + (f" ({_esc(args)})" if args else "")]
+        rows = [f"<B>{_esc(proc.symbol)}</B>" + (f" ({_esc(args)})" if args else "")]
         if node.name != proc.name:
             rows.append(_esc(node.name))
     elif node.kind == "procedure":

@@ -35,6 +35,7 @@ from motiontree.tree.loader import build_tree, load_tree, load_tree_text
 from motiontree.tree.node import Node, Ref
 from motiontree.tree.params import DIRECTIONS, PARAM_TYPES, ParamSpec
 from motiontree.tree.primitive import Primitive, primitive
+from motiontree.tree.processor import Btcpp, TickAnalysis
 from motiontree.tree.processors import (
     ParallelFf,
     ParallelFfStar,
@@ -57,6 +58,7 @@ __all__ = [
     "Blackboard",
     "BlackboardKeyError",
     "BlackboardTypeError",
+    "Btcpp",
     "Clock",
     "ConditionLike",
     "Decorator",
@@ -87,6 +89,7 @@ __all__ = [
     "Skill",
     "SkillExecutionError",
     "Status",
+    "TickAnalysis",
     "TickContext",
     "TickStats",
     "Timeout",

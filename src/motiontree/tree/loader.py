@@ -32,7 +32,7 @@ import yaml
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
 from motiontree.tree.node import Node, Ref, find_refs
 from motiontree.tree.params import ParamSpec
-from motiontree.tree.processors import Processor
+from motiontree.tree.processor import Processor
 from motiontree.tree.registry import Registry
 from motiontree.tree.skill import Procedure, Skill
 from motiontree.tree.tree import Tree
@@ -237,6 +237,15 @@ _COMPATIBLE = {("int", "float")}
 """(referenced key type, param type) pairs that fit besides equal types and ``any``."""
 
 
+def _argument_fits(spec: ParamSpec, v: Any) -> bool:
+    """A literal processor argument of ``spec``'s type (a number is no bool, an int no
+    float: the processors validate the range themselves)."""
+    if spec.type in ("int", "float"):
+        number = isinstance(v, int | float) and not isinstance(v, bool)
+        return number and (spec.type == "float" or isinstance(v, int))
+    return spec.check(plain(v))
+
+
 def _fits(key_type: str, param_type: str) -> bool:
     return (
         key_type == param_type
@@ -393,8 +402,9 @@ class TreeBuilder:
             return
         forms = [k for k in ("primitive", "processor", "decorator") if k in d]
         extra: set[str] = set()
-        if "decorator" in d:
-            cls = self._processor_class(d, "decorator", path)
+        form = "decorator" if "decorator" in d else "processor" if "processor" in d else None
+        if form is not None:
+            cls = self._processor_class(d, form, path)
             extra = {a.name for a in cls.arguments} if cls is not None else set(d) - DEF_KEYS
         self.check_keys(d, DEF_KEYS | extra, path)
         if "primitive" in d and ("processor" in d or "children" in d or "child" in d):
@@ -701,11 +711,13 @@ class TreeBuilder:
         spec_list: list[ParamSpec],
         label: str | None,
     ) -> Node | None:
+        cls = self._processor_class(d, "processor", path) if "processor" in d else None
+        argnames = {a.name for a in cls.arguments} if cls is not None else set()
         if d is spec:  # inline anonymous compound
-            self.check_keys(spec, frozenset({"processor", "name", "children", *COND_FIELDS}), path)
+            keys = {"processor", "name", "children", *COND_FIELDS, *argnames}
+            self.check_keys(spec, frozenset(keys), path)
         else:
             self.check_keys(spec, INSTANCE_KEYS | {"skill"}, path)
-        cls = self._processor_class(d, "processor", path) if "processor" in d else None
         specs = {s.name: s for s in spec_list}
         remap: dict[str, str] = {}
         values: dict[str, Any] = {}
@@ -726,16 +738,17 @@ class TreeBuilder:
         if not children:
             self.err(f"{pname} needs at least one child", line=line, path=path, field="children")
             return None
-        proc = self._make_processor(cls, {}, path, line)
-        if proc is None:
+        made = self._processor(cls, d, path, scope, line)
+        if made is None:
             return None
+        proc, literal, refs = made
         try:
             proc.check_children(len(children))
         except ValueError as e:
             self.err(str(e), line=line, path=path, field="children")
             return None
         name = str(spec.get("name") or label or pname)
-        return Skill(
+        node = Skill(
             name,
             proc,
             children=children,
@@ -747,6 +760,35 @@ class TreeBuilder:
             specs=spec_list,
             skill_type=str(d.get("type", name)),
         )
+        node.arg_values, node.arg_refs = literal, refs
+        return node
+
+    def _processor(
+        self, cls: type[Processor], d: Spec, path: str, scope: Scope, line: int
+    ) -> tuple[Processor, dict[str, Any], dict[str, str]] | None:
+        """The processor ``cls`` with the arguments ``d`` gives (or None, reported), its
+        literal arguments and those written as ``$param`` (argument -> param name); it is
+        built with the defaults of the params it reads, and configured again with their
+        values at every activation (``Skill._start``)."""
+        argspecs = {a.name: a for a in cls.arguments}
+        before = len(self.errors)
+        literal, refs = self._processor_args(cls, argspecs, d, path, scope)
+        if len(self.errors) != before:
+            return None
+        probe = dict(literal)
+        for a, name in refs.items():
+            ref = scope.specs[name]
+            if ref.default is None:
+                self.err(
+                    f"{cls.name} {a}: ${name} has no default; a processor argument needs one",
+                    line=key_line(d, a),
+                    path=path,
+                    field=a,
+                )
+                return None
+            probe[a] = ref.default
+        proc = self._make_processor(cls, probe, path, line, ",".join(argspecs))
+        return None if proc is None else (proc, literal, refs)
 
     def _make_processor(
         self, cls: type[Processor], args: Mapping[str, Any], path: str, line: int, fields: str = ""
@@ -777,7 +819,7 @@ class TreeBuilder:
             )
         else:
             self.check_keys(spec, frozenset({"skill", "name", *COND_FIELDS}), path)
-        literal, refs = self._decorator_args(cls, argspecs, d, path, scope)
+        made = self._processor(cls, d, path, scope, line)
         has_child, has_children = "child" in d, "children" in d
         items = [d["child"]] if has_child else d.get("children")
         if has_child and has_children:
@@ -807,24 +849,9 @@ class TreeBuilder:
             return None
         ln = key_line(d, "child" if has_child else "children")
         child = self._children(items, path, stack, scope, ln)
-        if child is None or len(literal) + len(refs) != len(argspecs):
+        if child is None or made is None:
             return None
-        # built with the defaults of the $params it reads (configured again at activation)
-        probe = dict(literal)
-        for a, name in refs.items():
-            ref = scope.specs[name]
-            if ref.default is None:
-                self.err(
-                    f"{cls.name} {a}: ${name} has no default; a decorator argument needs one",
-                    line=key_line(d, a),
-                    path=path,
-                    field=a,
-                )
-                return None
-            probe[a] = ref.default
-        proc = self._make_processor(cls, probe, path, line, ",".join(argspecs))
-        if proc is None:
-            return None
+        proc, literal, refs = made
         conds = self._conds([d] if d is spec else [d, spec], {}, {}, path, scope)
         node = Skill(
             str(spec.get("name") or label or cls.name),
@@ -835,11 +862,10 @@ class TreeBuilder:
             hold=conds["hold"],
             skill_type=str(d["type"]) if "type" in d else label,
         )
-        node.arg_values = dict(literal)
-        node.arg_refs = dict(refs)
+        node.arg_values, node.arg_refs = literal, refs
         return node
 
-    def _decorator_args(
+    def _processor_args(
         self,
         cls: type[Processor],
         argspecs: Mapping[str, ParamSpec],
@@ -847,12 +873,15 @@ class TreeBuilder:
         path: str,
         scope: Scope,
     ) -> tuple[dict[str, Any], dict[str, str]]:
-        """The decorator's literal arguments that fit their type, and those written as
-        ``$param`` (argument -> param name); the others are reported."""
+        """The processor's literal arguments that fit their type, and those written as
+        ``$param`` (argument -> param name); the others are reported. An optional argument
+        left out gets the constructor's default."""
         literal: dict[str, Any] = {}
         refs: dict[str, str] = {}
         for a, s in argspecs.items():
-            v = d.get(a)
+            if a not in d and not s.required:
+                continue
+            v: Any = d.get(a)
             ln = key_line(d, a)
             name = ref_name(v)
             if name is not None:
@@ -874,13 +903,10 @@ class TreeBuilder:
                 else:
                     refs[a] = name
                 continue
-            if not isinstance(v, int | float) or isinstance(v, bool):
+            if not _argument_fits(s, v):
                 self.err(f"{cls.name} needs {a} ({s.type}), got {v!r}", line=ln, path=path, field=a)
                 continue
-            if s.type == "int" and not isinstance(v, int):
-                self.err(f"{cls.name} needs {a} ({s.type}), got {v!r}", line=ln, path=path, field=a)
-                continue
-            literal[a] = float(v) if s.type == "float" else v
+            literal[a] = float(v) if s.type == "float" else plain(v)
         return literal, refs
 
     def _children(

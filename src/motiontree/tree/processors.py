@@ -1,68 +1,20 @@
-"""Processors: the algorithm a compound skill runs over its children when ticked.
-
-Each processor instance belongs to one skill node and keeps that node's memory (e.g. the
-SerialStar index). Children are always visited left to right. Whenever a processor stops
-ticking a RUNNING child it halts it (``on_end(preempted=True)`` in its running descendants).
+"""The built-in control nodes of §III (Fig. 4): Sequence, SerialStar, Selector,
+SelectorStar, ParallelFf, ParallelFs and ParallelFfStar — each one class owning its tick,
+its symbol, its BT.CPP element, its analysis rule and its docs/semantics.md row
+(:mod:`motiontree.tree.processor`).
 """
 
 from __future__ import annotations
 
 from collections import abc
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
-from motiontree.tree.params import ParamSpec
+from motiontree.tree.processor import Btcpp, O, Processor, TickAnalysis, halt_running
 from motiontree.tree.status import FAILURE, RUNNING, SUCCESS, Status
 
 if TYPE_CHECKING:
     from motiontree.tree.context import TickContext
     from motiontree.tree.node import Node
-
-
-def halt_running(
-    children: abc.Sequence[Node], ctx: TickContext, start: int, skip: int = -1
-) -> None:
-    """Preempt every RUNNING child from index ``start`` on (except index ``skip``)."""
-    for j in range(start, len(children)):
-        c = children[j]
-        if c.status is RUNNING and j != skip:
-            c.halt(ctx)
-
-
-class Processor:
-    """Base class. Subclasses implement :meth:`tick`; ``reset`` clears memory at activation.
-
-    Class attributes describe the processor to the loader and the tools: ``name`` (what a
-    tree file writes after ``processor:`` / ``decorator:``), ``aliases`` (other accepted
-    names), ``arguments`` (its constructor arguments as :class:`ParamSpec`s — a tree file
-    writes them next to ``decorator:``, literally or as ``$param``) and ``is_decorator``.
-    """
-
-    __slots__ = ()
-    name: ClassVar[str] = "Processor"
-    aliases: ClassVar[tuple[str, ...]] = ()
-    arguments: ClassVar[tuple[ParamSpec, ...]] = ()
-    is_decorator: ClassVar[bool] = False
-
-    def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
-        raise NotImplementedError
-
-    def reset(self) -> None:
-        """Forget memory; called when the owning skill is activated."""
-
-    def check_children(self, n: int) -> None:
-        """Raise ``ValueError`` when ``n`` children do not fit this processor."""
-        if n < 1:
-            raise ValueError(f"{self.name} needs at least one child, got {n}")
-
-    def configure(self, **arguments: Any) -> None:
-        """Set the :attr:`arguments` (validated; ``ValueError`` names the bad one). The
-        loader calls it at every activation for arguments bound to ``$param``s."""
-        if arguments:
-            raise ValueError(f"{self.name} takes no arguments, got {sorted(arguments)}")
-
-    def args(self) -> dict[str, object]:
-        """Constructor arguments, for introspection and export."""
-        return {}
 
 
 class _Ordered(Processor):
@@ -82,14 +34,20 @@ class _Ordered(Processor):
                 return s
         return nxt
 
+    def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        return a.serial([a.fresh(c) for c in children], go_on=self._next)
 
-class _OrderedStar(Processor):
+    def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        # the running child continues; those before it were re-ticked fresh (no memory)
+        return a.resume(children, go_on=self._next, memory=False)
+
+
+class _OrderedStar(_Ordered):
     """Shared shape of SerialStar and SelectorStar: the same as :class:`_Ordered` but with
     memory — children that answered ``_next`` in this activation are not re-run; the next tick
     resumes at the running child."""
 
     __slots__ = ("index",)
-    _next: ClassVar[Status]
 
     def __init__(self) -> None:
         self.index = 0
@@ -114,6 +72,10 @@ class _OrderedStar(Processor):
         self.index = 0
         return nxt
 
+    def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        # resume at the running child: the ones before it are not ticked (memory)
+        return a.resume(children, go_on=self._next, memory=True)
+
 
 class Sequence(_Ordered):
     """Sequence without memory: every tick re-ticks from the left (re-activating children that
@@ -122,6 +84,17 @@ class Sequence(_Ordered):
 
     __slots__ = ()
     name = "Sequence"
+    symbol = "->"
+    btcpp = Btcpp("ReactiveSequence")
+    semantics = (
+        "no memory: re-ticks from the left every tick (children that succeeded are "
+        "re-activated); the first `FAILURE`/`RUNNING` is returned and running children to "
+        "its right are halted"
+    )
+    semantics_tests = (
+        "test_processors.py::test_sequence_reticks_succeeded_children",
+        "test_processors.py::test_sequence_failure_stops_and_halts_right_running",
+    )
     _next = SUCCESS
 
 
@@ -131,6 +104,25 @@ class SerialStar(_OrderedStar):
 
     __slots__ = ()
     name = "SerialStar"
+    symbol = "->*"
+    btcpp = Btcpp(
+        "Sequence",
+        also=("SequenceWithMemory",),
+        differs={
+            "SequenceWithMemory": "is imported as SerialStar, which restarts at the first "
+            "child after a failure or a halt and goes on to the next child in the same tick; "
+            "BT.CPP resumes at the failed or halted child and returns RUNNING after a child "
+            "that started and succeeded in one tick (docs/interop.md)"
+        },
+    )
+    semantics = (
+        "memory: children that succeeded in this activation are not re-run; restarts from "
+        "the first child after finishing"
+    )
+    semantics_tests = (
+        "test_processors.py::test_serial_star_does_not_rerun_succeeded_children",
+        "test_processors.py::test_serial_star_restarts_from_first_after_finishing",
+    )
     _next = SUCCESS
 
 
@@ -140,6 +132,17 @@ class Selector(_Ordered):
 
     __slots__ = ()
     name = "Selector"
+    symbol = "?"
+    btcpp = Btcpp("ReactiveFallback")
+    semantics = (
+        "reactive: re-evaluates from the left every tick; the first child answering "
+        "`RUNNING`/`SUCCESS` decides; a lower-priority child that was running is preempted"
+    )
+    semantics_tests = (
+        "test_processors.py::test_selector_returns_first_non_failure",
+        "test_processors.py::test_selector_higher_priority_preempts_running_lower",
+        "test_processors.py::test_selector_all_fail_is_failure",
+    )
     _next = FAILURE
 
 
@@ -149,6 +152,10 @@ class SelectorStar(_OrderedStar):
 
     __slots__ = ()
     name = "SelectorStar"
+    symbol = "?*"
+    btcpp = Btcpp("Fallback")
+    semantics = "memory: children that failed in this activation are not re-tried"
+    semantics_tests = ("test_processors.py::test_selector_star_does_not_retry_failed_children",)
     _next = FAILURE
 
 
@@ -160,6 +167,23 @@ class ParallelFf(Processor):
 
     __slots__ = ()
     name = "ParallelFf"
+    symbol = "||"
+    # BT.CPP's Parallel never re-ticks a finished child: ours is a custom control there
+    btcpp = Btcpp(
+        "ParallelFf",
+        custom="parallel that re-ticks finished children every tick (fails on the first "
+        "failure, succeeds when all succeed in one tick)",
+    )
+    semantics = (
+        "ticks **every** child **every** tick — finished children are re-ticked "
+        "(re-activated, pre-conditions checked again); `FAILURE` on the first failure "
+        "(others halted); `SUCCESS` when all children succeed in the same tick"
+    )
+    semantics_tests = (
+        "test_processors.py::test_parallel_ff_fails_on_first_failure_and_halts_others",
+        "test_processors.py::test_parallel_ff_succeeds_when_all_succeed_in_one_tick",
+        "test_processors.py::test_parallel_reticks_finished_children",
+    )
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         all_done = True
@@ -172,6 +196,30 @@ class ParallelFf(Processor):
                 all_done = False
         return SUCCESS if all_done else RUNNING
 
+    def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        return a.parallel([a.fresh(c) for c in children], first_decides=False)
+
+    def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        # every child is ticked: a running one continues, a finished one is re-activated
+        lists = [a.fresh_or_cont(c) for c in children]
+        return a.parallel(lists, first_decides=False)
+
+
+def _parallel_counts(attrs: abc.Mapping[str, str], n: int) -> tuple[int, int, bool]:
+    """BT.CPP Parallel's ``success_count`` / ``failure_count`` (-1: all ``n`` children) and
+    whether success means "all" as written (-1, the default)."""
+
+    def count(attr: str, default: int) -> int:
+        text = attrs.get(attr, str(default))
+        try:
+            v = int(text)
+        except ValueError:
+            raise ValueError(attr, f"{attr} must be an integer, got {text!r}") from None
+        return n if v < 0 else v
+
+    every = attrs.get("success_count", "-1").strip() == "-1"
+    return count("success_count", -1), count("failure_count", 1), every
+
 
 class ParallelFs(Processor):
     """Parallel, *first finished decides*: ticks every child every tick; the first child (left
@@ -179,6 +227,17 @@ class ParallelFs(Processor):
 
     __slots__ = ()
     name = "ParallelFs"
+    symbol = "||fs"
+    btcpp = Btcpp(
+        "Parallel",
+        fixed={"success_count": "1", "failure_count": "1"},
+        form="success_count=1 failure_count=1 (ParallelFs)",
+    )
+    semantics = (
+        "ticks every child every tick; the first child (left to right) that finishes "
+        "decides, the others are halted"
+    )
+    semantics_tests = ("test_processors.py::test_parallel_fs_first_finished_decides",)
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         for i, c in enumerate(children):
@@ -188,6 +247,19 @@ class ParallelFs(Processor):
                 return s
         return RUNNING
 
+    def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        return a.parallel([a.fresh(c) for c in children], first_decides=True)
+
+    def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        # it answered RUNNING only while every child did: all of them continue
+        return a.parallel([a.cont(c) for c in children], first_decides=True)
+
+    @classmethod
+    def btcpp_accepts(cls, attrs: abc.Mapping[str, str], n_children: int) -> bool:
+        # with one child 1/1 and all/1 mean the same: what was written is kept
+        s, f, every = _parallel_counts(attrs, n_children)
+        return f == 1 and s == 1 and not (every or (s == n_children and s != 1))
+
 
 class ParallelFfStar(Processor):
     """Parallel with memory: like :class:`ParallelFf` but a child that succeeded is not
@@ -196,6 +268,18 @@ class ParallelFfStar(Processor):
 
     __slots__ = ("done",)
     name = "ParallelFfStar"
+    symbol = "||*"
+    # BT.CPP does not re-tick children that finished: its Parallel of "all" is this one
+    btcpp = Btcpp(
+        "Parallel",
+        fixed={"success_count": "-1", "failure_count": "1"},
+        form="success_count=-1 or N failure_count=1 (ParallelFfStar)",
+    )
+    semantics = (
+        "like `ParallelFf` but a succeeded child is not re-ticked until the parallel "
+        'finishes ("wait for all")'
+    )
+    semantics_tests = ("test_processors.py::test_parallel_ff_star_waits_for_all",)
 
     def __init__(self) -> None:
         self.done: set[int] = set()
@@ -219,3 +303,19 @@ class ParallelFfStar(Processor):
             done.clear()
             return SUCCESS
         return RUNNING
+
+    def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        return a.parallel([a.fresh(c) for c in children], first_decides=False)
+
+    def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
+        # a child that succeeded earlier in this activation is skipped (done); the others
+        # all answered RUNNING last tick
+        lists = [
+            a.union(a.skipped(), a.cont(c)) if a.can(c, SUCCESS) else a.cont(c) for c in children
+        ]
+        return a.parallel(lists, first_decides=False)
+
+    @classmethod
+    def btcpp_accepts(cls, attrs: abc.Mapping[str, str], n_children: int) -> bool:
+        s, f, every = _parallel_counts(attrs, n_children)
+        return f == 1 and (every or (s == n_children and s != 1))

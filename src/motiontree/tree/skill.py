@@ -8,7 +8,7 @@ from typing import Any
 from motiontree.tree.context import ConditionLike, TickContext
 from motiontree.tree.node import Node
 from motiontree.tree.params import ParamSpec
-from motiontree.tree.processors import Processor
+from motiontree.tree.processor import Processor
 from motiontree.tree.status import FAILURE, RUNNING, Status
 
 

@@ -95,6 +95,16 @@ class Tree:
                     field="children",
                 )
             seen.add(id(n))
+            if n.children and n.kind == "primitive":
+                # a leaf would tick, export and analyse without them: a control node is a
+                # Processor (registered like a primitive), never a primitive with children
+                raise TreeDefinitionError(
+                    f"primitive {type(n).__name__} has {len(n.children)} children: a "
+                    "primitive is a leaf (a control node is a Processor subclass)",
+                    file=self.file,
+                    node_path=pth,
+                    field="children",
+                )
             n.parent = p
             n.path = pth
             self._nodes[pth] = n
