@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -21,14 +22,65 @@ from motiontree.analysis.enumerate import Enumerator
 from motiontree.interop import InteropWarning, export_btcpp, load_btcpp_text, tree_to_yaml
 from motiontree.interop.equivalence import signature
 from motiontree.record.render import tree_graph
-from motiontree.tree import BUILTIN_PROCESSORS, ParamSpec, Registry, Tree, load_tree_text
+from motiontree.tree import (
+    BUILTIN_PROCESSORS,
+    Node,
+    ParamSpec,
+    Registry,
+    Status,
+    TickContext,
+    Tree,
+    load_tree_text,
+)
 from motiontree.tree.processor import Processor, semantics_row
 from tests.analysis.prims import RAN, SCRIPT, F, R, S, Scripted, registry
 
 ROOT = Path(__file__).parents[1]
 
+
+class RecoveryNode(Processor):
+    """Nav2's RecoveryNode: ticks its first child; when that fails, its second (the
+    recovery) and, once the recovery succeeded, the first again, at most ``retries`` times."""
+
+    __slots__ = ("recovering", "retries", "used")
+    name = "RecoveryNode"
+    arguments = (ParamSpec("retries", "int", required=True, description="recoveries, >= 0"),)
+
+    def __init__(self, retries: int) -> None:
+        self.configure(retries=retries)
+        self.reset()
+
+    def configure(self, **arguments: Any) -> None:
+        retries = arguments.get("retries")
+        if not isinstance(retries, int) or isinstance(retries, bool) or retries < 0:
+            raise ValueError(f"RecoveryNode retries must be an integer >= 0, got {retries!r}")
+        self.retries = retries
+
+    def reset(self) -> None:
+        self.used, self.recovering = 0, False
+
+    def args(self) -> dict[str, object]:
+        return {"retries": self.retries}
+
+    def check_children(self, n: int) -> None:
+        if n != 2:
+            raise ValueError(f"RecoveryNode needs two children (main, recovery), got {n}")
+
+    def tick(self, children: Sequence[Node], ctx: TickContext) -> Status:
+        main, recovery = children
+        if not self.recovering:
+            s = main.tick(ctx)
+            if s is not F or self.used >= self.retries:
+                return s
+            self.used, self.recovering = self.used + 1, True
+        s = recovery.tick(ctx)
+        if s is not R:
+            self.recovering = False
+        return F if s is F else R  # recovered: the first child again on the next tick
+
+
 #: processors only the tests register (a user's control nodes): adding one is adding it here
-TEST_ONLY: tuple[type[Processor], ...] = ()
+TEST_ONLY: tuple[type[Processor], ...] = (RecoveryNode,)
 
 
 def _registry() -> Registry:
