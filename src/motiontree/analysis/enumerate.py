@@ -32,8 +32,8 @@ from typing import Any
 
 from motiontree.analysis.constraints import consistent, join
 from motiontree.analysis.errors import AnalysisError
-from motiontree.analysis.literals import TRUE, Conj, Dnf, Grounder, negate_dnf
-from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of, written_params_of
+from motiontree.analysis.literals import TRUE, Conj, Dnf, grounder_of, negate_dnf
+from motiontree.analysis.protocol import is_motion_primitive, tick_statuses_of
 from motiontree.tree import Node, Status, Tree
 
 S, F, R = Status.SUCCESS, Status.FAILURE, Status.RUNNING
@@ -55,7 +55,10 @@ def _dedupe(items: Iterable[Any]) -> list[Any]:
 
 
 class Enumerator:
-    """Computes the outcomes of every node of ``tree`` once (memoised, bottom-up).
+    """Computes the outcomes of every node of ``tree`` once (memoised, bottom-up); it is
+    the :class:`~motiontree.tree.processor.TickAnalysis` the processors' rules use.
+    :meth:`fresh` / :meth:`cont` give a node's outcomes with the active primitives as a bit
+    set (:meth:`paths` names them); :meth:`root_outcomes` and :meth:`active_sets` give paths.
 
     >>> combos = Enumerator(tree).active_sets()   # {frozenset(paths): simultaneous?}
     """
@@ -74,7 +77,7 @@ class Enumerator:
             else (n.path for n in tree.nodes() if is_motion_primitive(n))
         )
         self.max_outcomes = max_outcomes
-        self.grounder = _grounder(tree)
+        self.grounder = grounder_of(tree)
         # one bit per motion primitive, in tree order
         self._order = [n.path for n in tree.nodes() if n.path in self.motion]
         self._bit = {p: 1 << i for i, p in enumerate(self._order)}
@@ -268,11 +271,11 @@ class Enumerator:
         return list(out)
 
     def resume(self, children: Sequence[Node], *, go_on: Status, memory: bool) -> list[Out]:
-        """One pass left to right over two kinds of partial outcomes: ``before`` the running
-        child (the children so far ticked fresh, or skipped with memory) and ``after`` it
-        (it continued, the ones since ticked fresh). At each child a ``before`` may make
-        that child the running one. Per child that may be the running one this is the same
-        fold as ticking the children once, with the shared prefix and suffix done once."""
+        """The union, over every child j that may be the running one, of the serial fold
+        of [the children before j fresh (or skipped), j continuing, those after j fresh] —
+        in one pass left to right over two kinds of partial outcomes: ``before`` the
+        running child and ``after`` it; at each child a ``before`` may make that child the
+        running one. (One fold per j was quadratic in siblings.)"""
         n = len(children)
         # child j can only have been left RUNNING if the tick reached it: every child before
         # it answered go_on (SUCCESS for sequences, FAILURE for selectors)
@@ -414,38 +417,6 @@ def _better(simultaneous: bool, conj: Conj, prev: tuple[bool, Conj]) -> bool:
     if len(conj) != len(prev[1]):
         return len(conj) < len(prev[1])
     return sorted(map(str, conj)) < sorted(map(str, prev[1]))
-
-
-def _grounder(tree: Tree) -> Grounder:
-    """Static values of blackboard keys; keys a primitive may push, or that compound skills
-    publish with different values, are unknown."""
-    pushed: set[str] = set()
-    published: dict[str, set[Any]] = {}
-    for node in tree.nodes():
-        writes = written_params_of(node) if node.pushes else frozenset()
-        for param in node.specs:
-            key = node.blackboard_key(param)
-            if node.pushes and param not in node.consts:
-                if param in writes:
-                    pushed.add(key)
-            elif not node.pushes and param in node.consts:
-                published.setdefault(key, set()).add(_freeze(node.consts[param]))
-    data = dict(tree.blackboard.data)
-    for key, values in published.items():
-        values.add(_freeze(data.get(key)))
-        if len(values) == 1:
-            data[key] = next(iter(values))
-        else:
-            pushed.add(key)
-    return Grounder(data, frozenset(pushed))
-
-
-def _freeze(v: Any) -> Any:
-    try:
-        hash(v)
-        return v
-    except TypeError:
-        return repr(v)
 
 
 __all__ = ["TRUE", "Enumerator", "Outcome"]

@@ -25,6 +25,8 @@ from dataclasses import dataclass
 from itertools import product
 from typing import Any, Union
 
+from motiontree.analysis.protocol import written_params_of
+from motiontree.tree import Tree
 from motiontree.world.allen import ALLEN_TOLERANCE_M, AllenRelation
 from motiontree.world.conditions import (
     All,
@@ -290,3 +292,35 @@ def _comparable(op: str, v: Any) -> bool:
     if _is_number(v):
         return True
     return op in ("==", "!=") and isinstance(v, str | bool)
+
+
+def grounder_of(tree: Tree) -> Grounder:
+    """The :class:`Grounder` of ``tree``: static values of blackboard keys; keys a primitive
+    may push, or that compound skills publish with different values, are unknown."""
+    pushed: set[str] = set()
+    published: dict[str, set[Any]] = {}
+    for node in tree.nodes():
+        writes = written_params_of(node) if node.pushes else frozenset()
+        for param in node.specs:
+            key = node.blackboard_key(param)
+            if node.pushes and param not in node.consts:
+                if param in writes:
+                    pushed.add(key)
+            elif not node.pushes and param in node.consts:
+                published.setdefault(key, set()).add(_freeze(node.consts[param]))
+    data = dict(tree.blackboard.data)
+    for key, values in published.items():
+        values.add(_freeze(data.get(key)))
+        if len(values) == 1:
+            data[key] = next(iter(values))
+        else:
+            pushed.add(key)
+    return Grounder(data, frozenset(pushed))
+
+
+def _freeze(v: Any) -> Any:
+    try:
+        hash(v)
+        return v
+    except TypeError:
+        return repr(v)

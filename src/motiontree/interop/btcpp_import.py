@@ -136,7 +136,8 @@ class _Importer(NodeMapper):
             )
         raise self.err(
             el,
-            f"unknown node ID {tag!r}; registered primitives: {self.registry.names()}",
+            f"unknown node ID {tag!r}; registered primitives: {self.registry.names()} "
+            "(a control node of your own: register its Processor)",
             path,
             "ID",
         )
