@@ -69,7 +69,7 @@ def _check_terms(graph: Graph, text: str, file: str) -> None:
                     raise TurtleFormatError(
                         f'not valid Turtle: a literal ("{term}") cannot be a {role}',
                         file=file,
-                        line=line_of(f'"{term}"') or line_of(str(term)),
+                        line=next((n for n in map(line_of, _spellings(term)) if n), 0),
                     )
             elif isinstance(term, URIRef) and (bad := _BAD_IRI_CHAR.search(term)) is not None:
                 # it came from an <...> in the text: find it up to the bad character
@@ -80,6 +80,16 @@ def _check_terms(graph: Graph, text: str, file: str) -> None:
                     line=line_of("<" + term[: bad.start() + 1])
                     or line_of(_local_tail(term, bad.start() + 1)),
                 )
+
+
+def _spellings(term: Literal) -> list[str]:
+    """How a literal rdflib read may be written in the text: quoted, bare, and a number
+    without its leading zero (``0..15`` reads as the subject ``0.15`` after ``0.``)."""
+    bare = str(term)
+    out = [f'"{bare}"', bare]
+    if re.fullmatch(r"[+-]?0\.\d+", bare):
+        out.append(bare[bare.index(".") :])
+    return out
 
 
 def _local_tail(iri: str, end: int) -> str:
