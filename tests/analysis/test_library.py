@@ -39,11 +39,16 @@ def test_merge_rejects_two_classes_under_one_name() -> None:
         merge([a, b])
 
 
-def test_world_from() -> None:
+def test_world_from(tmp_path: Path) -> None:
+    from motiontree.world.turtle import save_scene
+    from tests.world.piston_scene import build_piston_world
+
     assert world_from(None) is None and world_from("none") is None
-    assert world_from("piston").by_label("target") is not None
-    with pytest.raises(LibraryError, match="expected"):
-        world_from("mars")
+    scene = tmp_path / "scene.ttl"
+    save_scene(build_piston_world(), scene)
+    assert world_from(str(scene)).by_label("target") is not None
+    with pytest.raises(LibraryError, match=r"expected 'none' or a \.ttl scene file"):
+        world_from("piston")  # a task's world is the commands' to resolve (above analysis)
 
 
 def test_default_libraries_pick_the_one_the_file_validates_with(tmp_path: Path) -> None:

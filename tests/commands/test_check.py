@@ -77,3 +77,44 @@ def test_piston_tree_with_the_default_library(capsys: pytest.CaptureFixture[str]
     assert {"Push", "Push+Shake", "Align+Lift"} <= names
     labels = {c["label"] for c in obj["combinations"]}
     assert "Align+CheckCollision/Lift" in labels
+
+
+def test_a_task_is_checked_as_a_run_loads_it(capsys: pytest.CaptureFixture[str]) -> None:
+    """``check piston`` checks the task's tree (its default variant C: Branches 1-3) and
+    ``--variant A`` only Branch 1; the piston's platform and world come with it."""
+    assert main(["check", "piston", "--json"]) == 0
+    full = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert main(["check", "piston", "--variant", "A", "--json"]) == 0
+    only_1 = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    names = {n for c in full["combinations"] for n in c["names"]}
+    assert {"Push", "Shake", "Lift"} <= names
+    assert {n for c in only_1["combinations"] for n in c["names"]} == {"Align", "Push", "Done"}
+
+
+def test_the_polish_task_has_no_transition_tick_with_two_forces(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The polish tree puts each ParallelFs's deciding child first, so no tick superposes
+    the approach's force on the press's (the channel keeps what a node contributed before
+    it was halted in the same tick; docs/semantics.md)."""
+    assert main(["check", "polish", "--json"]) == 0
+    obj = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    sets = [set(c["names"]) for c in obj["combinations"]]
+    assert {"Normal", "Pattern"} in sets
+    assert not any("Descend" in s and "Normal" in s for s in sets)
+
+
+def test_world_option_takes_a_task(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    insert = Path(__file__).resolve().parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+    assert main(["check", str(insert), "--world", "piston"]) == 0
+    bad = tmp_path / "insert.yaml"
+    bad.write_text(
+        insert.read_text().replace(
+            "default: target, class: Cylinder", "default: bore, class: Cylinder"
+        )
+    )
+    assert main(["check", str(bad), "--world", "piston"]) == 2
+    err = capsys.readouterr().err
+    assert "bore" in err
+    assert main(["check", str(insert), "--world", "mars"]) == 2
+    assert "expected 'none', a task" in capsys.readouterr().err

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from motiontree.world.conditions import StaticContext
-from motiontree.world.piston import build_piston_world
+from tests.world.piston_scene import build_piston_world
 
 BINDINGS = {"gripper": "gripper", "piston": "piston", "target": "target", "src": "ft_sensor"}
 

@@ -24,7 +24,7 @@ from motiontree.world.conditions import (
     RelationCondition,
 )
 from motiontree.world.errors import ConditionSpecError
-from motiontree.world.piston import build_piston_world
+from tests.world.piston_scene import build_piston_world
 
 PAPER_YAML = """
 - {property: [src, WrenchNorm, ">", $force_max]}

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from motiontree.world.errors import WorldModelError
 from motiontree.world.model import WorldModel, WorldObject
-from motiontree.world.ontology import piston_ontology
+from tests.world.piston_scene import piston_ontology
 
 
 def small_world() -> tuple[WorldModel, int, int, int]:

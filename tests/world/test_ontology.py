@@ -10,7 +10,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from motiontree.world.errors import OntologyError
-from motiontree.world.ontology import Ontology, ontology_from_edges, piston_ontology
+from motiontree.world.ontology import Ontology, ontology_from_edges
+from tests.world.piston_scene import piston_ontology
 
 
 def test_piston_ontology_hierarchy() -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from motiontree.world.piston import (
+from tests.world.piston_scene import (
     BORE_DIAMETER_M,
     PISTON_HEAD_SIZE_M,
     build_piston_world,

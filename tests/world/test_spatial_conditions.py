@@ -9,8 +9,8 @@ from motiontree.world.condition_context import StaticContext
 from motiontree.world.conditions import condition_from_spec
 from motiontree.world.logic_conditions import All
 from motiontree.world.object_conditions import PropertyCompare
-from motiontree.world.piston import target_world_position_m
 from motiontree.world.spatial_conditions import AllenCondition, DistanceCompare, RelationCondition
+from tests.world.piston_scene import target_world_position_m
 
 from .helpers import ctx_for
 

@@ -11,8 +11,6 @@ from hypothesis import strategies as st
 
 from motiontree.world.errors import TurtleFormatError
 from motiontree.world.model import WorldModel, WorldObject
-from motiontree.world.ontology import piston_ontology
-from motiontree.world.piston import build_piston_world
 from motiontree.world.turtle import (
     load_ontology,
     load_scene,
@@ -23,6 +21,7 @@ from motiontree.world.turtle import (
     scene_from_turtle,
     scene_to_turtle,
 )
+from tests.world.piston_scene import build_piston_world, piston_ontology
 
 PREFIXES = """
 @prefix mt: <https://motiontree.dev/ns#> .

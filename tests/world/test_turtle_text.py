@@ -17,10 +17,10 @@ from hypothesis import strategies as st
 from rdflib import Graph
 
 from motiontree.world.errors import TurtleFormatError
-from motiontree.world.piston import build_piston_world
 from motiontree.world.turtle import scene_from_turtle, scene_to_turtle
 from motiontree.world.turtle_scan import Blank, Lit, Term, Triples, scan
 from motiontree.world.turtle_text import read_triples, triples_from_graph
+from tests.world.piston_scene import build_piston_world
 
 PREFIXES = (
     "@prefix mt: <https://motiontree.dev/ns#> .\n"

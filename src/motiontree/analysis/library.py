@@ -54,13 +54,10 @@ def merge(registries: Sequence[Registry]) -> Registry:
 
 
 def world_from(spec: str | None) -> Any:
-    """``None``/``"none"`` (no world), ``"piston"`` (the paper's scene) or a Turtle file."""
+    """``None``/``"none"`` (no world) or a Turtle scene file (a task's world is resolved
+    above this layer, by the commands)."""
     if spec is None or spec == "none":
         return None
-    if spec == "piston":
-        from motiontree.world import build_piston_world
-
-        return build_piston_world()
     path = Path(spec)
     if path.suffix in (".ttl", ".turtle"):
         from motiontree.world.turtle import load_scene
@@ -69,7 +66,7 @@ def world_from(spec: str | None) -> Any:
             return load_scene(path)
         except Exception as e:
             raise LibraryError(f"--world {spec}: {e}") from None
-    raise LibraryError(f"--world {spec}: expected 'none', 'piston' or a .ttl scene file")
+    raise LibraryError(f"--world {spec}: expected 'none' or a .ttl scene file")
 
 
 def _count(e: TreeDefinitionError) -> int:

@@ -14,8 +14,7 @@ from motiontree.world.errors import (
     WorldModelError,
 )
 from motiontree.world.model import WorldModel, WorldObject
-from motiontree.world.ontology import Ontology, piston_ontology
-from motiontree.world.piston import build_piston_world
+from motiontree.world.ontology import Ontology
 
 __all__ = [
     "ALLEN_TOLERANCE_M",
@@ -30,6 +29,4 @@ __all__ = [
     "WorldModelError",
     "WorldObject",
     "allen_relation",
-    "build_piston_world",
-    "piston_ontology",
 ]

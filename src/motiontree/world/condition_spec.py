@@ -53,15 +53,13 @@ def _op(x: object, path: str) -> str:
         raise ConditionSpecError(
             path, f"operator must be one of {ops} (quote '>' in YAML), got {x!r}"
         )
-    assert isinstance(op, str)
-    return op
+    return str(op)
 
 
 def _axis(x: object, path: str) -> str:
     if x not in AXES:
         raise ConditionSpecError(path, f"axis must be x, y or z, got {x!r}")
-    assert isinstance(x, str)
-    return x
+    return str(x)
 
 
 def _value(x: object, path: str, op: str) -> c.Value:
@@ -75,7 +73,6 @@ def _value(x: object, path: str, op: str) -> c.Value:
         raise ConditionSpecError(path, f"operator {op} needs a number or '$param', got {x!r}")
     if isinstance(x, float) and not math.isfinite(x):
         raise ConditionSpecError(path, f"value must be finite, got {x!r}")
-    assert isinstance(x, int | float | str | bool)
     return x
 
 
@@ -237,7 +234,8 @@ def _validate(
     defaults: Mapping[str, str],
 ) -> None:
     spec = cond.to_spec()
-    assert isinstance(spec, dict)
+    if not isinstance(spec, dict):
+        raise ConditionSpecError("", f"not a condition spec: {spec!r}")
     (kind,) = spec
     here = _key(path, kind)
     if isinstance(cond, c.Not):

@@ -58,8 +58,8 @@ TREE_RELATIONS: frozenset[str] = frozenset({"contain", "hasA"})
 class WorldModel:
     """The scene graph the tree's conditions read and the simulator keeps in sync.
 
-    >>> from motiontree.world.ontology import piston_ontology
-    >>> wm = WorldModel(piston_ontology())
+    >>> from motiontree.world.ontology import ontology_from_edges
+    >>> wm = WorldModel(ontology_from_edges([("Robot", "Thing"), ("Gripper", "Thing")]))
     >>> robot = wm.add(WorldObject(wm.next_id(), "Robot", "robot"))
     >>> grip = wm.add(WorldObject(wm.next_id(), "Gripper", "gripper",
     ...                           {"position": (0.0, 0.0, 1.0)}), parent=robot.id, relation="hasA")

@@ -9,6 +9,7 @@ Turtle I/O lives in :mod:`motiontree.world.turtle`.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import cast
 
 from motiontree.world.errors import OntologyError
 
@@ -68,8 +69,7 @@ class Ontology:
         """``name`` and every class it is (transitively) a subclass of."""
         self._require(name)
         got = self._ancestors(name)
-        assert got is not None  # _require: a known class
-        return got
+        return cast(frozenset[str], got)  # _require: a known class, so never None
 
     def is_subclass(self, t: str, ancestor: str) -> bool:
         """Whether ``t`` is ``ancestor`` or a transitive subclass of it (reflexive).
@@ -161,27 +161,3 @@ def ontology_from_edges(edges: Iterable[tuple[str, str | None]]) -> Ontology:
     onto = Ontology()
     onto._parents.update(parents)  # acyclic and complete: checked above
     return onto
-
-
-PISTON_ONTOLOGY_EDGES: tuple[tuple[str, str], ...] = (
-    ("Object", "Thing"),
-    ("Robot", "Object"),
-    ("Gripper", "Object"),
-    ("Sensor", "Object"),
-    ("Workpiece", "Object"),
-    ("Piston", "Workpiece"),
-    ("ConnectingRod", "Workpiece"),
-    ("Fixture", "Object"),
-    ("MotorBlock", "Fixture"),
-    ("Location", "Object"),
-    ("Cylinder", "Location"),
-)
-
-
-def piston_ontology() -> Ontology:
-    """The default ontology of the piston-insertion task (paper §IV).
-
-    Thing > Object > {Robot, Gripper, Sensor, Workpiece > {Piston, ConnectingRod},
-    Fixture > {MotorBlock}, Location > Cylinder}.
-    """
-    return ontology_from_edges(PISTON_ONTOLOGY_EDGES)

@@ -101,7 +101,7 @@ def subject_key(s: Subject) -> tuple[int, str]:
 
 
 # -- the scanner ------------------------------------------------------------------------
-IRI_TOKEN = r"""<[^<>"{}|^`\\\x00-\x20]*>"""
+IRI_TOKEN = r"""<[^<>"{}|^`\\\x00-\x20]*>"""  # noqa: S105 - a regex, not a password
 _PNAME = r"(?:[A-Za-z][A-Za-z0-9_-]*)?:[A-Za-z0-9_-]*"
 # what may follow a bare word: rdflib ends a prefixed name before whitespace , ; # or a
 # final '.'; anything else ("mt:a.b", "1abc") is left to rdflib

@@ -5,11 +5,11 @@
 #
 #   Polish (ParallelFs: ends when Motion ends)
 #   ├── Motion (SerialStar)
-#   │   ├── Approach (ParallelFs): GuardedMotion down | WaitUntil contact (or time out)
+#   │   ├── Approach (ParallelFs): WaitUntil contact (or time out) | GuardedMotion down
 #   │   ├── Work (SelectorStar)
-#   │   │   ├── Press (ParallelFs, hold: in contact): GuardedMotion press | Lissajous | Wait
+#   │   │   ├── Press (ParallelFs, hold: in contact): Wait | GuardedMotion press | Lissajous
 #   │   │   └── Abort: Inverter(Retract)          contact lost: retract, then fail
-#   │   └── Retract (ParallelFs): Withdrawal | Wait
+#   │   └── Retract (ParallelFs): Wait | Withdrawal
 #   └── MotionCtrl                               goal: the estimated surface centre
 #
 # Forces are task-frame (z up). The MG's force fields are what the robot applies (pressing
@@ -32,27 +32,31 @@ params:
   base: {type: mapping, default: {k_1: 600.0, k_2: 600.0}, description: "Table I fields of the base config"}
 
 skills:
+  # In each ParallelFs the deciding child comes first: when it finishes, the motions after it
+  # are not ticked, so they contribute nothing to that tick (a contribution made earlier in
+  # the tick would stay in it: Descend's -20 N on top of Press's -15 N for 50 ms at contact;
+  # docs/semantics.md, "Per-tick channels"; `motiontree check polish` lists the combinations).
   Approach:
     processor: ParallelFs
     children:
-      - {skill: GuardedMotion, name: Descend, params: {force_n: $approach_n, speed_m_s: $approach_m_s}}
       - skill: WaitUntil
         name: Contact
         params:
           until: {property: [src, ForceZMean, ">", $contact_n]}
           timeout_s: $approach_timeout_s
+      - {skill: GuardedMotion, name: Descend, params: {force_n: $approach_n, speed_m_s: $approach_m_s}}
   Press:
     processor: ParallelFs
     hold: {property: [src, ForceZMean, ">", $lost_n]}
     children:
+      - {skill: Wait, name: Polishing, params: {duration_s: $polish_s}}
       - {skill: GuardedMotion, name: Normal, params: {force_n: $press_n}}
       - {skill: LissajousSearch, name: Pattern, params: {amplitude_n: $pattern_n, frequency_hz: $pattern_hz}}
-      - {skill: Wait, name: Polishing, params: {duration_s: $polish_s}}
   Retract:
     processor: ParallelFs
     children:
-      - {skill: Withdrawal, name: Lift, params: {offset_m: [0.0, 0.0, $retract_m]}}
       - {skill: Wait, name: Settle, params: {duration_s: $retract_s}}
+      - {skill: Withdrawal, name: Lift, params: {offset_m: [0.0, 0.0, $retract_m]}}
 
 tree:
   processor: ParallelFs

@@ -1,4 +1,6 @@
-"""The world model of the paper's piston-insertion task (§IV, Fig. 5).
+"""A test scene for the world package: the paper's piston-insertion world (§IV, Fig. 5),
+built by hand. Runs use the piston task's own world (src/motiontree/tasks/piston/task.yaml);
+this is test data for the world model, conditions and Turtle, not a geometry source.
 
 Scene graph (relative poses, m; world frame z up, origin at the robot base)::
 
@@ -20,7 +22,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from motiontree.world.model import WorldModel, WorldObject
-from motiontree.world.ontology import piston_ontology
+from motiontree.world.ontology import Ontology, ontology_from_edges
 
 TABLE_SIZE_M = (0.8, 0.8, 0.7)
 TABLE_POSITION_M = (0.6, 0.0, 0.35)
@@ -32,6 +34,30 @@ ROD_SIZE_M = (0.02, 0.02, 0.15)
 GRIPPER_SIZE_M = (0.07, 0.07, 0.1)
 ROBOT_BASE_SIZE_M = (0.2, 0.2, 0.3)
 PISTON_BELOW_GRIPPER_M = 0.08
+
+
+PISTON_ONTOLOGY_EDGES: tuple[tuple[str, str], ...] = (
+    ("Object", "Thing"),
+    ("Robot", "Object"),
+    ("Gripper", "Object"),
+    ("Sensor", "Object"),
+    ("Workpiece", "Object"),
+    ("Piston", "Workpiece"),
+    ("ConnectingRod", "Workpiece"),
+    ("Fixture", "Object"),
+    ("MotorBlock", "Fixture"),
+    ("Location", "Object"),
+    ("Cylinder", "Location"),
+)
+
+
+def piston_ontology() -> Ontology:
+    """The default ontology of the piston-insertion task (paper §IV).
+
+    Thing > Object > {Robot, Gripper, Sensor, Workpiece > {Piston, ConnectingRod},
+    Fixture > {MotorBlock}, Location > Cylinder}.
+    """
+    return ontology_from_edges(PISTON_ONTOLOGY_EDGES)
 
 
 def target_world_position_m() -> tuple[float, float, float]:
