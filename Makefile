@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test demo setup lint bench clean
+.PHONY: test test-fast demo setup lint bench clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -19,9 +19,14 @@ lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
 	$(BIN)/ruff format --check src tests benchmarks
 	$(BIN)/mypy src
+	$(BIN)/lint-imports
 
 test: $(STAMP) lint
 	$(BIN)/pytest -n 2 tests
+
+# the edit loop: everything but the tests marked slow (make test runs them all)
+test-fast: $(STAMP)
+	$(BIN)/pytest -n 2 -m "not slow" tests
 
 demo: $(STAMP)
 	$(BIN)/motiontree demo --out out/demo

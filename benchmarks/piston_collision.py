@@ -33,8 +33,8 @@ from collections.abc import Callable
 
 import mujoco
 import numpy as np
-
 from motiontree.sim.params import PistonSceneParams, default_params
+
 from motiontree.sim.scene import scene_xml
 
 RHO_M = 0.0005

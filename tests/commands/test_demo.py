@@ -10,6 +10,8 @@ import pytest
 
 from motiontree.cli import main
 
+pytestmark = pytest.mark.slow
+
 
 def test_demo_writes_plot_tree_recording_and_summary(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]

@@ -12,6 +12,8 @@ from motiontree.commands import faults as cmd
 from motiontree.commands.faults import _plan
 from motiontree.tasks.piston.drills import run_drill
 
+pytestmark = pytest.mark.slow
+
 
 def test_one_real_case_survives_and_exits_0(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["faults", "--robot", "gantry", "--case", "estop"]) == 0

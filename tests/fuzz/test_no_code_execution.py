@@ -1,7 +1,12 @@
-"""Nothing from a file is executed: no pickle, eval, exec or unsafe YAML anywhere in src.
+"""Nothing from a file is executed: what ruff's bandit rules (``S`` in ``make lint``) do not
+cover.
 
-The check reads Python *tokens* (comments and strings do not count), so a docstring may
-say "no pickle" while an ``import pickle`` anywhere fails the test.
+Ruff flags ``pickle``/``marshal`` deserialisation (S301, S302), ``eval`` (S307), ``exec``
+(S102) and ``yaml.load`` without a safe loader (S506). This test checks the rest by name:
+``compile(`` and ``__import__(``, the pickle-wrapping modules ruff's stable rules do not
+name (dill, shelve, cloudpickle), and PyYAML's unsafe entry points used any other way
+(``unsafe_load``, ``full_load``, ``load_all``, ``FullLoader``, ``UnsafeLoader``). It reads
+Python *tokens* (comments and strings do not count).
 """
 
 from __future__ import annotations
@@ -17,10 +22,7 @@ from motiontree.tree.yaml_marks import load_yaml
 
 SRC = Path(__file__).resolve().parents[2] / "src" / "motiontree"
 FORBIDDEN_NAMES = {
-    "pickle",
-    "cPickle",
     "dill",
-    "marshal",
     "shelve",
     "cloudpickle",
     "unsafe_load",
@@ -29,7 +31,7 @@ FORBIDDEN_NAMES = {
     "UnsafeLoader",
     "load_all",
 }
-FORBIDDEN_CALLS = {"eval", "exec", "__import__", "compile"}
+FORBIDDEN_CALLS = {"__import__", "compile"}
 
 
 def code_tokens(path: Path) -> list[tokenize.TokenInfo]:
@@ -54,21 +56,6 @@ def offences(path: Path) -> list[str]:
             found.append(f"{where}: {t.string}")
         if t.string in FORBIDDEN_CALLS and nxt == "(" and prev != ".":
             found.append(f"{where}: {t.string}(")
-        if t.string == "load" and prev == "." and i >= 2 and toks[i - 2].string == "yaml":
-            # yaml.load(...) is only allowed with an explicit safe loader in the call
-            depth, j, args = 0, i + 1, []
-            while j < len(toks):
-                s = toks[j].string
-                depth += s == "("
-                depth -= s == ")"
-                args.append(s)
-                if depth == 0:
-                    break
-                j += 1
-            if not any(a in ("SafeLoader", "CSafeLoader") for a in args):
-                found.append(f"{where}: yaml.load without SafeLoader")
-        if t.string == "Loader" and prev == "." and i >= 2 and toks[i - 2].string == "yaml":
-            found.append(f"{where}: yaml.Loader")
     return found
 
 
@@ -83,8 +70,9 @@ def test_the_checker_catches_what_it_should(tmp_path: Path) -> None:
     sample = tmp_path / "motiontree" / "bad.py"
     sample.parent.mkdir()
     sample.write_text(
-        "import pickle\nx = eval('1')\nyaml.load(text)\nyaml.load(t, Loader=yaml.SafeLoader)\n"
-        "y = yaml.Loader\n# eval( in a comment\ns = 'exec(' \nobj.eval()\n"
+        "import dill\nx = compile('1', 'f', 'eval')\nyaml.full_load(text)\n"
+        "yaml.safe_load(t)\n# compile( in a comment\ns = '__import__(' \nobj.compile()\n"
+        "m = __import__('os')\n"
     )
     global SRC
     old, SRC = SRC, tmp_path / "motiontree"
@@ -93,10 +81,10 @@ def test_the_checker_catches_what_it_should(tmp_path: Path) -> None:
     finally:
         SRC = old
     assert [f.split(": ", 1)[1] for f in found] == [
-        "pickle",
-        "eval(",
-        "yaml.load without SafeLoader",
-        "yaml.Loader",
+        "dill",
+        "compile(",
+        "full_load",
+        "__import__(",
     ]
 
 

@@ -42,6 +42,8 @@ from motiontree.tree import (
     Tree,
 )
 
+pytestmark = pytest.mark.slow
+
 bt = pytest.importorskip(
     "behaviortreepy",
     reason="behaviortreepy (the real BT.CPP v4 runtime) has a wheel for cp311 "

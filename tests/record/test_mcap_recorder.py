@@ -266,6 +266,7 @@ def _run_and_kill(path: Path, *args: str, wait_for: str) -> tuple[float, str]:
     return killed_at, line.strip()
 
 
+@pytest.mark.slow
 def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) -> None:
     path = tmp_path / "killed.mcap"
     killed_at, _ = _run_and_kill(path, "1.2", wait_for="steady")
@@ -281,6 +282,7 @@ def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) ->
     assert [s.t_s for s in recording.samples] == [k * 0.001 for k in range(len(walls))]
 
 
+@pytest.mark.slow
 def test_real_sigkill_after_a_stall_keeps_everything(tmp_path: Path) -> None:
     # The tree stalls 0.7 s (> flush interval + thread period) before the kill: the
     # background thread alone must have made every sample durable.

@@ -71,6 +71,7 @@ def spawn_writer(path: Path, warmup_s: float) -> subprocess.Popen[str]:
     )
 
 
+@pytest.mark.slow
 def test_fifteen_sigkilled_recordings_open_with_the_default_reader_after_recover(
     tmp_path: Path, caplog: pytest.LogCaptureFixture
 ) -> None:

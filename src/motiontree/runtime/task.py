@@ -538,7 +538,8 @@ def parse_task(text: str, *, file: Path) -> Task:
     task = _build(doc, r, file)  # type: ignore[arg-type]  # a LocDict from load_yaml
     if r.errors:
         raise r.errors[0] if len(r.errors) == 1 else TaskFileError.many(r.errors)
-    assert task is not None
+    if task is None:  # no errors means a task was built
+        raise TaskFileError("the task file gave no task", file=str(file))
     return task
 
 

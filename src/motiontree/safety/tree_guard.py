@@ -17,7 +17,7 @@ from __future__ import annotations
 import logging
 import threading
 from collections.abc import Callable
-from typing import Protocol
+from typing import Protocol, cast
 
 from motiontree.safety.events import PRIMITIVE_ERROR, TREE_DIED, TREE_ERROR
 from motiontree.safety.link import TreeLink
@@ -140,10 +140,9 @@ class TreeRunner:
                     self._cond.wait_for(lambda: self._stopping or self._pending is not None)
                     if self._stopping:
                         return
-                    now_s = self._pending
+                    now_s = cast(float, self._pending)  # the wait returned: a request
                     self._pending = None
                     self._busy = True
-                assert now_s is not None  # the wait above guarantees it
                 self.guard.tick(now_s)
                 self.ticks += 1
                 with self._cond:

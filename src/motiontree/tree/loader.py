@@ -142,7 +142,8 @@ def build_tree(
         ) from None
     if b.errors:
         raise b.errors[0] if len(b.errors) == 1 else TreeValidationError(b.errors)
-    assert root is not None  # no errors means a root was built
+    if root is None:  # no errors means a root was built
+        raise TreeDefinitionError("the tree file gave no root", file=file)
     try:
         return Tree(root, world=world, params=b.tree_params, file=file)
     except BlackboardTypeError as e:

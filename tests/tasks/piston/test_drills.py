@@ -22,6 +22,8 @@ from motiontree.tasks.piston.drills import (
     run_drill,
 )
 
+pytestmark = pytest.mark.slow
+
 LIMITS = SafetyLimits()
 DT = 0.001
 

@@ -14,6 +14,8 @@ from motiontree.tasks.piston.fault_runs import (
     run_piston_fault,
 )
 
+pytestmark = pytest.mark.slow
+
 GOOD = PistonFaultResult(
     kind="estop",
     robot="gantry",

@@ -16,6 +16,8 @@ import pytest
 from motiontree.runtime import Run, RunSpec, RunSpecError
 from motiontree.runtime.outputs import run_with_outputs
 
+pytestmark = pytest.mark.slow
+
 
 def _spec(variant: str, mm: float, **kw: object) -> RunSpec:
     direction = kw.pop("direction_deg", None)

@@ -14,6 +14,8 @@ from motiontree.runtime import RunSpec, load_task, task_path
 from motiontree.runtime.run import Run, tree_of
 from motiontree.tree import Tree
 
+pytestmark = pytest.mark.slow
+
 ROBOTS = ("iiwa", "gantry")
 TICK_S = 0.05
 REMOVED_AT_S = 8.023  # inside Press (it starts at ~5 s), between two ticks
