@@ -22,7 +22,7 @@ the task's final config). Faults are wrappers (:mod:`motiontree.safety.faults`).
 Example::
 
     result = Run(RunSpec(task="polish", robot="gantry", seed=3)).run()
-    result.success, result.outcome, result.metrics["press_force_mean_n"]
+    result.success, result.outcome, result.metrics["sensed_press_n"]
 """
 
 from __future__ import annotations

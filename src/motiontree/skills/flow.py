@@ -5,7 +5,7 @@ A ``condition`` param holds a world condition written in the tree file as in ``p
 
     - skill: WaitUntil
       params:
-        until: {property: [ft_sensor, ForceZMean, "<", $contact_n]}
+        until: {property: [ft_sensor, ForceZMean, ">", $contact_n]}   # the surface pushes back
         timeout_s: $approach_timeout_s
 """
 

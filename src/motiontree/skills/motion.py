@@ -96,7 +96,12 @@ class MotionSkill(Primitive):
 
         Raises :class:`SkillConfigError` naming the node and the field when a value is bad.
         """
-        values = {**self.consts, **self.values}  # literals until bound, then pulled values
+        # the declared defaults, the literals until bound, then the pulled values
+        values = {
+            **{p.name: p.default for p in self.params if p.default is not None},
+            **self.consts,
+            **self.values,
+        }
         if params:
             values.update(params)
         try:
