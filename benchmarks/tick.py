@@ -35,7 +35,7 @@ from motiontree.tree import (
     Tree,
     load_tree_text,
 )
-from motiontree.world.conditions import condition_from_spec
+from motiontree.world.condition_spec import condition_from_spec
 from motiontree.world.model import WorldModel, WorldObject
 
 SUCCESS, FAILURE, RUNNING = Status.SUCCESS, Status.FAILURE, Status.RUNNING

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from motiontree.tree import Registry, TreeDefinitionError, build_tree
 from motiontree.tree.loader import TreeBuilder as Builder
-from motiontree.world import conditions
+from motiontree.world import condition_spec as conditions
 
 from .helpers import Counter
 

@@ -4,20 +4,20 @@ from __future__ import annotations
 
 import pytest
 
-from motiontree.world.condition_base import (
+from motiontree.world.conditions import (
     OPERATORS,
     ORDERING_OPERATORS,
+    IsGrounded,
     ParamRef,
+    StaticContext,
     compare,
     placed,
     resolve_value,
     value_params,
     value_spec,
 )
-from motiontree.world.condition_context import StaticContext
 from motiontree.world.errors import ConditionEvaluationError
 from motiontree.world.model import WorldObject
-from motiontree.world.object_conditions import IsGrounded
 
 from .helpers import ctx_for
 

@@ -4,11 +4,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from motiontree.world.condition_base import Condition, ParamRef
-from motiontree.world.condition_context import ConditionContext
-from motiontree.world.conditions import condition_from_spec
-from motiontree.world.logic_conditions import All, Any_, AnyOf, Not
-from motiontree.world.object_conditions import IsGrounded, PropertyCompare
+from motiontree.world.condition_spec import condition_from_spec
+from motiontree.world.conditions import (
+    All,
+    Any_,
+    AnyOf,
+    Condition,
+    ConditionContext,
+    IsGrounded,
+    Not,
+    ParamRef,
+    PropertyCompare,
+)
 
 from .helpers import ctx_for
 

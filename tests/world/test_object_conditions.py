@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from motiontree.world.condition_base import ParamRef
-from motiontree.world.conditions import condition_from_spec
-from motiontree.world.object_conditions import HasProperty, IsGrounded, IsType, PropertyCompare
+from motiontree.world.condition_spec import condition_from_spec
+from motiontree.world.conditions import HasProperty, IsGrounded, IsType, ParamRef, PropertyCompare
 
 from .helpers import ctx_for
 

@@ -4,12 +4,16 @@ and distances of the origins (the alignment and contact tests of the paper's bra
 from __future__ import annotations
 
 from motiontree.world.allen import AllenRelation
-from motiontree.world.condition_base import ParamRef
-from motiontree.world.condition_context import StaticContext
-from motiontree.world.conditions import condition_from_spec
-from motiontree.world.logic_conditions import All
-from motiontree.world.object_conditions import PropertyCompare
-from motiontree.world.spatial_conditions import AllenCondition, DistanceCompare, RelationCondition
+from motiontree.world.condition_spec import condition_from_spec
+from motiontree.world.conditions import (
+    All,
+    AllenCondition,
+    DistanceCompare,
+    ParamRef,
+    PropertyCompare,
+    RelationCondition,
+    StaticContext,
+)
 from tests.world.piston_scene import target_world_position_m
 
 from .helpers import ctx_for

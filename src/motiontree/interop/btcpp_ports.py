@@ -69,7 +69,7 @@ class PortReader:
         return out
 
     def conditions(self, el: Elem, path: str, visible: set[str]) -> dict[str, list[Any]]:
-        from motiontree.world.conditions import condition_from_spec
+        from motiontree.world.condition_spec import condition_from_spec
 
         out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
         for f in out:

@@ -24,7 +24,8 @@ from motiontree.runtime.task import REF, JudgeDecl, MetricDecl, TaskFileError, r
 from motiontree.sim.scene import TOOL_PREFIX, SimScene
 from motiontree.sim.truth import TruthProbe
 from motiontree.world import WorldModel, WorldObject
-from motiontree.world.conditions import StaticContext, condition_from_spec
+from motiontree.world.condition_spec import condition_from_spec
+from motiontree.world.conditions import StaticContext
 
 PROBE = "probe"
 FACTS = ("tree_finished", "tree_status")

@@ -50,9 +50,7 @@ def skill_section(cls: type[Primitive]) -> str:
     lines += ["| param | type | default | meaning |", "| --- | --- | --- | --- |"]
     for p in cls.params:
         kind = p.object_class or p.type
-        lines.append(
-            f"| `{p.name}` | {kind} | {_default(p)} | {_cell(p.description) or '—'} |"
-        )
+        lines.append(f"| `{p.name}` | {kind} | {_default(p)} | {_cell(p.description) or '—'} |")
     lines += ["", f"Answers: {statuses or 'any status'}."]
     return "\n".join(lines)
 

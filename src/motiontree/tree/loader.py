@@ -68,7 +68,7 @@ def load_tree(
 
     ``params`` overrides the defaults of tree-level params (checked like the file's own
     values). ``conditions`` provides ``condition_from_spec`` and ``validate_condition``
-    (default: :mod:`motiontree.world.conditions`).
+    (default: :mod:`motiontree.world.condition_spec`).
     """
     p = Path(path)
     text = read_tree_file(p)
@@ -151,9 +151,9 @@ def build_tree(
 
 
 def _default_conditions() -> ModuleType:
-    from motiontree.world import conditions
+    from motiontree.world import condition_spec
 
-    return conditions
+    return condition_spec
 
 
 # --------------------------------------------------------------------------- helpers

@@ -76,7 +76,7 @@ class Ontology:
 
         Unknown names are not errors here: an unknown ``t`` is a subclass only of itself,
         so the check stays cheap and total in the tick loop. Use :meth:`has_class` or
-        :func:`motiontree.world.conditions.validate_condition` to reject typos at load time.
+        :func:`motiontree.world.condition_spec.validate_condition` to reject typos at load time.
         """
         if t == ancestor:
             return True

@@ -11,7 +11,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from motiontree.tasks.piston.params import PistonSceneParams
-from motiontree.world.conditions import StaticContext, condition_from_spec
+from motiontree.world.condition_spec import condition_from_spec
+from motiontree.world.conditions import StaticContext
 
 from .helpers import TARGET, piston_world, place, state
 
