@@ -21,7 +21,7 @@ from motiontree.tree import (
     load_tree_text,
 )
 from motiontree.world.conditions import PropertyCompare
-from tests.analysis.prims import INSERT_YAML, Motion, Wait, registry
+from tests.analysis.prims import INSERT_YAML, Wait, registry
 
 from .test_btcpp_import import STANDARD, trees
 
@@ -82,4 +82,3 @@ def _yamlable(node: Node) -> Node:
 def test_random_trees_round_trip_through_yaml(root: Any) -> None:
     tree = Tree(_yamlable(root), params=dict(PARAMS))
     assert signature(again(tree)) == signature(tree)
-    assert isinstance(Motion, type)

@@ -9,7 +9,6 @@ import pytest
 from motiontree.motion import (
     MotionConfig,
     MotionConfigError,
-    MotionGeneratorParams,
     Platform,
     derive,
 )
@@ -32,10 +31,6 @@ def test_non_positive_or_non_finite_mass_is_rejected(bad: float) -> None:
     with pytest.raises(MotionConfigError) as err:
         Platform(mass_kg=bad)
     assert err.value.field == "mass_kg"
-
-
-def test_motion_generator_params_is_the_platform() -> None:
-    assert MotionGeneratorParams is Platform
 
 
 @pytest.mark.parametrize("field_name", ["mass_kg", "inertia_kgm2"])

@@ -20,7 +20,7 @@ from motiontree.motion.contribution import KNOWN_KEYS, NON_ADDITIVE_KEYS, Motion
 from motiontree.motion.errors import MotionConfigError, UnsafeMotionConfig
 from motiontree.motion.generator import MotionGenerator
 from motiontree.motion.mg_output import Fault, MGOutput, attitude_error
-from motiontree.motion.platform import Derived, MotionGeneratorParams, Platform, derive
+from motiontree.motion.platform import Derived, Platform, derive
 from motiontree.motion.presets import (
     aligning,
     circular_search,
@@ -50,7 +50,6 @@ __all__ = [
     "MotionConfigError",
     "MotionContribution",
     "MotionGenerator",
-    "MotionGeneratorParams",
     "Platform",
     "Sinusoid",
     "Superposition",

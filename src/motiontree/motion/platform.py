@@ -39,10 +39,6 @@ class Platform:
             object.__setattr__(self, field_name, number)
 
 
-# The contract's other name for the same thing.
-MotionGeneratorParams = Platform
-
-
 class Derived(NamedTuple):
     """Quantities §II derives from the config and the platform (never set directly)."""
 
