@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from motiontree.tree.blackboard import Blackboard
 from motiontree.tree.status import Status
+from motiontree.world.errors import WorldModelError
 
 if TYPE_CHECKING:
     from motiontree.tree.node import Node
@@ -78,12 +79,8 @@ class TickContext:
             listener(ev)
 
 
-def _lookup_error_types() -> tuple[type[BaseException], ...]:
-    try:
-        from motiontree.world.model import WorldModelError
-    except ImportError:
-        return (LookupError,)
-    return (WorldModelError, LookupError)
+_LOOKUP_ERRORS: tuple[type[BaseException], ...] = (WorldModelError, LookupError)
+"""What a world's ``by_label`` / ``get`` raise for a label or id not (yet) in the scene."""
 
 
 class NodeConditionContext:
@@ -92,8 +89,6 @@ class NodeConditionContext:
     node's freshly pulled params."""
 
     __slots__ = ("_node", "_tick")
-
-    _errors: tuple[type[BaseException], ...] | None = None
 
     def __init__(self, node: Node, tick: TickContext) -> None:
         self._node = node
@@ -119,13 +114,11 @@ class NodeConditionContext:
         world = self._tick.world
         if world is None:
             return None
-        if NodeConditionContext._errors is None:
-            NodeConditionContext._errors = _lookup_error_types()
         try:
             if isinstance(v, str):
                 return world.by_label(v)
             if isinstance(v, int) and not isinstance(v, bool):
                 return None if v < 0 else world.get(v)
-        except NodeConditionContext._errors:
+        except _LOOKUP_ERRORS:
             return None  # a label not (yet) in the scene is an unbound object
         return None
