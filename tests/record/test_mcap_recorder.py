@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -293,3 +294,18 @@ def test_real_sigkill_after_a_stall_keeps_everything(tmp_path: Path) -> None:
     assert written > 0
     assert len(recording.samples) == written
     assert recording.partial_samples == 0
+
+
+def test_the_signals_the_tree_read_are_recorded_even_when_infinite(tmp_path: Path) -> None:
+    """A broken sensor's signal reads inf (docs/tasks.md, "Signals"): it is recorded as
+    JSON's tagged "Infinity" and read back as inf."""
+    path = tmp_path / "run.mcap"
+    sigs = [
+        {"ft_sensor": {"ForceZMean": 14.6, "WrenchNorm": 15.25}},
+        {"ft_sensor": {"ForceZMean": math.inf, "WrenchNorm": math.inf}},
+    ]
+    with McapRecorder(path) as rec:
+        for i, sig in enumerate(sigs):
+            rec.write(TickSample(t_s=0.05 * i, signals=sig))
+    back = read_recording(path).samples
+    assert [dict(s.signals) for s in back] == sigs

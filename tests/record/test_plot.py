@@ -16,7 +16,9 @@ from motiontree.record.plot import (
     SKILL_COLOURS,
     active_intervals,
     build_fig8,
+    build_press,
     plot_fig8,
+    plot_press,
     skill_colours,
 )
 from motiontree.record.trace import TickSample
@@ -166,3 +168,52 @@ def test_skill_colours_fixed_for_paper_skills_and_distinct_otherwise() -> None:
     assert colours["Push"] == SKILL_COLOURS["Push"]
     assert colours["Align"] == SKILL_COLOURS["Align"]
     assert len(set(colours.values())) == 4
+
+
+def _press_samples() -> list[TickSample]:
+    out = []
+    for i in range(40):
+        pressing = 10 <= i < 30
+        out.append(
+            TickSample(
+                t_s=0.05 * i,
+                active=("Press",) if pressing else ("Approach",),
+                wrench=(0.0, 0.0, 14.0 + (i % 3) if pressing else 0.0, 0.0, 0.0, 0.0),
+                truth={"error_to_true_target": [0.001 * i, -0.0005 * i, 0.0], "pad_n": 15.0},
+                signals={"ft_sensor": {"ForceZMean": 15.0 if pressing else 0.0}},
+            )
+        )
+    return out
+
+
+def test_the_press_plot_draws_what_the_tree_read_the_truth_and_the_path() -> None:
+    samples = _press_samples()
+    fig = build_press(
+        samples,
+        force_target_n=15.0,
+        truth_force="pad_n",
+        signal=("ft_sensor", "ForceZMean"),
+        path_skill="Press",
+    )
+    ax_force, ax_err, ax_skill, ax_path = fig.axes[:4]
+    assert ax_err.get_ylabel().startswith("tool to true")
+    lines = {str(ln.get_label()): ln for ln in ax_force.get_lines()}
+    read = np.asarray(lines["ForceZMean (tree)"].get_ydata())
+    assert np.allclose(read, [s.signals["ft_sensor"]["ForceZMean"] for s in samples])
+    assert np.allclose(np.asarray(lines["true contact"].get_ydata()), 15.0)
+    assert np.allclose(
+        np.asarray(lines["$F_z$ sample"].get_ydata()), [s.wrench[2] for s in samples]
+    )
+    paths = {str(ln.get_label()): ln for ln in ax_path.get_lines()}
+    press_x = np.asarray(paths["Press"].get_xdata())
+    # the Press line is drawn only over the ticks Press was active (NaN elsewhere)
+    assert np.isnan(press_x[:10]).all() and np.isnan(press_x[30:]).all()
+    assert np.allclose(press_x[10:30], [i * 1.0 for i in range(10, 30)])
+    assert ax_skill.get_xlabel() == "time [s]"
+
+
+def test_press_plot_writes_a_file(tmp_path: Path) -> None:
+    out = plot_press(_press_samples(), tmp_path / "press.png", signal=("ft_sensor", "ForceZMean"))
+    assert out.stat().st_size > 10_000
+    with pytest.raises(SampleFormatError):
+        plot_press([], tmp_path / "empty.png")

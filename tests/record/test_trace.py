@@ -35,6 +35,9 @@ def samples(draw: st.DrawFn) -> TickSample:
         reference_position=draw(st.tuples(finite, finite, finite)),
         target_estimate=draw(st.tuples(finite, finite, finite)),
         truth=draw(json_obj),
+        signals=draw(
+            st.dictionaries(names, st.dictionaries(names, finite, max_size=3), max_size=2)
+        ),
     )
 
 
@@ -91,3 +94,11 @@ def test_bad_fields_raise_typed_error_naming_source_and_field(
 def test_non_mapping_root_is_rejected() -> None:
     with pytest.raises(SampleFormatError, match="<root>"):
         TickSample.from_json_dict([1, 2])  # type: ignore[arg-type]
+
+
+def test_signals_must_be_numbers_per_sensor() -> None:
+    with pytest.raises(SampleFormatError) as err:
+        TickSample.from_json_dict({"t_s": 0.0, "signals": {"ft": {"ForceZMean": "high"}}})
+    assert err.value.field == "signals.ft.ForceZMean"
+    with pytest.raises(SampleFormatError, match="expected an object"):
+        TickSample.from_json_dict({"t_s": 0.0, "signals": [1, 2]})

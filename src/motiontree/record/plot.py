@@ -176,11 +176,16 @@ def build_press(
     title: str | None = None,
     force_target_n: float | None = None,
     truth_force: str | None = None,
+    signal: Sequence[str] | None = None,
+    path_skill: str | None = None,
 ) -> Figure:
     """Return the figure of a force-controlled contact task (not saved); see
-    :func:`plot_press`. ``fig.axes[0]``: the normal force — the sensed F_z at each tick
-    and, with ``truth_force`` (a truth key, e.g. a contact probe's ``<probe>_n``), the true
-    contact force; ``[1]``: the tool's error to the true target (mm); ``[2]``: the skills."""
+    :func:`plot_press`. ``fig.axes[0]``: the normal force — the sensed F_z at each tick,
+    with ``signal`` (``[sensor, property]`` of the recorded signals, e.g. ``[ft_sensor,
+    ForceZMean]``) what the tree read, and with ``truth_force`` (a truth key, e.g. a contact
+    probe's ``<probe>_n``) the true contact force; ``[1]``: the tool's error to the true
+    target (mm); ``[2]``: the skills; ``[3]``: the tool's path in x–y over the true target
+    (mm), the ticks ``path_skill`` was active drawn darker."""
     if not samples:
         raise SampleFormatError("<samples>", "samples", "no samples to plot")
     ordered = sorted(samples, key=lambda s: s.t_s)
@@ -189,14 +194,22 @@ def build_press(
     error_mm = np.array([_error_m(s) for s in ordered]) * 1e3
     spans = active_intervals(ordered)
     with rc_context(_STYLE):
-        fig = Figure(figsize=(7.0, 4.6), dpi=200, layout="constrained")
-        ax_force, ax_err, ax_skill = fig.subplots(
-            3, 1, sharex=True, gridspec_kw={"height_ratios": [3.0, 2.0, 0.35 + 0.3 * len(spans)]}
+        fig = Figure(figsize=(9.0, 4.6), dpi=200, layout="constrained")
+        grid = fig.add_gridspec(
+            3, 2, height_ratios=[3.0, 2.0, 0.35 + 0.3 * len(spans)], width_ratios=[3.0, 1.25]
         )
-        ax_force.plot(t_s, sensed, color="#8C8C8C", linewidth=0.7, label=r"$F_z$ sensed")
+        ax_force = fig.add_subplot(grid[0, 0])
+        ax_err = fig.add_subplot(grid[1, 0], sharex=ax_force)
+        ax_skill = fig.add_subplot(grid[2, 0], sharex=ax_force)
+        ax_path = fig.add_subplot(grid[0:2, 1])
+        ax_force.plot(t_s, sensed, color="#8C8C8C", linewidth=0.7, label=r"$F_z$ sample")
+        if signal is not None:
+            sensor, prop = signal[0], signal[1]
+            read = np.array([_as_float(s.signals.get(sensor, {}).get(prop)) for s in ordered])
+            ax_force.plot(t_s, read, color="#1F77B4", label=f"{prop} (tree)")
         if truth_force is not None:
             true_n = np.array([_as_float(s.truth.get(truth_force)) for s in ordered])
-            ax_force.plot(t_s, true_n, color="black", label="true contact")
+            ax_force.plot(t_s, true_n, color="black", linewidth=0.7, label="true contact")
         if force_target_n is not None:
             ax_force.axhline(
                 force_target_n, color="#C44E52", linestyle="--", linewidth=0.8, label="asked"
@@ -204,7 +217,7 @@ def build_press(
         ax_force.set_ylabel("normal force [N]")
         lo, hi = ax_force.get_ylim()
         ax_force.set_ylim(lo, hi + 0.3 * (hi - lo))  # room for the legend over the data
-        ax_force.legend(loc="upper right", frameon=False, ncols=3)
+        ax_force.legend(loc="upper right", frameon=False, ncols=4)
         for i, axis in enumerate("xyz"):
             ax_err.plot(t_s, error_mm[:, i], color=_AXIS_COLOURS[i], label=f"${axis}$")
         ax_err.axhline(0.0, color="black", linewidth=0.5)
@@ -215,8 +228,20 @@ def build_press(
         ax_skill.set_xlim(t_s[0], _end_of(spans, t_s))
         for ax in (ax_force, ax_err):
             ax.grid(True)
+            ax.tick_params(labelbottom=False)
             _mark_onsets(ax, spans, float(t_s[0]))
         _tick_axis(ax_force, t_s)
+        ax_path.plot(error_mm[:, 0], error_mm[:, 1], color="#CCCCCC", linewidth=0.7, label="run")
+        if path_skill is not None:
+            on = np.array([path_skill in s.active for s in ordered])
+            xy = np.where(on[:, None], error_mm[:, :2], np.nan)
+            ax_path.plot(xy[:, 0], xy[:, 1], color="#4C72B0", linewidth=1.0, label=path_skill)
+            ax_path.legend(loc="upper right", frameon=False)
+        ax_path.set_aspect("equal", adjustable="datalim")
+        ax_path.set_xlabel("x [mm]")
+        ax_path.set_ylabel("y [mm]")
+        ax_path.set_title("path over the true target")
+        ax_path.grid(True)
         if title:
             fig.suptitle(title)
     return fig
@@ -229,13 +254,22 @@ def plot_press(
     title: str | None = None,
     force_target_n: float | None = None,
     truth_force: str | None = None,
+    signal: Sequence[str] | None = None,
+    path_skill: str | None = None,
 ) -> Path:
     """Draw the force-task plot of ``samples`` (:func:`build_press`) and save it to
     ``path`` (.png, .svg or .pdf). Returns the path written."""
     out = Path(path)
     if out.suffix.lower() not in SUFFIXES:
         raise SampleFormatError(str(out), "suffix", f"expected one of {', '.join(SUFFIXES)}")
-    fig = build_press(samples, title=title, force_target_n=force_target_n, truth_force=truth_force)
+    fig = build_press(
+        samples,
+        title=title,
+        force_target_n=force_target_n,
+        truth_force=truth_force,
+        signal=signal,
+        path_skill=path_skill,
+    )
     with rc_context(_STYLE):
         fig.savefig(out)
     return out

@@ -106,6 +106,12 @@ SCHEMAS: Final[dict[str, tuple[str, dict[str, Any]]]] = {
                 },
                 "reference_position": _xyz("motion-generator reference position, m"),
                 "target_estimate": _xyz("controller's target estimate, m"),
+                "signals": {
+                    "type": "object",
+                    "description": "the force signals the tree read this tick: sensor object "
+                    "-> property (WrenchNorm, ForceZMean, ...) -> value, N",
+                    "additionalProperties": {"type": "object", "additionalProperties": _NUMBER},
+                },
             },
         ),
     ),
@@ -234,6 +240,7 @@ def sample_to_messages(sample: TickSample) -> dict[str, dict[str, Any]]:
             "wrench": {"force": _xyz_msg(sample.wrench[:3]), "torque": _xyz_msg(sample.wrench[3:])},
             "reference_position": _xyz_msg(sample.reference_position),
             "target_estimate": _xyz_msg(sample.target_estimate),
+            "signals": sample.signals,
         },
         TOPIC_TRUTH: {"t_s": t_s, "ground_truth": True, "truth": sample.truth},
         TOPIC_TOOL_POSE: {
@@ -276,6 +283,16 @@ def messages_to_sample(messages: Mapping[str, Mapping[str, Any]], source: str) -
             ),
             "target_estimate": _xyz_list(state.get("target_estimate"), source, "target_estimate"),
             "truth": messages[TOPIC_TRUTH].get("truth", {}),
+            "signals": _untag_signals(state.get("signals", {})),
         },
         source=source,
     )
+
+
+def _untag_signals(value: Any) -> Any:
+    if not isinstance(value, Mapping):
+        return value  # TickSample.from_json_dict names the bad field
+    return {
+        k: {p: _untag(v) for p, v in props.items()} if isinstance(props, Mapping) else props
+        for k, props in value.items()
+    }

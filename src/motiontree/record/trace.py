@@ -43,6 +43,9 @@ class TickSample:
         truth: harness-only ground truth, e.g. ``"error_to_true_target"`` (3 floats, m),
             ``"head_depth_m"``, ``"contact_force_n"``, ``"rod_angle_rad"``. For plots and
             evaluation only; never fed back to the controller.
+        signals: the force signals the tree read this tick, per sensor object:
+            ``{"ft_sensor": {"ForceZMean": 14.6, "WrenchNorm": 15.2, ...}}`` (docs/tasks.md,
+            "Signals"); a non-finite reading is ``inf``.
 
     Example::
 
@@ -66,6 +69,7 @@ class TickSample:
     reference_position: Vec3 = (0.0, 0.0, 0.0)
     target_estimate: Vec3 = (0.0, 0.0, 0.0)
     truth: Mapping[str, Any] = field(default_factory=_empty)
+    signals: Mapping[str, Mapping[str, float]] = field(default_factory=_empty)
 
     def to_json_dict(self) -> dict[str, Any]:
         """Return a dict of plain JSON types (lists for tuples) that round-trips exactly."""
@@ -82,6 +86,7 @@ class TickSample:
             "reference_position": list(self.reference_position),
             "target_estimate": list(self.target_estimate),
             "truth": _plain(self.truth),
+            "signals": _plain(self.signals),
         }
 
     @classmethod
@@ -112,7 +117,21 @@ class TickSample:
                 data.get("target_estimate", [0.0] * 3), 3, source, "target_estimate"
             ),
             truth=_obj(data.get("truth", {}), source, "truth"),
+            signals=_signals(data.get("signals", {}), source),
         )
+
+
+def _signals(value: Any, source: str) -> dict[str, dict[str, float]]:
+    if not isinstance(value, Mapping):
+        raise SampleFormatError(source, "signals", f"expected an object, got {_kind(value)}")
+    out: dict[str, dict[str, float]] = {}
+    for sensor, props in value.items():
+        if not isinstance(sensor, str) or not isinstance(props, Mapping):
+            raise SampleFormatError(source, f"signals.{sensor}", "expected an object of numbers")
+        out[sensor] = {
+            str(k): _number(v, source, f"signals.{sensor}.{k}") for k, v in props.items()
+        }
+    return out
 
 
 def _kind(value: object) -> str:

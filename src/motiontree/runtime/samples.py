@@ -70,4 +70,5 @@ def make_sample(run: Run, state: RobotState, truth: dict[str, Any]) -> TickSampl
         reference_position=_t3(ref),
         target_estimate=_t3(estimate),
         truth={k: _json_value(v) for k, v in truth.items()},
+        signals=run.world.signal_snapshot(),
     )

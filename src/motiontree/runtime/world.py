@@ -93,6 +93,7 @@ class ControllerWorld:
             if o.get("signals") == "wrench":
                 self._sensors.append(ids[o["label"]])
         self.ids = ids
+        self._signal_names = frozenset(signal_keys)
 
     def sync(self, state: RobotState, signals: WrenchSignals | None = None) -> None:
         """Write the sensed TCP pose and the wrench signals into the model (once per tick).
@@ -118,6 +119,20 @@ class ControllerWorld:
                 wm.set_property(oid, "WrenchNorm", float(fn))
                 for key, v in values.items():
                     wm.set_property(oid, key, v)
+
+    def signal_snapshot(self) -> dict[str, dict[str, float]]:
+        """The force signals of every sensor object as the tree reads them now (for the
+        recording): ``{label: {property: value}}``."""
+        wm = self.model
+        out: dict[str, dict[str, float]] = {}
+        for oid in self._sensors:
+            obj = wm.get(oid)
+            out[obj.label] = {
+                k: float(v)
+                for k, v in obj.properties.items()
+                if k in self._signal_names and isinstance(v, int | float)
+            }
+        return out
 
     def sync_pose(
         self,

@@ -116,4 +116,8 @@ judge:
 report:
   skills: [Approach, Press, Abort, Retract]
   plot: press
-  plot_options: {force_param: press_n, truth_force: pad_on_top_n}
+  plot_options:
+    force_param: press_n                 # the asked force, a dashed line
+    signal: [ft_sensor, ForceZMean]      # what the tree read
+    truth_force: pad_on_top_n            # what physics gave
+    path_skill: Press
