@@ -120,7 +120,7 @@ class RunSpec:
     data: the same spec gives the same result (up to the machine's floating point).
     """
 
-    task: str = "piston"
+    task: str
     robot: str | None = None
     variant: str | None = None
     seed: int = 0
