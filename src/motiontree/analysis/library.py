@@ -1,9 +1,9 @@
 """Resolving the primitive libraries and world model the CLI tools load tree files with.
 
 ``--library MODULE[:ATTR]`` names a :class:`~motiontree.tree.Registry`, or a function
-returning one (default attribute: ``registry``). Without ``--library`` the tools try the
-built-in libraries in :data:`DEFAULT_LIBRARIES` in order and use the first one under which
-the file validates (so both the piston tree and the documented example load).
+returning one (default attribute: ``registry``). Without ``--library`` the tools use the
+libraries in :data:`DEFAULT_LIBRARIES` (the standard skill library) in order and take the
+first one under which the file validates.
 """
 
 from __future__ import annotations
@@ -16,10 +16,7 @@ from typing import Any
 from motiontree.analysis.errors import LibraryError
 from motiontree.tree import Registry, Tree, TreeDefinitionError, TreeValidationError, load_tree
 
-DEFAULT_LIBRARIES: tuple[str, ...] = (
-    "motiontree.skills:standard_registry",
-    "motiontree.tree.examples:example_registry",
-)
+DEFAULT_LIBRARIES: tuple[str, ...] = ("motiontree.skills:standard_registry",)
 
 
 def registry_from(spec: str) -> Registry:

@@ -34,7 +34,7 @@ def add_loading_options(p: argparse.ArgumentParser) -> None:
         action="append",
         metavar="MODULE[:ATTR]",
         help="primitive registry to resolve names with (repeatable); default: the "
-        "piston library, then the tree examples",
+        "standard skill library (motiontree.skills:standard_registry)",
     )
     p.add_argument(
         "--world",

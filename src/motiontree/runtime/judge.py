@@ -95,7 +95,8 @@ class Judge:
         }
         self._probe_id = wm.add(WorldObject(wm.next_id(), "Probe", PROBE, {})).id
         self.world = wm
-        self._ctx = StaticContext(wm, {n: n for n in (*decl.points, PROBE)})
+        self._bindings: dict[str, int | str | None] = {n: n for n in (*decl.points, PROBE)}
+        self._ctx = StaticContext(wm, self._bindings)
         self.success = _conditions(decl.success, "judge.success", file, env)
         self.failure = _conditions(decl.failure, "judge.failure", file, env)
         self.modes = [
@@ -126,6 +127,7 @@ class Judge:
         self.max_n = dict.fromkeys(decl.contacts, 0.0)
         self.touch_s = dict.fromkeys(decl.contacts, 0.0)
         self._last_t: float | None = None
+        self._removed_seen = 0
         self.metrics: dict[str, float] = {}
         self._signal_values: dict[str, list[float]] = {
             m.name: [] for m in decl.metrics if m.distance is None
@@ -166,6 +168,8 @@ class Judge:
         """Read the truth now, update the truth world; returns the truth of this tick (for
         the recording and the plots)."""
         wm, probe = self.world, self.probe
+        if len(probe.scene.removed_bodies) != self._removed_seen:
+            self._forget(probe.gone())
         positions = {}
         for name, oid in self._ids.items():
             p = probe.position(name)
@@ -191,6 +195,10 @@ class Judge:
         for m in self.decl.metrics:
             if m.distance is not None:
                 a, b, axis = m.distance
+                if a not in positions or b not in positions:  # a point whose body is gone
+                    props[m.name] = None
+                    self.metrics.pop(m.name, None)
+                    continue
                 i = AXES[axis]
                 props[m.name] = float(positions[a][i] - positions[b][i])
                 self.metrics[m.name] = props[m.name]
@@ -200,10 +208,19 @@ class Judge:
         del truth["time_s"]
         if self.decl.error is not None:
             a, b = self.decl.error
-            truth["error_to_true_target"] = [float(x) for x in positions[a] - positions[b]]
+            if a in positions and b in positions:
+                truth["error_to_true_target"] = [float(x) for x in positions[a] - positions[b]]
         truth["contact_force_n"] = self.probe.scene.tool_contact_force_n()
         self.last = truth
         return truth
+
+    def _forget(self, gone: set[str]) -> None:
+        """Points whose body was taken out of the physics are no longer judged: conditions
+        naming them are false (an unbound object), distances to them are None."""
+        self._removed_seen = len(self.probe.scene.removed_bodies)
+        for name in gone:
+            self._ids.pop(name, None)
+            self._bindings.pop(name, None)
 
     def record_signal(self, active: Sequence[str], read: Any) -> None:
         """Collect the statistic metrics of this tick: controller signals (``read(object,

@@ -142,6 +142,8 @@ class SimScene:
         except ValueError as e:  # MuJoCo reports compile errors as ValueError
             raise ModelBuildError(f"scene with robot {robot.name!r} rejected: {e}") from e
         self.data = mujoco.MjData(self.model)
+        self.removed_bodies: set[int] = set()
+        """Bodies taken out of the physics by :meth:`remove_body` (their subtrees)."""
         m = self.model
         self.tcp_site = self.site_id(TOOL_PREFIX + tool.tcp)
         self.ft_site = self.site_id(TOOL_PREFIX + tool.ft)
@@ -225,12 +227,16 @@ class SimScene:
         Returns the number of geoms removed."""
         m = self.model
         root = self.body_id(name)
-        n = 0
-        for g in range(m.ngeom):
-            b = int(m.geom_bodyid[g])
+
+        def in_subtree(b: int) -> bool:
             while b > 0 and b != root:
                 b = int(m.body_parentid[b])
-            if b == root:
+            return b == root
+
+        self.removed_bodies.update(b for b in range(m.nbody) if in_subtree(b))
+        n = 0
+        for g in range(m.ngeom):
+            if int(m.geom_bodyid[g]) in self.removed_bodies:
                 m.geom_contype[g] = 0
                 m.geom_conaffinity[g] = 0
                 m.geom_rgba[g, 3] = 0.15

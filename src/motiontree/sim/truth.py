@@ -50,6 +50,19 @@ class TruthProbe:
         }
         self._scratch: mujoco.MjData | None = None
 
+    def gone(self) -> set[str]:
+        """The points on bodies taken out of the physics (:meth:`SimScene.remove_body`):
+        there is nothing there any more to judge."""
+        removed = self.scene.removed_bodies
+        if not removed:
+            return set()
+        m = self.scene.model
+        return {
+            name
+            for name, (is_site, i) in self._points.items()
+            if (int(m.site_bodyid[i]) if is_site else i) in removed
+        }
+
     def position(self, name: str) -> NDArray[np.float64]:
         """World position of point ``name`` now (a copy)."""
         is_site, i = self._points[name]

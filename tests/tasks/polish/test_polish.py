@@ -87,7 +87,11 @@ def test_a_lost_surface_retracts_within_two_ticks_and_fails_the_tree(robot: str)
     assert result.failure_mode == "contact_lost"
     assert result.outcome == "ok" and result.safety_events == []  # a task failure, handled
     assert run.supervisor.holding
-    assert result.metrics["clearance_m"] >= 0.05  # it did retract
+    # the table is gone, so the judge has no surface to measure against ...
+    assert "clearance_m" not in result.metrics
+    # ... but the pad did retract: 5 cm over where the top was
+    top_z = float(run.scene.data.site_xpos[run.scene.site_id("surface")][2])
+    assert float(run.sim_robot.state().position[2]) - top_z >= 0.05
 
 
 @pytest.mark.parametrize("height_mm", [-5.0, 5.0])

@@ -172,7 +172,7 @@ def run_drill(
     if scen == "push":
         # a few mm off the bore: the head's rim rests on the deck edge, the rod hangs in the
         # bore, the head cannot enter — it can only press. The robot lands softly on its own
-        # impedance before the run (~8 N preload), then the tree presses.
+        # impedance before the run (a preload of ~4 N measured), then the tree presses.
         params = {
             "offset_y_m": 0.010 + 0.005 * float(rng.random()),
             "start_above_deck_m": HEAD_HALF_HEIGHT_M + 0.001,

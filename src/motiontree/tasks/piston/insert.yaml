@@ -10,9 +10,9 @@
 #   │                               (ParallelFs: Lift | Wait 5 s)
 #   └── MotionCtrl
 #
-# Experiments A / B / C of §IV-C run Branch1 / Branch1+2 / Branch1+2+3 of THIS file:
-# motiontree.tasks.piston.tree.load_insert_tree(experiment=...) keeps the first 1, 2 or 3
-# children of Config. Signs are task-frame (z up): pushing down is c_F3 = -80 N.
+# Experiments A / B / C of §IV-C run Branch1 / Branch1+2 / Branch1+2+3 of THIS file: the
+# task file's variants (task.yaml, tree.variants) remove Branch2 and/or Branch3 by path.
+# Signs are task-frame (z up): pushing down is c_F3 = -80 N.
 params:
   gripper: {type: object, default: gripper, class: Gripper}
   piston: {type: object, default: piston, class: Piston}
