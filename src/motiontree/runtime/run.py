@@ -17,7 +17,8 @@ world, tick, judge, emit a :class:`~motiontree.record.trace.TickSample`), betwee
 control periods (supervisor step, robot step, signal filters). It ends at the time limit,
 ``after_success_s`` after success, at a failure condition, ``hold_after_stop_s`` after a
 safety stop, or ``end.settle_s`` after the tree finished (then the robot holds, or goes to
-the task's final config). Faults are wrappers (:mod:`motiontree.safety.faults`).
+the task's final config; a success at that time still gets its ``after_success_s``).
+Faults are wrappers (:mod:`motiontree.safety.faults`).
 
 Example::
 
@@ -628,17 +629,21 @@ class Run:
             self.supervisor.finish()
 
     def _finished(self, t: float, tally: _Tally) -> bool:
-        """The time limit, the settle time after success, a failure, the hold after a stop
-        or the settle time after the tree finished is up (the same 1e-9 slack: tick times
-        accumulate float error)."""
+        """The time limit, a failure, the hold after a stop, ``after_success_s`` after
+        success while the tree runs on, or — once the tree finished — ``end.settle_s``
+        after that (and not before ``after_success_s`` after a success). The same 1e-9
+        slack everywhere: tick times accumulate float error."""
         if t >= self.time_limit_s - 1e-9:
-            return True
-        after = self.task.judge.after_success_s
-        if tally.success_t is not None and t - tally.success_t >= after - 1e-9:
             return True
         if tally.failed_t is not None:
             return True
-        if tally.finished_t is not None and t - tally.finished_t >= self.task.end.settle_s - 1e-9:
+        after = self.task.judge.after_success_s
+        success_done = tally.success_t is not None and t - tally.success_t >= after - 1e-9
+        if tally.finished_t is not None:
+            settled = t - tally.finished_t >= self.task.end.settle_s - 1e-9
+            if settled and (tally.success_t is None or success_done):
+                return True
+        elif success_done:
             return True
         hold = getattr(self, "_hold_after_stop_s", HOLD_AFTER_STOP_S)
         return self.stop_t_s is not None and t - self.stop_t_s >= hold - 1e-9
