@@ -1,6 +1,8 @@
 <!-- The polishing task's environment: a table whose top is the surface to polish.
      Its top is stiff (a 2 ms contact time constant, critically damped) with a polishing
-     compound's friction (0.3): a sliding press on it micro-bounces at the control rate. -->
+     compound's friction (0.3). The pad (pad.xml) is the soft side of the contact; even so
+     the sliding press micro-bounces at the control rate, which is why the tree reads the
+     tick mean of the force (docs/tasks.md, "Signals"). -->
 <mujoco model="polish_table">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" integrator="implicitfast" cone="elliptic" impratio="10"/>
