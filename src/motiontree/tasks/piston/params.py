@@ -56,6 +56,12 @@ class ContactParams:
     """Friction-to-normal impedance ratio (elliptic cones). MuJoCo's default 1 lets a
     resting, pushed head creep sideways under a small lateral load; 10 makes static
     friction hold as on the real deck."""
+    ccd_tolerance_m: float = 1e-7
+    """Convergence tolerance of MuJoCo's convex collider (default 1e-6). With the default,
+    a head resting tilted across the deck-plate edge (the gantry's compliant wrist, the
+    push drill of seed 1) was reported separated from the plate while it sank 2.4 mm into
+    it, until one step found the whole depth at once: a 3.4 kN contact impulse in 1 ms
+    and a kick to 0.6 m/s in a safe hold. At 1e-7 the contact is found as it forms."""
 
 
 @dataclass(frozen=True)

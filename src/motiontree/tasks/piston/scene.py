@@ -43,7 +43,7 @@ def engine_block_xml(p: PistonSceneParams) -> str:
     return f"""<mujoco model="engine_block">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{p.timestep_s}" integrator="implicitfast" cone="elliptic"
-          impratio="{c.impratio}">
+          impratio="{c.impratio}" ccd_tolerance="{c.ccd_tolerance_m}">
     {flags}
   </option>
   <default>
