@@ -35,6 +35,12 @@ from motiontree.sim.errors import IkError, SimulationError
 from motiontree.sim.robot_models import IIWA, IIWA_JOINT_LIMITS_RAD
 from motiontree.sim.scene import SimScene
 
+IK_RESTARTS = 64
+"""Postures drawn inside the joint limits when no seed posture reaches the start."""
+IK_RESTART_SEED = 0
+IK_SOLUTIONS_COMPARED = 8
+"""Of the restarts' solutions, the first this many are compared (closest to home wins)."""
+
 
 @dataclass(frozen=True)
 class ArmGains:
@@ -136,15 +142,33 @@ class ArmSim(SimRobot):
     ) -> Vec:
         """Joint angles putting the TCP at ``position`` (upright unless ``quaternion``).
 
-        Damped least squares from each seed posture in turn, within the joint limits;
-        raises :class:`IkError` if the pose is out of reach.
+        Damped least squares from each seed posture in turn, within the joint limits. When
+        none of them converges (a user's arm whose seed is far from the working posture),
+        from up to :data:`IK_RESTARTS` postures drawn uniformly inside the limits with a
+        fixed generator — so a start is found the same way on every run — taking, of the
+        first few solutions, the one closest to the first seed posture (the arm's "home":
+        elbow up rather than a folded wrist). Raises :class:`IkError` if none converges.
         """
         for seed in self._seeds:
             q = self._ik_from(seed, position, quaternion, iterations)
             if q is not None:
                 return q
+        home = self._seeds[0]
+        draws = np.random.default_rng(IK_RESTART_SEED)
+        lim = self._ik_limits * 0.9
+        found: list[Vec] = []
+        for _ in range(IK_RESTARTS):
+            q = self._ik_from(draws.uniform(-lim, lim), position, quaternion, iterations)
+            if q is not None:
+                found.append(q)
+                if len(found) >= IK_SOLUTIONS_COMPARED:
+                    break
+        if found:
+            return min(found, key=lambda q: float(np.linalg.norm(q - home)))
         raise IkError(
-            f"{self.scene.robot_model.name}: no IK solution for TCP position {list(position)}"
+            f"{self.scene.robot_model.name}: no IK solution for TCP position "
+            f"{[float(v) for v in position]} (from its {len(self._seeds)} seed posture(s) "
+            f"and {IK_RESTARTS} restarts; give a seed posture near the working one)"
         )
 
     def _ik_from(
