@@ -29,7 +29,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from motiontree.record.errors import SampleFormatError
-from motiontree.record.trace import TickSample
+from motiontree.record.trace import TRUTH_ERROR_KEY, TickSample
 
 # The paper's skills get fixed colours so figures of different runs compare at a glance.
 SKILL_COLOURS: Final[Mapping[str, str]] = {
@@ -43,7 +43,6 @@ SKILL_COLOURS: Final[Mapping[str, str]] = {
 _EXTRA_COLOURS: Final = ("#DA8BC3", "#8C8C8C", "#CCB974", "#64B5CD", "#2F4B7C", "#A05195")
 _AXIS_COLOURS: Final = ("#D62728", "#2CA02C", "#1F77B4")  # x red, y green, z blue (RGB = XYZ)
 SUFFIXES: Final = (".png", ".svg", ".pdf")
-TRUTH_ERROR_KEY: Final = "error_to_true_target"
 
 _STYLE: Final[dict[Any, Any]] = {  # Any: matplotlib types keys as a Literal union
     "font.family": "serif",

@@ -66,33 +66,67 @@ def _short(v: Any) -> str:
     return f"{v:.4g}" if isinstance(v, float) else str(v)
 
 
-def _label(node: Node) -> str:
-    rows = [f"<B>{_esc(node.name)}</B>"]
+def label_rows(node: Node) -> list[tuple[str, str, str]]:
+    """The rows of a node's label in the paper's notation, as plain ``(role, text, args)``:
+    ``name``; ``symbol`` (a compound skill's processor symbol, ``args`` its arguments);
+    ``decorator`` (a decorator's symbol and arguments, first) and ``decorated`` (its own
+    name when it differs); ``procedure``; ``impl`` (a primitive's class when it differs from
+    its name); ``fields`` (the Table I fields a primitive contributes); ``condition``
+    (``pre: ...``). The Graphviz label and the live monitor's outline
+    (:mod:`motiontree.monitor`) are both drawn from these."""
+    rows = [("name", node.name, "")]
     proc = getattr(node, "processor", None)
     args = ", ".join(f"{k}={v}" for k, v in proc.args().items()) if proc is not None else ""
     if node.kind == "skill" and proc is not None:
-        symbol = f'<FONT POINT-SIZE="18">{_esc(proc.symbol)}</FONT>'
-        rows.append(symbol + (f" ({_esc(args)})" if args else ""))
+        rows.append(("symbol", proc.symbol, args))
     elif node.kind == "decorator" and proc is not None:
-        rows = [f"<B>{_esc(proc.symbol)}</B>" + (f" ({_esc(args)})" if args else "")]
+        rows = [("decorator", proc.symbol, args)]
         if node.name != proc.name:
-            rows.append(_esc(node.name))
+            rows.append(("decorated", node.name, ""))
     elif node.kind == "procedure":
-        rows.append(f"<I>procedure {_esc(node.skill_type)}</I>")
+        rows.append(("procedure", f"procedure {node.skill_type}", ""))
     else:
         impl = type(node).__name__
         if impl != node.name:
-            rows.append(f'<FONT POINT-SIZE="10"><I>{_esc(impl)}</I></FONT>')
-        rows.extend(f'<FONT POINT-SIZE="9">{_esc(f)}</FONT>' for f in _fields(node))
-    rows.extend(f'<FONT POINT-SIZE="9">{_esc(c)}</FONT>' for c in _conditions(node))
-    return "<" + "<BR/>".join(rows) + ">"
+            rows.append(("impl", impl, ""))
+        rows.extend(("fields", f, "") for f in _fields(node))
+    rows.extend(("condition", c, "") for c in _conditions(node))
+    return rows
+
+
+def _label(node: Node) -> str:
+    out = []
+    for role, text, args in label_rows(node):
+        t = _esc(text)
+        with_args = f" ({_esc(args)})" if args else ""
+        if role == "name":
+            out.append(f"<B>{t}</B>")
+        elif role == "symbol":
+            out.append(f'<FONT POINT-SIZE="18">{t}</FONT>{with_args}')
+        elif role == "decorator":
+            out.append(f"<B>{t}</B>{with_args}")
+        elif role == "procedure":
+            out.append(f"<I>{t}</I>")
+        elif role == "impl":
+            out.append(f'<FONT POINT-SIZE="10"><I>{t}</I></FONT>')
+        elif role in ("fields", "condition"):
+            out.append(f'<FONT POINT-SIZE="9">{t}</FONT>')
+        else:  # decorated
+            out.append(t)
+    return "<" + "<BR/>".join(out) + ">"
 
 
 def tree_graph(
-    tree: Tree, *, statuses: Mapping[str, str] | None = None, title: str | None = None
+    tree: Tree,
+    *,
+    statuses: Mapping[str, str] | None = None,
+    title: str | None = None,
+    element_ids: bool = False,
 ) -> graphviz.Digraph:
     """The :class:`graphviz.Digraph` of ``tree``; ``statuses`` maps node paths to status
-    names (``RUNNING``/``SUCCESS``/``FAILURE``/``IDLE``) and colours the nodes."""
+    names (``RUNNING``/``SUCCESS``/``FAILURE``/``IDLE``) and colours the nodes.
+    ``element_ids``: the i-th node of ``tree.nodes()`` is the SVG element ``id="node-i"``
+    (the live monitor colours it by that id)."""
     g = graphviz.Digraph(name=tree.root.name)
     g.attr(rankdir="TB", nodesep="0.25", ranksep="0.45", fontname="Helvetica")
     g.attr("node", fontname="Helvetica", fontsize="12")
@@ -115,7 +149,16 @@ def tree_graph(
                 if status
                 else UNKNOWN_COLOUR
             )
-        g.node(nid, label=_label(node), shape=shape, style=style, fillcolor=fill, tooltip=node.path)
+        extra = {"id": f"node-{i}"} if element_ids else {}
+        g.node(
+            nid,
+            label=_label(node),
+            shape=shape,
+            style=style,
+            fillcolor=fill,
+            tooltip=node.path,
+            **extra,
+        )
         if node.parent is not None:
             g.edge(ids[node.parent.path], nid, arrowhead="none")
     if statuses is not None:

@@ -18,6 +18,9 @@ from motiontree.record.errors import SampleFormatError
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
 Wrench = tuple[float, float, float, float, float, float]
+TRUTH_ERROR_KEY = "error_to_true_target"
+"""The ``truth`` key of the tool's error to the true target (3 floats, m): what Fig. 8
+plots and the live monitor charts."""
 
 
 def _empty() -> Mapping[str, Any]:
