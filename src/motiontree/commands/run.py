@@ -13,6 +13,13 @@ wall-clock figure under ``timing`` (two runs of one spec print the same JSON out
 The loop runs under the safety supervisor (docs/safety.md): Ctrl-C / SIGTERM is an e-stop
 (the robot holds, the recording is finished). ``--fault KIND --fault-at S`` injects a fault.
 Exit status: 0 success, 1 failure, 2 bad input, 3 stopped by the safety layer.
+
+``--serve`` shows the run live in a local web page (docs/monitor.md): the tree coloured by
+status, the superposed MotionConfig, the task's plot as it happens, the safety events, an
+e-stop. It prints the page's address (127.0.0.1, ``--port``; a per-run token in it) and, with
+``--wait-s``, waits that long for a page before starting. ``--foxglove`` serves the
+recording's channels live over the Foxglove WebSocket protocol (``--foxglove-port``). A
+watched run is paced to ``--speed`` (1: real time; 0: as fast as it goes).
 """
 
 from __future__ import annotations
@@ -144,7 +151,46 @@ def register(subparsers: Any) -> None:
     p.add_argument("--plot", metavar="FILE.png", help="write the task's plot")
     p.add_argument("--record", metavar="FILE.mcap", help="write an MCAP recording")
     p.add_argument("--json", action="store_true", help="print the result as JSON last")
+    add_monitor_arguments(p)
     p.set_defaults(func=handler, takes_task_options=True)
+
+
+def add_monitor_arguments(p: argparse.ArgumentParser) -> None:
+    """``--serve`` / ``--foxglove`` and their options (docs/monitor.md)."""
+    g = p.add_argument_group("watching the run (docs/monitor.md)")
+    g.add_argument("--serve", action="store_true", help="show the run live in a web page")
+    g.add_argument("--port", type=int, default=0, help="the page's port (default 0: any free port)")
+    g.add_argument(
+        "--bind",
+        default="127.0.0.1",
+        metavar="ADDR",
+        help="address to listen on (default 127.0.0.1; another needs --allow-remote)",
+    )
+    g.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow --bind on an address other machines reach (anyone with the token "
+        "can e-stop the run)",
+    )
+    g.add_argument(
+        "--foxglove", action="store_true", help="serve the run live to Foxglove (WebSocket)"
+    )
+    g.add_argument(
+        "--foxglove-port", type=int, default=8765, help="Foxglove WebSocket port (default 8765)"
+    )
+    g.add_argument(
+        "--speed",
+        type=float,
+        default=1.0,
+        help="pace of a watched run, simulated s per wall s (default 1: real time; 0: unpaced)",
+    )
+    g.add_argument(
+        "--wait-s",
+        type=float,
+        default=0.0,
+        metavar="S",
+        help="wait up to S s for a page (or a Foxglove subscriber) before the run starts",
+    )
 
 
 def _task_parser(task: Any) -> argparse.ArgumentParser:
@@ -245,16 +291,20 @@ def describe(result: Any) -> str:
 
 
 def handler(args: argparse.Namespace) -> int:
+    from motiontree.monitor.errors import MonitorError
     from motiontree.record import TerminationRequested
     from motiontree.runtime.outputs import run_with_outputs
 
     extra: list[str] = getattr(args, "task_options", [])
     try:
         spec, _ = spec_from_args(args, extra)
-        result, _, _ = run_with_outputs(
-            spec, record_path=args.record, plot_path=args.plot, handle_signals=True
-        )
-    except (TaskFileError, TreeDefinitionError, SimulationError) as e:
+        if args.serve or args.foxglove:
+            result = _watched(args, spec)
+        else:
+            result, _, _ = run_with_outputs(
+                spec, record_path=args.record, plot_path=args.plot, handle_signals=True
+            )
+    except (TaskFileError, TreeDefinitionError, SimulationError, MonitorError) as e:
         print(f"motiontree run: {e}", file=sys.stderr)
         return BAD_INPUT
     except OSError as e:  # --record / --plot cannot be written (RecordingFileError included)
@@ -265,6 +315,14 @@ def handler(args: argparse.Namespace) -> int:
         print(f"motiontree run: {what}; outputs closed", file=sys.stderr)
         return 130 if isinstance(e, KeyboardInterrupt) else 143
     print(describe(result))
+    if "monitor_hub_offered" in result.timing:
+        tm = result.timing
+        print(
+            f"monitor: {tm['monitor_hub_offered']:.0f} ticks handed over, dropped "
+            f"{tm['monitor_hub_dropped']:.0f} in the hand-off, "
+            f"{tm.get('monitor_page_dropped', 0.0):.0f} by slow pages; "
+            f"{tm.get('monitor_refused', 0.0):.0f} requests refused"
+        )
     tm = result.timing
     print(
         f"sim {result.sim_time_s:.2f} s in {tm['wall_time_s']:.2f} s wall: "
@@ -282,3 +340,44 @@ def handler(args: argparse.Namespace) -> int:
         )
         return SAFETY_STOP
     return 0 if result.success else 1
+
+
+def _watched(args: argparse.Namespace, spec: Any) -> Any:
+    """A run with ``--serve`` / ``--foxglove``: the monitor started before the run (its
+    address printed), the run paced, the pages told how it ended."""
+    from motiontree.monitor import LiveMonitor, MonitorOptions
+    from motiontree.runtime import Run
+    from motiontree.runtime.outputs import run_with_outputs
+
+    if not (math.isfinite(args.wait_s) and args.wait_s >= 0):
+        raise TaskFileError(
+            f"must be a finite number >= 0, got {args.wait_s}",
+            file="<command line>",
+            field="wait-s",
+        )
+    options = MonitorOptions(
+        serve=args.serve,
+        port=args.port,
+        bind=args.bind,
+        allow_remote=args.allow_remote,
+        foxglove=args.foxglove,
+        foxglove_port=args.foxglove_port,
+        speed=args.speed,
+    )
+    run = Run(spec)
+    with LiveMonitor(run, options) as mon:
+        if mon.url is not None:
+            print(f"monitor: open {mon.url}", flush=True)
+        if mon.foxglove is not None:
+            print(f"monitor: Foxglove WebSocket at {mon.foxglove.url}", flush=True)
+        if args.wait_s > 0 and not mon.wait_for_viewer(args.wait_s):
+            print(f"monitor: no viewer after {args.wait_s:g} s; starting anyway", flush=True)
+        result, _, _ = run_with_outputs(
+            run,
+            record_path=args.record,
+            plot_path=args.plot,
+            handle_signals=True,
+            on_sample=mon.on_sample,
+        )
+        mon.finish(result)
+    return result
