@@ -53,6 +53,8 @@ class FoxgloveLive:
         self.name = name
         self.backlog = backlog
         self.subscribed = threading.Event()
+        self.subscriptions = 0
+        """Channel subscriptions so far (all clients)."""
         self.published = 0
         self._server: Any = None
         self._channels: dict[str, Any] = {}
@@ -69,11 +71,12 @@ class FoxgloveLive:
         import foxglove
         from foxglove.websocket import ServerListener
 
-        subscribed = self.subscribed
+        me = self
 
         class _Listener(ServerListener):
             def on_subscribe(self, client: Any, channel: Any) -> None:
-                subscribed.set()
+                me.subscriptions += 1
+                me.subscribed.set()
 
         # a context of our own: channels and server of this run only, nothing global
         ctx = foxglove.Context()

@@ -53,6 +53,9 @@ log = logging.getLogger("motiontree.monitor")
 PROTOCOL = "motiontree.v1"
 STATIC_DIR = Path(str(resources.files("motiontree.monitor") / "static"))
 MAX_CLIENT_MESSAGE_BYTES = 4096
+SEND_BUFFER_BYTES = 64 * 1024
+"""A page's kernel send buffer and aiohttp's write buffer: with the client's queue, all a
+client that stops reading holds of ours before its frames are dropped."""
 _CSP = (
     "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
@@ -227,10 +230,12 @@ class MonitorServer:
     def _serve(self, sock: socket.socket) -> None:
         loop = asyncio.new_event_loop()
         asyncio.set_event_loop(loop)
-        runner = web.AppRunner(self._app(), access_log=None, handle_signals=False)
+        runner = web.AppRunner(
+            self._app(), access_log=None, handle_signals=False, shutdown_timeout=1.0
+        )
         try:
             loop.run_until_complete(runner.setup())
-            loop.run_until_complete(web.SockSite(runner, sock, shutdown_timeout=1.0).start())
+            loop.run_until_complete(web.SockSite(runner, sock).start())
         except Exception as e:
             self._startup_error = e
             self._ready.set()
@@ -339,8 +344,13 @@ class MonitorServer:
             heartbeat=5.0,
             max_msg_size=MAX_CLIENT_MESSAGE_BYTES,
             compress=False,
+            writer_limit=SEND_BUFFER_BYTES,
         )
         await ws.prepare(request)
+        sock = request.transport.get_extra_info("socket") if request.transport else None
+        if sock is not None:  # what a stalled client can hold of ours: this, then its queue
+            with contextlib.suppress(OSError):
+                sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, SEND_BUFFER_BYTES)
         client = _Client(ws, str(request.remote), self.client_queue, request.transport)
         client.offer(self._hello_text())  # the history as of now, then every new frame
         if self._ended is not None:
@@ -404,5 +414,13 @@ class MonitorServer:
         if senders:
             await asyncio.wait(senders, timeout=grace_s)
         for c in list(self.clients):
+            if c.sender is not None and not c.sender.done():
+                # it did not take what was queued within the grace: a stalled client gets
+                # no closing handshake (it would not read it either), its connection is cut
+                c.stalled = True
+                c.sender.cancel()
+                if c.transport is not None:
+                    c.transport.abort()
+                continue
             with contextlib.suppress(Exception):
                 await asyncio.wait_for(c.ws.close(code=1001, message=b"run ended"), 0.5)
