@@ -57,6 +57,7 @@ class FoxgloveLive:
         """Channel subscriptions so far (all clients)."""
         self.published = 0
         self._server: Any = None
+        self._context: Any = None  # kept: the SDK unadvertises a dropped context's channels
         self._channels: dict[str, Any] = {}
 
     @property
@@ -79,7 +80,7 @@ class FoxgloveLive:
                 me.subscribed.set()
 
         # a context of our own: channels and server of this run only, nothing global
-        ctx = foxglove.Context()
+        ctx = self._context = foxglove.Context()
         try:
             self._server = foxglove.start_server(
                 name=self.name,
