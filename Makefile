@@ -11,6 +11,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	@command -v dot >/dev/null 2>&1 || ./scripts/install-graphviz.sh || echo "graphviz 'dot' unavailable: tree pictures fall back to .dot files"
+	@./scripts/install-chromium.sh || echo "chromium / chromium-driver unavailable (not root, or no apt): the monitor's browser test will SKIP, saying so"
 	touch $(STAMP)
 
 setup: $(STAMP)
@@ -32,7 +33,7 @@ demo: $(STAMP)
 	$(BIN)/motiontree demo --out out/demo
 
 bench: $(STAMP)
-	for b in tick mg sim check piston faults; do \
+	for b in tick mg sim check piston faults monitor; do \
 	  test ! -f benchmarks/$$b.py || $(BIN)/python benchmarks/$$b.py || exit 1; \
 	done
 

@@ -113,7 +113,7 @@
       const data = [[]].concat(c.series.map(() => []));
       const opts = {
         width: chartWidth(), height: 150,
-        legend: { show: true },
+        legend: { show: true, live: false },
         cursor: { drag: { x: false, y: false } },
         scales: { x: { time: false }, y: { range: (u, lo, hi) => yRange(c, lo, hi) } },
         axes: [{ label: 't [s]', size: 30 }, { size: 50 }],
@@ -151,7 +151,8 @@
       if (l.value < ymin || l.value > ymax) { off.push(l); return; }
       const y = u.valToPos(l.value, 'y', true);
       ctx.beginPath(); ctx.moveTo(u.bbox.left, y); ctx.lineTo(u.bbox.left + u.bbox.width, y); ctx.stroke();
-      ctx.fillText(l.label + ' ' + fmt(l.value), u.bbox.left + 4, y - 3);
+      ctx.textAlign = 'right';
+      ctx.fillText(l.label + ' ' + fmt(l.value) + ' ' + c.unit, u.bbox.left + u.bbox.width - 4, y - 4);
     });
     ctx.setLineDash([]);
     // safety events: a red line each; the tick shown, when not following: a grey one
