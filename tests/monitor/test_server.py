@@ -7,6 +7,7 @@ import json
 import re
 import socket
 from collections.abc import Iterator
+from typing import Any
 
 import pytest
 from websockets.exceptions import ConnectionClosed, InvalidStatus
@@ -16,7 +17,15 @@ from motiontree.monitor.server import STATIC_DIR
 from tests.monitor._client import command, http, stalled_client, stream, wait_until
 from tests.monitor.test_control import TOKEN, FakeRun
 
-HELLO = {"info": {"mode": "live", "commands": True}, "nodes": [], "charts": [], "svg": None}
+HELLO: dict[str, Any] = {
+    "info": {"mode": "live", "commands": True},
+    "nodes": [],
+    "charts": [],
+    "svg": None,
+}
+
+
+Served = tuple[MonitorServer, FakeRun]
 
 
 @pytest.fixture
@@ -37,7 +46,7 @@ def frame(i: int, pad: int = 0) -> dict[str, object]:
     return {"type": "tick", "i": i, "t_s": i * 0.05, "pad": "x" * pad}
 
 
-def test_without_the_token_the_stream_state_and_commands_are_refused(served) -> None:  # type: ignore[no-untyped-def]
+def test_without_the_token_the_stream_state_and_commands_are_refused(served: Served) -> None:
     server, run = served
     assert http(f"{base(server)}/api/stream")[0] == 401
     assert http(f"{base(server)}/api/state")[0] == 401
@@ -56,7 +65,7 @@ def test_without_the_token_the_stream_state_and_commands_are_refused(served) -> 
     assert server.stats()["stream_refusals"] == 5  # the two state and three stream requests
 
 
-def test_with_the_token_the_page_gets_its_view_the_history_and_every_frame(served) -> None:  # type: ignore[no-untyped-def]
+def test_with_the_token_the_page_gets_its_view_the_history_and_every_frame(served: Served) -> None:
     server, run = served
     server.publish(frame(0))
     wait_until("the first frame in the history", lambda: len(server.history) == 1)
@@ -76,7 +85,7 @@ def test_with_the_token_the_page_gets_its_view_the_history_and_every_frame(serve
     assert state["frames"] == 6 and state["dropped"] == 0
 
 
-def test_another_host_or_origin_is_refused(served) -> None:  # type: ignore[no-untyped-def]
+def test_another_host_or_origin_is_refused(served: Served) -> None:
     server, run = served
     auth = {"Authorization": f"Bearer {TOKEN}"}
     # a page on another site whose name was rebound to 127.0.0.1 sends its own Host
@@ -90,10 +99,10 @@ def test_another_host_or_origin_is_refused(served) -> None:  # type: ignore[no-u
     )
     assert status == 403 and run.estops == []
     with pytest.raises(InvalidStatus):
-        stream(server.port, TOKEN, origin="http://evil.example")  # type: ignore[arg-type]
+        stream(server.port, TOKEN, origin="http://evil.example")
 
 
-def test_the_page_loads_nothing_from_outside(served) -> None:  # type: ignore[no-untyped-def]
+def test_the_page_loads_nothing_from_outside(served: Served) -> None:
     server, _ = served
     status, _, hdrs = http(f"{base(server)}/")
     csp = hdrs["Content-Security-Policy"]
@@ -109,7 +118,7 @@ def test_the_page_loads_nothing_from_outside(served) -> None:  # type: ignore[no
     assert http(f"{base(server)}/static/../server.py")[0] in (403, 404)
 
 
-def test_a_stalled_client_loses_frames_the_others_get_them_all(served) -> None:  # type: ignore[no-untyped-def]
+def test_a_stalled_client_loses_frames_the_others_get_them_all(served: Served) -> None:
     server, _ = served
     stalled = stalled_client(server.port, TOKEN)
     try:
@@ -131,7 +140,7 @@ def test_a_stalled_client_loses_frames_the_others_get_them_all(served) -> None: 
         stalled.close()
 
 
-def test_garbage_from_a_client_changes_nothing(served) -> None:  # type: ignore[no-untyped-def]
+def test_garbage_from_a_client_changes_nothing(served: Served) -> None:
     server, run = served
     raw = socket.create_connection(("127.0.0.1", server.port))
     raw.sendall(b"\x00\xffNOT HTTP AT ALL\r\n\r\n")
@@ -165,7 +174,7 @@ def test_binding_beyond_loopback_needs_the_explicit_flag() -> None:
         MonitorServer(HELLO, token=TOKEN, bind="0.0.0.0")  # noqa: S104 - refused, not bound
 
 
-def test_a_port_in_use_is_a_clear_error(served) -> None:  # type: ignore[no-untyped-def]
+def test_a_port_in_use_is_a_clear_error(served: Served) -> None:
     server, _ = served
     with pytest.raises(MonitorError, match=f"cannot listen on 127.0.0.1:{server.port}"):
         MonitorServer(HELLO, token=TOKEN, port=server.port).start()

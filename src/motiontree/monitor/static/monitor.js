@@ -279,17 +279,22 @@
     slider.value = String(i);
   }
 
+  // at most one redraw per animation frame and per MIN_REDRAW_MS: an unpaced run sends
+  // hundreds of ticks a second, and the browser shares the machine with the run
+  const MIN_REDRAW_MS = 40;
   function redraw() {
     if (state.redraw) return;
     state.redraw = true;
-    requestAnimationFrame(() => {
+    const wait = Math.max(0, (state.lastDraw || 0) + MIN_REDRAW_MS - performance.now());
+    setTimeout(() => requestAnimationFrame(() => {
       state.redraw = false;
+      state.lastDraw = performance.now();
       Object.values(state.charts).forEach((ch) => ch.plot.setData(ch.data));
       drawTimeline();
       $('drops').textContent = 'dropped ' + state.pageDropped + ' / ' + state.hubDropped;
       $('slider').max = String(Math.max(0, state.frames.length - 1));
       if (state.follow) show(state.frames.length - 1);
-    });
+    }), wait);
   }
 
   function setState(s, label) {
