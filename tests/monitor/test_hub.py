@@ -22,9 +22,9 @@ def test_a_stalled_sink_costs_the_producer_nothing_and_drops_are_counted() -> No
     release = threading.Event()
     got: list[int] = []
 
-    def slow(item: int) -> None:
+    def slow(batch: list[int]) -> None:
         release.wait(10.0)
-        got.append(item)
+        got.extend(batch)
 
     snaps = Snapshots(capacity=4)
     with Streamer(snaps, [slow]):
@@ -34,17 +34,18 @@ def test_a_stalled_sink_costs_the_producer_nothing_and_drops_are_counted() -> No
     assert snaps.offered == 1000
     # the streamer took at most 4 before it stalled, 4 more wait: everything else dropped
     assert len(got) + snaps.dropped == 1000 and snaps.dropped >= 1000 - 8
+    assert got == sorted(got)  # in order
     assert got[-1] == 999
 
 
 def test_a_failing_sink_is_switched_off_and_the_others_keep_getting_everything() -> None:
     good: list[int] = []
 
-    def bad(item: int) -> None:
+    def bad(batch: list[int]) -> None:
         raise RuntimeError("viewer crashed")
 
     snaps = Snapshots(capacity=1000)
-    with Streamer(snaps, [bad, good.append]) as streamer:
+    with Streamer(snaps, [bad, good.extend]) as streamer:
         for i in range(50):
             snaps.offer(i)
     assert good == list(range(50))

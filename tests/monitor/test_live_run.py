@@ -67,8 +67,9 @@ def test_an_estop_from_the_page_api_stops_the_run_within_two_ticks() -> None:
             with stream(port, token) as ws:
                 json.loads(ws.recv(10))
                 while True:
-                    f = json.loads(ws.recv(10))
-                    if f.get("type") == "tick" and f["i"] >= 20:
+                    msg = json.loads(ws.recv(10))
+                    f = msg["frames"][-1] if msg.get("type") == "ticks" else {"i": -1}
+                    if f["i"] >= 20:
                         pressed["refused"] = command(base, None, command="estop")[0]
                         pressed["frame"] = f
                         pressed["answer"] = command(

@@ -67,7 +67,7 @@ def test_without_the_token_the_stream_state_and_commands_are_refused(served: Ser
 
 def test_with_the_token_the_page_gets_its_view_the_history_and_every_frame(served: Served) -> None:
     server, run = served
-    server.publish(frame(0))
+    server.publish([frame(0)])
     wait_until("the first frame in the history", lambda: len(server.history) == 1)
     with stream(server.port, TOKEN) as ws:
         assert ws.subprotocol == "motiontree.v1"
@@ -75,14 +75,17 @@ def test_with_the_token_the_page_gets_its_view_the_history_and_every_frame(serve
         assert hello["type"] == "hello" and hello["info"]["mode"] == "live"
         assert [f["i"] for f in hello["history"]] == [0]
         for i in range(1, 5):
-            server.publish(frame(i))
-        assert [json.loads(ws.recv(10))["i"] for _ in range(4)] == [1, 2, 3, 4]
+            server.publish([frame(i)])
+        server.publish([frame(5), frame(6)])  # a batch: one message
+        got = [json.loads(ws.recv(10)) for _ in range(5)]
+        assert {m["type"] for m in got} == {"ticks"}
+        assert [[f["i"] for f in m["frames"]] for m in got] == [[1], [2], [3], [4], [5, 6]]
         status, answer = command(base(server), TOKEN, command="estop", page_tick=4)
         assert status == 200 and answer["accepted"] and len(run.estops) == 1
         event = json.loads(ws.recv(10))  # the command's log entry reaches the page too
         assert event["type"] == "event" and event["event"]["kind"] == "monitor_command"
     state = http(f"{base(server)}/api/state", headers={"Authorization": f"Bearer {TOKEN}"})[1]
-    assert state["frames"] == 6 and state["dropped"] == 0
+    assert state["frames"] == 7 and state["dropped"] == 0
 
 
 def test_another_host_or_origin_is_refused(served: Served) -> None:
@@ -127,8 +130,8 @@ def test_a_stalled_client_loses_frames_the_others_get_them_all(served: Served) -
             wait_until("both clients", lambda: len(server.clients) == 2)
             got = []
             for i in range(400):  # ~2 KB each: far more than the stalled client's buffers
-                server.publish(frame(i, pad=2000))
-                got.append(json.loads(ws.recv(10))["i"])
+                server.publish([frame(i, pad=2000)])
+                got += [f["i"] for f in json.loads(ws.recv(10))["frames"]]
             assert got == list(range(400))
             wait_until(
                 "frames dropped for the stalled client",

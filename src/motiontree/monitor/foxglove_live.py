@@ -113,7 +113,9 @@ class FoxgloveLive:
         source = f"foxglove#{self.published}"
         log_time_ns = round(sample.t_s * 1e9)
         for topic, message in sample_to_messages(sample).items():
-            self._channels[topic].log(encode_json(message, source, topic), log_time=log_time_ns)
+            channel = self._channels[topic]
+            if channel.has_sinks():  # nobody subscribed: not even encoded
+                channel.log(encode_json(message, source, topic), log_time=log_time_ns)
         self.published += 1
 
     def stop(self) -> None:

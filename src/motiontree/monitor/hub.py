@@ -10,7 +10,7 @@ logged and switched off; the run is never told.
 Example::
 
     snaps = Snapshots(capacity=256)
-    with Streamer(snaps, [server.publish]):
+    with Streamer(snaps, [lambda batch: server.publish([frame_of(s) for s in batch])]):
         run.run(on_sample=lambda s: snaps.offer(s))
 """
 
@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import logging
 import threading
+import time
 from collections import deque
 from collections.abc import Callable, Sequence
 from types import TracebackType
@@ -25,7 +26,8 @@ from typing import Any
 
 log = logging.getLogger("motiontree.monitor")
 
-Sink = Callable[[Any], None]
+Sink = Callable[[list[Any]], None]
+"""Gets a batch: everything pending, oldest first."""
 
 
 class Snapshots:
@@ -77,12 +79,19 @@ class Snapshots:
 
 
 class Streamer:
-    """The thread that empties :class:`Snapshots` into ``sinks``, in order. Leaving the
-    ``with`` block (or :meth:`stop`) closes the queue, delivers what is left and joins."""
+    """The thread that empties :class:`Snapshots` into ``sinks``: each sink gets the list
+    of what was pending, in order. After a delivery it rests ``batch_interval_s``, so a
+    run faster than real time is sent in batches (one message per batch, not per tick)
+    while a paced one goes out tick by tick. Leaving the ``with`` block (or :meth:`stop`)
+    closes the queue, delivers what is left and joins."""
 
-    def __init__(self, snapshots: Snapshots, sinks: Sequence[Sink]) -> None:
+    def __init__(
+        self, snapshots: Snapshots, sinks: Sequence[Sink], *, batch_interval_s: float = 0.01
+    ) -> None:
         self.snapshots = snapshots
         self.sinks = list(sinks)
+        self.batch_interval_s = batch_interval_s
+        self.batches = 0
         self.delivered = 0
         self.failed: list[str] = []
         """Sinks switched off because they raised (their error, for the report)."""
@@ -112,17 +121,20 @@ class Streamer:
         snaps = self.snapshots
         while True:
             items = snaps.take(0.5)
-            for item in items:
-                self._deliver(item)
-            if not items and snaps.closed:
+            if items:
+                self._deliver(items)
+                if not snaps.closed:
+                    time.sleep(self.batch_interval_s)
+            elif snaps.closed:
                 return
 
-    def _deliver(self, item: Any) -> None:
+    def _deliver(self, items: list[Any]) -> None:
         for sink in list(self.sinks):
             try:
-                sink(item)
+                sink(items)
             except Exception as e:  # a viewer's failure never reaches the run
                 log.error("monitor: a sink failed and is switched off: %r", e)
                 self.failed.append(f"{getattr(sink, '__qualname__', sink)}: {e!r}")
                 self.sinks.remove(sink)
-        self.delivered += 1
+        self.delivered += len(items)
+        self.batches += 1

@@ -45,7 +45,8 @@ class MonitorOptions:
     """How a run is watched: ``serve`` the page on ``bind:port`` (0: a free port),
     ``foxglove`` on ``bind:foxglove_port``; a non-loopback ``bind`` needs
     ``allow_remote``. ``speed``: simulated s per wall s (1 real time, 0 unpaced);
-    ``queue``: the hand-off's capacity in ticks; ``client_queue``: each page's."""
+    ``queue``: the hand-off's capacity in ticks; ``client_queue``: the tick frames a
+    page may have waiting to be sent."""
 
     serve: bool = False
     port: int = 0
@@ -218,19 +219,27 @@ class LiveMonitor:
         self.pacer.wait_until(sample.t_s)
 
     # --- the streaming thread ---------------------------------------------------------------
-    def _page_sink(self, server: MonitorServer, view: View) -> Callable[[Snapshot], None]:
-        def to_page(snap: Snapshot) -> None:
-            frame = tick_frame(
-                view, snap.index, snap.sample, safety_events=snap.safety_events, events=snap.events
-            )
-            frame["hub_dropped"] = self.snapshots.dropped
-            server.publish(frame)
+    def _page_sink(self, server: MonitorServer, view: View) -> Callable[[list[Snapshot]], None]:
+        def to_page(batch: list[Snapshot]) -> None:
+            frames = []
+            for snap in batch:
+                frame = tick_frame(
+                    view,
+                    snap.index,
+                    snap.sample,
+                    safety_events=snap.safety_events,
+                    events=snap.events,
+                )
+                frame["hub_dropped"] = self.snapshots.dropped
+                frames.append(frame)
+            server.publish(frames)
 
         return to_page
 
-    def _foxglove_sink(self, fox: FoxgloveLive) -> Callable[[Snapshot], None]:
-        def to_foxglove(snap: Snapshot) -> None:
-            fox.publish(snap.sample)
+    def _foxglove_sink(self, fox: FoxgloveLive) -> Callable[[list[Snapshot]], None]:
+        def to_foxglove(batch: list[Snapshot]) -> None:
+            for snap in batch:
+                fox.publish(snap.sample)
 
         return to_foxglove
 

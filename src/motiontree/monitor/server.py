@@ -21,7 +21,7 @@ Example::
 
     server = MonitorServer(view_json, token=secrets.token_hex(16), gate=gate).start()
     print(server.url)            # http://127.0.0.1:PORT/#token=...
-    server.publish(frame)        # from any thread
+    server.publish([frame])      # from any thread; a batch of ticks is one message
     server.stop()
 """
 
@@ -36,7 +36,7 @@ import logging
 import socket
 import threading
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -92,22 +92,54 @@ def bind_socket(address: str, port: int, field: str = "--port") -> socket.socket
 
 
 class _Client:
-    def __init__(self, ws: web.WebSocketResponse, peer: str, maxsize: int, transport: Any) -> None:
+    """One page: its messages waiting to be sent, at most ``max_frames`` tick frames of
+    them (the oldest batch goes first, counted; the hello, events and the end are kept)."""
+
+    def __init__(
+        self, ws: web.WebSocketResponse, peer: str, max_frames: int, transport: Any
+    ) -> None:
         self.ws = ws
         self.transport = transport
         self.peer = peer
-        self.queue: asyncio.Queue[str | None] = asyncio.Queue(maxsize)
+        self.max_frames = max_frames
+        self.items: deque[tuple[str, int] | None] = deque()  # (message, its tick frames)
+        self.queued = 0
+        self.wake = asyncio.Event()
         self.sent = 0
         self.dropped = 0
         self.ignored = 0
         self.stalled = False
         self.sender: asyncio.Task[None] | None = None
 
-    def offer(self, text: str | None) -> None:
-        if self.queue.full():
-            self.queue.get_nowait()
-            self.dropped += 1
-        self.queue.put_nowait(text)
+    def offer(self, text: str | None, frames: int = 0) -> None:
+        """Queue a message (None: stop after what is queued); never waits."""
+        if text is not None and frames > 0:
+            while self.queued + frames > self.max_frames and self._drop_oldest():
+                pass
+            self.queued += frames
+        self.items.append(None if text is None else (text, frames))
+        self.wake.set()
+
+    def _drop_oldest(self) -> bool:
+        for i, item in enumerate(self.items):
+            if item is not None and item[1] > 0:
+                del self.items[i]
+                self.queued -= item[1]
+                self.dropped += item[1]
+                return True
+        return False
+
+    async def next(self) -> tuple[str, int] | None:
+        while not self.items:
+            self.wake.clear()
+            await self.wake.wait()
+        item = self.items.popleft()
+        if item is not None:
+            self.queued -= item[1]
+        return item
+
+    def done(self) -> bool:
+        return not self.items
 
     def stats(self) -> dict[str, Any]:
         return {
@@ -189,14 +221,16 @@ class MonitorServer:
             raise MonitorError("--serve", f"the server did not start: {self._startup_error!r}")
         return self
 
-    def publish(self, frame: Mapping[str, Any]) -> None:
-        """Send ``frame`` to every page (any thread; never waits for a client)."""
+    def publish(self, frames: Sequence[Mapping[str, Any]]) -> None:
+        """Send tick ``frames`` to every page as one message (any thread; never waits for
+        a client): a batch costs one hand-over to the server's loop and one WebSocket
+        message per page, however many ticks it holds."""
         loop = self._loop
-        if loop is None or loop.is_closed():
+        if loop is None or loop.is_closed() or not frames:
             return
-        text = encode_json(frame, "monitor", str(frame.get("type", "frame"))).decode("utf-8")
+        texts = [encode_json(f, "monitor", "tick").decode("utf-8") for f in frames]
         with contextlib.suppress(RuntimeError):  # the loop closed in between: nobody to tell
-            loop.call_soon_threadsafe(self._broadcast, text)
+            loop.call_soon_threadsafe(self._broadcast, texts)
 
     def stop(self, *, end: Mapping[str, Any] | None = None, grace_s: float = 1.0) -> None:
         """Tell the pages ``end`` (the outcome), give them ``grace_s`` to take what is
@@ -376,9 +410,10 @@ class MonitorServer:
 
     async def _send_loop(self, client: _Client) -> None:
         while True:
-            text = await client.queue.get()
-            if text is None:
+            item = await client.next()
+            if item is None:
                 return
+            text, frames = item
             try:
                 await asyncio.wait_for(client.ws.send_str(text), self.stall_timeout_s)
             except TimeoutError:
@@ -389,20 +424,23 @@ class MonitorServer:
                 return
             except (ConnectionError, RuntimeError):  # gone while we were sending
                 return
-            client.sent += 1
+            client.sent += frames
 
-    def _broadcast(self, text: str) -> None:
-        self.frames += 1
-        if len(self.history) == self.history.maxlen:
-            self.history_dropped += 1
-        self.history.append(text)
+    def _broadcast(self, texts: list[str]) -> None:
+        self.frames += len(texts)
+        overflow = len(self.history) + len(texts) - (self.history.maxlen or 0)
+        self.history_dropped += max(0, overflow)
+        self.history.extend(texts)
+        message = '{"type":"ticks","frames":[' + ",".join(texts) + "]}"
         for c in self.clients:
-            c.offer(text)
+            c.offer(message, len(texts))
 
     def _command_logged(self, event: SafetyEvent) -> None:
         # called by the gate inside a request handler: this thread, no hop needed
         text = json.dumps({"type": "event", "event": event_json(event)})
-        self._broadcast(text)
+        self.history.append(text)  # a page that connects later sees it too
+        for c in self.clients:
+            c.offer(text)
 
     async def _close_all(self, end: str | None, grace_s: float) -> None:
         self._ended = end

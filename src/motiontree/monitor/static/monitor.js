@@ -320,6 +320,9 @@
       else setState('live');
       redraw();
       if (info.mode === 'replay') show(0);
+    } else if (msg.type === 'ticks') {
+      msg.frames.forEach((f) => addFrame(f));
+      redraw();
     } else if (msg.type === 'tick') {
       addFrame(msg);
       redraw();
