@@ -82,11 +82,13 @@ class Streamer:
     """The thread that empties :class:`Snapshots` into ``sinks``: each sink gets the list
     of what was pending, in order. After a delivery it rests ``batch_interval_s``, so a
     run faster than real time is sent in batches (one message per batch, not per tick)
-    while a paced one goes out tick by tick. Leaving the ``with`` block (or :meth:`stop`)
+    while a paced 20 Hz one goes out tick by tick. 25 ms: the page redraws at most every
+    40 ms, and every hand-over wakes a thread (measured: ~0.1-0.2 ms of a loaded core
+    each, more than encoding a tick). Leaving the ``with`` block (or :meth:`stop`)
     closes the queue, delivers what is left and joins."""
 
     def __init__(
-        self, snapshots: Snapshots, sinks: Sequence[Sink], *, batch_interval_s: float = 0.01
+        self, snapshots: Snapshots, sinks: Sequence[Sink], *, batch_interval_s: float = 0.025
     ) -> None:
         self.snapshots = snapshots
         self.sinks = list(sinks)
