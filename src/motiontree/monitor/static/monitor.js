@@ -18,7 +18,7 @@
   const state = {
     view: null, frames: [], shown: -1, follow: true, ended: null, events: [],
     charts: {}, spans: {}, open: {}, skillOrder: [], pageDropped: 0, hubDropped: 0,
-    nodeEls: [], redraw: false,
+    nodeEls: [],
   };
   window.motiontree = state;  // for the test suite and the curious
 
@@ -86,6 +86,8 @@
     state.nodeEls.forEach((ne, i) => {
       if (!ne.box) return;
       const s = statuses[i];
+      if (ne.status === s) return;  // touch the DOM only where a status changed
+      ne.status = s;
       ne.box.setAttribute('data-status', s || 'none');
       const c = s ? (COLOURS[s] || UNKNOWN) : UNKNOWN;
       if (ne.shape) ne.shape.setAttribute('fill', c); else ne.box.style.background = c;
@@ -244,6 +246,15 @@
     $('events').appendChild(li);
   }
 
+  // a part of the page is rebuilt only when what it shows changed (key: its content)
+  function once(id, key, build) {
+    const box = $(id);
+    if (box.dataset.key === key) return;
+    box.dataset.key = key;
+    box.textContent = '';
+    build(box);
+  }
+
   function show(i) {
     if (i < 0 || i >= state.frames.length) return;
     state.shown = i;
@@ -252,49 +263,62 @@
     $('tick').textContent = String(f.i);
     $('time').textContent = f.t_s.toFixed(3);
     colourTree(f.statuses);
-    const act = $('active');
-    act.textContent = '';
-    f.active.forEach((s) => { const c = el('span', 'chip', s); c.style.background = colourOf(s); act.appendChild(c); });
-    if (!f.active.length) act.appendChild(el('span', 'muted', 'none'));
-    const prims = $('primitives');
-    prims.textContent = '';
-    state.view.nodes.forEach((n, k) => {
-      if (n.kind !== 'primitive' || f.statuses[k] !== 'RUNNING') return;
+    once('active', f.active.join('|'), (box) => {
+      f.active.forEach((s) => { const c = el('span', 'chip', s); c.style.background = colourOf(s); box.appendChild(c); });
+      if (!f.active.length) box.appendChild(el('span', 'muted', 'none'));
+    });
+    const running = state.view.nodes.filter((n, k) => n.kind === 'primitive' && f.statuses[k] === 'RUNNING');
+    once('primitives', running.map((n) => n.path).join('|'), (box) => running.forEach((n) => {
       const li = el('li', '', n.name);
       n.rows.filter((r) => r.role === 'fields').forEach((r) => li.appendChild(el('div', 'fields', r.text)));
-      prims.appendChild(li);
-    });
+      box.appendChild(li);
+    }));
     $('conflicts').textContent = f.conflicts.length ? f.conflicts.join('; ') : 'none';
     const prev = i > 0 ? state.frames[i - 1].motion_config : null;
-    const body = $('config').tBodies[0];
-    body.textContent = '';
-    Object.entries(f.motion_config).forEach(([k, v]) => {
-      const tr = el('tr', prev && JSON.stringify(prev[k]) !== JSON.stringify(v) ? 'changed' : '');
-      tr.appendChild(el('td', '', k));
-      tr.appendChild(el('td', '', fmt(v)));
-      body.appendChild(tr);
+    const rows = Object.entries(f.motion_config).map(([k, v]) => [k, fmt(v), prev ? fmt(prev[k]) : fmt(v)]);
+    once('config', JSON.stringify(rows), (table) => {
+      const body = el('tbody');
+      rows.forEach(([k, v, before]) => {
+        const tr = el('tr', v !== before ? 'changed' : '');
+        tr.appendChild(el('td', '', k));
+        tr.appendChild(el('td', '', v));
+        body.appendChild(tr);
+      });
+      table.appendChild(body);
     });
     const slider = $('slider');
     slider.max = String(state.frames.length - 1);
     slider.value = String(i);
   }
 
-  // at most one redraw per animation frame and per MIN_REDRAW_MS: an unpaced run sends
-  // hundreds of ticks a second, and the browser shares the machine with the run
-  const MIN_REDRAW_MS = 40;
+  // The tick panel and the tree follow at most every TICK_MS, the charts every CHART_MS:
+  // an unpaced run sends hundreds of ticks a second, and the browser shares the machine
+  // with the run (benchmarks/monitor.py measures its CPU).
+  const TICK_MS = 40;
+  const CHART_MS = 120;
+  function throttled(name, ms, fn) {
+    const key = 'timer_' + name;
+    if (state[key]) return;
+    const last = state['last_' + name] || 0;
+    state[key] = setTimeout(() => requestAnimationFrame(() => {
+      state[key] = null;
+      state['last_' + name] = performance.now();
+      fn();
+    }), Math.max(0, last + ms - performance.now()));
+  }
+
+  function drawCharts() {
+    Object.values(state.charts).forEach((ch) => ch.plot.setData(ch.data));
+    drawTimeline();
+    $('drops').textContent = 'dropped ' + state.pageDropped + ' / ' + state.hubDropped;
+  }
+
   function redraw() {
-    if (state.redraw) return;
-    state.redraw = true;
-    const wait = Math.max(0, (state.lastDraw || 0) + MIN_REDRAW_MS - performance.now());
-    setTimeout(() => requestAnimationFrame(() => {
-      state.redraw = false;
-      state.lastDraw = performance.now();
-      Object.values(state.charts).forEach((ch) => ch.plot.setData(ch.data));
-      drawTimeline();
-      $('drops').textContent = 'dropped ' + state.pageDropped + ' / ' + state.hubDropped;
+    throttled('tick', TICK_MS, () => {
       $('slider').max = String(Math.max(0, state.frames.length - 1));
       if (state.follow) show(state.frames.length - 1);
-    }), wait);
+    });
+    throttled('chart', CHART_MS, drawCharts);
   }
 
   function setState(s, label) {
@@ -330,6 +354,8 @@
       addEvent(msg.event);
     } else if (msg.type === 'end') {
       state.ended = msg;
+      drawCharts();  // every tick drawn before the page says the run is over
+      if (state.follow) show(state.frames.length - 1);
       $('estop').disabled = true;
       setState(msg.outcome === 'ok' ? 'ended' : 'stopped', 'ended: ' + msg.outcome + ' (' + msg.ended + ')');
       redraw();
