@@ -17,6 +17,7 @@ Example::
         mon.finish(run.run(on_sample=mon.on_sample))
 """
 
+from motiontree.monitor.address import check_bind
 from motiontree.monitor.control import MONITOR_COMMAND, CommandGate, RateLimit
 from motiontree.monitor.errors import MonitorError
 from motiontree.monitor.foxglove_live import FoxgloveLive
@@ -24,7 +25,7 @@ from motiontree.monitor.hub import Snapshots, Streamer
 from motiontree.monitor.live import LiveMonitor, MonitorOptions, view_of_run
 from motiontree.monitor.pace import Pacer
 from motiontree.monitor.replay import replay_server, view_of_recording
-from motiontree.monitor.server import MonitorServer, check_bind
+from motiontree.monitor.server import MonitorServer
 
 __all__ = [
     "MONITOR_COMMAND",

@@ -23,8 +23,8 @@ import json
 import threading
 from typing import Any
 
+from motiontree.monitor.address import check_bind
 from motiontree.monitor.errors import MonitorError
-from motiontree.monitor.server import check_bind
 from motiontree.record.schemas import CHANNEL_METADATA, SCHEMAS, encode_json, sample_to_messages
 from motiontree.record.trace import TickSample
 

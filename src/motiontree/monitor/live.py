@@ -28,13 +28,14 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import Any
 
+from motiontree.monitor.address import check_bind
 from motiontree.monitor.control import RESUME_REFUSED, CommandGate, event_json
 from motiontree.monitor.errors import MonitorError
 from motiontree.monitor.foxglove_live import DEFAULT_PORT as FOXGLOVE_PORT
 from motiontree.monitor.foxglove_live import FoxgloveLive
 from motiontree.monitor.hub import Snapshots, Streamer
 from motiontree.monitor.pace import Pacer
-from motiontree.monitor.server import MonitorServer, check_bind
+from motiontree.monitor.server import MonitorServer
 from motiontree.monitor.view import View, charts_for, describe_nodes, tick_frame, tree_svg
 from motiontree.record.trace import TickSample
 from motiontree.runtime import Run, RunResult

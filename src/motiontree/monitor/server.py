@@ -30,7 +30,6 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import hmac
-import ipaddress
 import json
 import logging
 import socket
@@ -43,8 +42,10 @@ from typing import Any
 
 from aiohttp import WSMsgType, web
 
+from motiontree.monitor.address import bind_socket, check_bind
 from motiontree.monitor.control import CommandGate, event_json
 from motiontree.monitor.errors import MonitorError
+from motiontree.monitor.outbox import Outbox
 from motiontree.record.schemas import encode_json
 from motiontree.safety import SafetyEvent
 
@@ -62,38 +63,9 @@ _CSP = (
 )
 
 
-def check_bind(address: str, allow_remote: bool) -> None:
-    """Refuse a non-loopback address unless ``allow_remote`` (:class:`MonitorError`)."""
-    if address == "localhost":
-        return
-    try:
-        ip = ipaddress.ip_address(address)
-    except ValueError:
-        raise MonitorError(
-            "--bind", f"expected an IP address (or localhost), got {address!r}"
-        ) from None
-    if not ip.is_loopback and not allow_remote:
-        raise MonitorError(
-            "--bind",
-            f"{address} is reachable from other machines, and the monitor can e-stop the "
-            "run and shows its data: pass --allow-remote to bind it anyway",
-        )
-
-
-def bind_socket(address: str, port: int, field: str = "--port") -> socket.socket:
-    """A listening TCP socket on ``address:port`` (0: any free port)."""
-    if isinstance(port, bool) or not isinstance(port, int) or not 0 <= port <= 65535:
-        raise MonitorError(field, f"expected a port 0..65535 (0: any free one), got {port!r}")
-    family = socket.AF_INET6 if ":" in address else socket.AF_INET
-    try:
-        return socket.create_server((address, port), family=family)
-    except OSError as e:
-        raise MonitorError(field, f"cannot listen on {address}:{port}: {e.strerror or e}") from None
-
-
 class _Client:
-    """One page: its messages waiting to be sent, at most ``max_frames`` tick frames of
-    them (the oldest batch goes first, counted; the hello, events and the end are kept)."""
+    """One connected page: its socket, its :class:`~motiontree.monitor.outbox.Outbox`,
+    its counters."""
 
     def __init__(
         self, ws: web.WebSocketResponse, peer: str, max_frames: int, transport: Any
@@ -101,51 +73,17 @@ class _Client:
         self.ws = ws
         self.transport = transport
         self.peer = peer
-        self.max_frames = max_frames
-        self.items: deque[tuple[str, int] | None] = deque()  # (message, its tick frames)
-        self.queued = 0
-        self.wake = asyncio.Event()
+        self.outbox = Outbox(max_frames)
         self.sent = 0
-        self.dropped = 0
         self.ignored = 0
         self.stalled = False
         self.sender: asyncio.Task[None] | None = None
-
-    def offer(self, text: str | None, frames: int = 0) -> None:
-        """Queue a message (None: stop after what is queued); never waits."""
-        if text is not None and frames > 0:
-            while self.queued + frames > self.max_frames and self._drop_oldest():
-                pass
-            self.queued += frames
-        self.items.append(None if text is None else (text, frames))
-        self.wake.set()
-
-    def _drop_oldest(self) -> bool:
-        for i, item in enumerate(self.items):
-            if item is not None and item[1] > 0:
-                del self.items[i]
-                self.queued -= item[1]
-                self.dropped += item[1]
-                return True
-        return False
-
-    async def next(self) -> tuple[str, int] | None:
-        while not self.items:
-            self.wake.clear()
-            await self.wake.wait()
-        item = self.items.popleft()
-        if item is not None:
-            self.queued -= item[1]
-        return item
-
-    def done(self) -> bool:
-        return not self.items
 
     def stats(self) -> dict[str, Any]:
         return {
             "peer": self.peer,
             "sent": self.sent,
-            "dropped": self.dropped,
+            "dropped": self.outbox.dropped,
             "ignored_messages": self.ignored,
             "stalled": self.stalled,
         }
@@ -386,9 +324,9 @@ class MonitorServer:
             with contextlib.suppress(OSError):
                 sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, SEND_BUFFER_BYTES)
         client = _Client(ws, str(request.remote), self.client_queue, request.transport)
-        client.offer(self._hello_text())  # the history as of now, then every new frame
+        client.outbox.offer(self._hello_text())  # the history as of now, then every new frame
         if self._ended is not None:
-            client.offer(self._ended)
+            client.outbox.offer(self._ended)
         self.clients.append(client)
         self.connected.set()
         sender = client.sender = asyncio.create_task(self._send_loop(client))
@@ -410,7 +348,7 @@ class MonitorServer:
 
     async def _send_loop(self, client: _Client) -> None:
         while True:
-            item = await client.next()
+            item = await client.outbox.next()
             if item is None:
                 return
             text, frames = item
@@ -433,21 +371,21 @@ class MonitorServer:
         self.history.extend(texts)
         message = '{"type":"ticks","frames":[' + ",".join(texts) + "]}"
         for c in self.clients:
-            c.offer(message, len(texts))
+            c.outbox.offer(message, len(texts))
 
     def _command_logged(self, event: SafetyEvent) -> None:
         # called by the gate inside a request handler: this thread, no hop needed
         text = json.dumps({"type": "event", "event": event_json(event)})
         self.history.append(text)  # a page that connects later sees it too
         for c in self.clients:
-            c.offer(text)
+            c.outbox.offer(text)
 
     async def _close_all(self, end: str | None, grace_s: float) -> None:
         self._ended = end
         for c in list(self.clients):
             if end is not None:
-                c.offer(end)
-            c.offer(None)  # the sender stops after what is queued
+                c.outbox.offer(end)
+            c.outbox.offer(None)  # the sender stops after what is queued
         senders = [c.sender for c in self.clients if c.sender is not None]
         if senders:
             await asyncio.wait(senders, timeout=grace_s)
