@@ -25,9 +25,8 @@ from typing import Any
 
 from motiontree.record.render import label_rows, tree_graph
 from motiontree.record.trace import TRUTH_ERROR_KEY, TickSample
+from motiontree.runtime.task import PLOTS
 from motiontree.tree import Tree
-
-PLOTS = ("fig8", "press")
 
 
 @dataclass(frozen=True)
