@@ -33,20 +33,32 @@ def comparable(summary: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in summary.items() if k not in ("timing", "events")}
 
 
-def test_stalled_and_garbage_clients_change_nothing_in_the_run() -> None:
+def test_stalled_garbage_and_leaving_clients_change_nothing_in_the_run() -> None:
     plain = Run(SPEC).run().summary()
     run = Run(SPEC)
+    left: list[int] = []
     with LiveMonitor(run, MonitorOptions(serve=True, speed=0.0)) as mon:
         assert mon.server is not None
         port = mon.server.port
         stalled = stalled_client(port, mon.token)
         junk = stalled_client(port, mon.token)  # then garbage: no WebSocket frame at all
         junk.sendall(b"\x81\x05estop" + bytes(range(256)))
-        wait_until("the stalled client", lambda: len(mon.server.clients) >= 1)  # type: ignore[union-attr]
+
+        def leave_mid_run() -> None:  # reads a few batches, then is gone without a word
+            with stream(port, mon.token) as ws:
+                for _ in range(4):
+                    left.append(len(ws.recv(10)))
+                ws.socket.close()  # the connection cut, no closing handshake
+
+        leaver = threading.Thread(target=leave_mid_run)
+        leaver.start()
+        wait_until("three clients", lambda: len(mon.server.clients) >= 2)  # type: ignore[union-attr]
         result = run.run(on_sample=mon.on_sample)
+        leaver.join(10.0)
         mon.finish(result)
         stalled.close()
         junk.close()
+    assert len(left) == 4  # it did read, then left while the run went on
     watched = result.summary()
     assert comparable(watched) == comparable(plain)
     assert watched["outcome"] == "ok" and watched["sim_time_s"] == 5.0
