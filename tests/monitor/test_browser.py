@@ -25,7 +25,7 @@ from typing import Any
 
 import pytest
 
-from motiontree.record import read_samples
+from motiontree.record import McapRecorder, read_samples
 from tests.monitor._client import command, http
 
 pytest.importorskip("mujoco")
@@ -189,22 +189,36 @@ def test_the_replay_page_of_a_recording(tmp_path: Path) -> None:
     spec = RunSpec(task="piston", variant="C", seed=1, robot="gantry", time_limit_s=1.0)
     run_with_outputs(spec, record_path=mcap, raw_replay=False)
     samples = read_samples(mcap)
-    server = replay_server(mcap).start()
+    moved = tmp_path / "moved.mcap"  # its task file gone: the page draws an outline
+    with McapRecorder(moved, metadata={"task": "piston", "task_file": "/no/such/task.yaml"}) as r:
+        for s in samples:
+            r.write(s)
+    pages = []
     try:
-        driver.get(server.url)
-        for _ in range(500):
-            if driver.execute_script("return window.motiontree.frames.length;") == len(samples):
-                break
-            time.sleep(0.02)
-        assert http(f"http://127.0.0.1:{server.port}/api/command", method="POST")[0] == 404
-        driver.execute_script(
-            "const s = document.getElementById('slider'); s.value = 7;"
-            "s.dispatchEvent(new Event('input'));"
-        )
-        page = driver.execute_script(READ_PAGE)
-        assert driver.find_element("id", "estop").get_attribute("disabled") is not None
+        for path in (mcap, moved):
+            server = replay_server(path).start()
+            try:
+                driver.get(server.url)
+                for _ in range(500):
+                    if driver.execute_script("return window.motiontree.frames.length;") == len(
+                        samples
+                    ):
+                        break
+                    time.sleep(0.02)
+                command_url = f"http://127.0.0.1:{server.port}/api/command"
+                assert http(command_url, method="POST")[0] == 404
+                driver.execute_script(
+                    "const s = document.getElementById('slider'); s.value = 7;"
+                    "s.dispatchEvent(new Event('input'));"
+                )
+                pages.append(driver.execute_script(READ_PAGE))
+                assert driver.find_element("id", "estop").get_attribute("disabled") is not None
+                svg = driver.execute_script("return !!document.querySelector('#tree svg');")
+                assert svg is (path == mcap and shutil.which("dot") is not None)
+            finally:
+                server.stop()
     finally:
         driver.quit()
-        server.stop()
-    assert page["shown"] == 7 and page["state"] == "ended"
-    assert page["statuses"] == dict(samples[7].statuses)
+    for page in pages:
+        assert page["shown"] == 7 and page["state"] == "ended"
+        assert page["statuses"] == dict(samples[7].statuses)
