@@ -90,7 +90,7 @@ def view_of_recording(rec: Recording) -> View:
         "complete": rec.complete,
         "task": meta.get("task", "?"),
         "robot": meta.get("robot", "?"),
-        "variant": meta.get("variant"),
+        "variant": None if meta.get("variant") in (None, "None") else meta.get("variant"),
         "seed": meta.get("seed"),
         "params": {k: v for k, v in params.items() if v is not None},
         "fault": meta.get("fault"),

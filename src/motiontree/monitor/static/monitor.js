@@ -200,12 +200,14 @@
     ctx.scale(devicePixelRatio, devicePixelRatio);
     ctx.clearRect(0, 0, w, h);
     if (!state.frames.length) return;
+    // the charts' x range is the data's (uPlot's default for x): the same here, from the
+    // frames, not from a chart's scale (which a chart updates only when it redraws)
     const first = state.charts[Object.keys(state.charts)[0]];
     const u = first ? first.plot : null;
     const left = u ? u.bbox.left / devicePixelRatio : 50;
     const width = u ? u.bbox.width / devicePixelRatio : w - 60;
-    const t0 = u ? u.scales.x.min : state.frames[0].t_s;
-    const t1 = u ? u.scales.x.max : state.frames[state.frames.length - 1].t_s;
+    const t0 = state.frames[0].t_s;
+    const t1 = state.frames[state.frames.length - 1].t_s;
     const x = (t) => left + (t1 > t0 ? (t - t0) / (t1 - t0) * width : 0);
     const dt = 1 / ((state.view && state.view.info.tick_hz) || 20);
     ctx.font = '11px sans-serif';
@@ -214,12 +216,19 @@
       ctx.textAlign = 'right';
       ctx.fillText(s, left - 4, 11 + 14 * r);
       ctx.fillStyle = colourOf(s);
-      (state.spans[s] || []).forEach(([a, b]) => ctx.fillRect(x(a), 2 + 14 * r, Math.max(2, x(b + dt) - x(a)), 11));
+      (state.spans[s] || []).forEach(([a, b]) => {
+        const end = Math.min(x(b + dt), left + width);  // a tick lasts until the next one
+        ctx.fillRect(x(a), 2 + 14 * r, Math.max(2, end - x(a)), 11);
+      });
     });
     state.events.filter((e) => e.safety).forEach((e) => {
       ctx.fillStyle = '#e53e3e';
       ctx.fillRect(x(e.t_s) - 1, 0, 2, h);
     });
+    if (!state.follow && state.shown >= 0) {
+      ctx.fillStyle = '#52606d';
+      ctx.fillRect(x(state.frames[state.shown].t_s), 0, 1, h);
+    }
   }
 
   // --- frames and events -----------------------------------------------------------------
@@ -331,7 +340,7 @@
       state.view = msg;
       const info = msg.info;
       $('what').textContent = [info.task, info.robot, info.variant ? 'variant ' + info.variant : null,
-        info.seed !== undefined ? 'seed ' + info.seed : null,
+        info.seed !== undefined && info.seed !== null ? 'seed ' + info.seed : null,
         info.mode === 'replay' ? 'replay of ' + info.recording : (info.speed ? info.speed + '× real time' : 'unpaced')]
         .filter(Boolean).join(' · ');
       state.skillOrder = [];  // rows in order of first activation, as the plot's
@@ -396,6 +405,7 @@
     document.body.setAttribute('data-follow', String(state.follow));
     show(i);
     Object.values(state.charts).forEach((ch) => ch.plot.redraw(false));
+    drawTimeline();
   });
   $('follow').addEventListener('click', () => {
     state.follow = true;
