@@ -3,6 +3,7 @@ wrong, before anything is served."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -66,3 +67,14 @@ def test_view_draws_an_outline_when_the_task_file_is_gone(tmp_path: Path) -> Non
         ("Root/Leaf", "Root"),
     ]
     assert [c.id for c in view.charts] == ["error", "force"]
+
+
+def test_view_serves_a_recording_and_says_where(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "run.mcap"
+    with McapRecorder(path, metadata={"task_file": "/no/such/task.yaml"}) as r:
+        r.write(TickSample(t_s=0.0, statuses={"Root": "RUNNING"}))
+    assert main(["view", str(path), "--for-s", "0.1"]) == 0
+    out = capsys.readouterr().out
+    assert re.search(r"open http://127\.0\.0\.1:\d+/#token=[0-9a-f]{32}", out), out

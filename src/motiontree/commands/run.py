@@ -16,10 +16,11 @@ Exit status: 0 success, 1 failure, 2 bad input, 3 stopped by the safety layer.
 
 ``--serve`` shows the run live in a local web page (docs/monitor.md): the tree coloured by
 status, the superposed MotionConfig, the task's plot as it happens, the safety events, an
-e-stop. It prints the page's address (127.0.0.1, ``--port``; a per-run token in it) and, with
-``--wait-s``, waits that long for a page before starting. ``--foxglove`` serves the
-recording's channels live over the Foxglove WebSocket protocol (``--foxglove-port``). A
-watched run is paced to ``--speed`` (1: real time; 0: as fast as it goes).
+e-stop. It prints the page's address (127.0.0.1, ``--port``; a per-run token in it) and
+starts the run when a page has connected (or after ``--wait-s``, default 60 s).
+``--foxglove`` serves the recording's channels live over the Foxglove WebSocket protocol
+(``--foxglove-port``). A watched run is paced to ``--speed`` (1: real time; 0: as fast as
+it goes).
 """
 
 from __future__ import annotations
@@ -34,6 +35,8 @@ from motiontree.runtime.task import TaskFileError
 from motiontree.sim.errors import SimulationError
 from motiontree.tree import TreeDefinitionError
 
+WAIT_FOR_VIEWER_S = 60.0
+"""How long a watched run waits for its first viewer before it starts anyway."""
 SAFETY_STOP = 3
 """Exit status of a run the safety layer stopped (e-stop, fault)."""
 BAD_INPUT = 2
@@ -187,9 +190,10 @@ def add_monitor_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument(
         "--wait-s",
         type=float,
-        default=0.0,
+        default=WAIT_FOR_VIEWER_S,
         metavar="S",
-        help="wait up to S s for a page (or a Foxglove subscriber) before the run starts",
+        help="the run starts when a page connects (or a Foxglove client subscribes), or "
+        f"after S s (default {WAIT_FOR_VIEWER_S:g}; 0: at once)",
     )
 
 
