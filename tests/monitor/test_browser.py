@@ -62,7 +62,7 @@ def browser() -> Any:
 
 
 READ_PAGE = """
-const shown = Number(document.body.dataset.shown);
+const shown = Number(document.getElementById('tick').dataset.shown);
 const st = {};
 document.querySelectorAll('[data-path]').forEach(
     (e) => { st[e.getAttribute('data-path')] = e.getAttribute('data-status'); });

@@ -43,6 +43,11 @@
     return String(v);
   }
 
+  function setText(id, text) {  // a DOM write only when it changes something
+    const e = $(id);
+    if (e.textContent !== text) e.textContent = text;
+  }
+
   function setMessage(text) {
     const m = $('message');
     m.hidden = !text;
@@ -268,9 +273,9 @@
     if (i < 0 || i >= state.frames.length) return;
     state.shown = i;
     const f = state.frames[i];
-    document.body.setAttribute('data-shown', String(f.i));
-    $('tick').textContent = String(f.i);
-    $('time').textContent = f.t_s.toFixed(3);
+    $('tick').setAttribute('data-shown', String(f.i));  // the tick shown (tests read it)
+    setText('tick', String(f.i));
+    setText('time', f.t_s.toFixed(3));
     colourTree(f.statuses);
     once('active', f.active.join('|'), (box) => {
       f.active.forEach((s) => { const c = el('span', 'chip', s); c.style.background = colourOf(s); box.appendChild(c); });
@@ -282,7 +287,7 @@
       n.rows.filter((r) => r.role === 'fields').forEach((r) => li.appendChild(el('div', 'fields', r.text)));
       box.appendChild(li);
     }));
-    $('conflicts').textContent = f.conflicts.length ? f.conflicts.join('; ') : 'none';
+    setText('conflicts', f.conflicts.length ? f.conflicts.join('; ') : 'none');
     const prev = i > 0 ? state.frames[i - 1].motion_config : null;
     const rows = Object.entries(f.motion_config).map(([k, v]) => [k, fmt(v), prev ? fmt(prev[k]) : fmt(v)]);
     once('config', JSON.stringify(rows), (table) => {
@@ -295,9 +300,14 @@
       });
       table.appendChild(body);
     });
+    if (!state.follow) syncSlider();  // following, the slider moves with the charts
+  }
+
+  function syncSlider() {
     const slider = $('slider');
-    slider.max = String(state.frames.length - 1);
-    slider.value = String(i);
+    const max = String(Math.max(0, state.frames.length - 1));
+    if (slider.max !== max) slider.max = max;
+    if (state.shown >= 0 && slider.value !== String(state.shown)) slider.value = String(state.shown);
   }
 
   // The tick panel and the tree follow at most every TICK_MS, the charts every CHART_MS:
@@ -319,12 +329,12 @@
   function drawCharts() {
     Object.values(state.charts).forEach((ch) => ch.plot.setData(ch.data));
     drawTimeline();
-    $('drops').textContent = 'dropped ' + state.pageDropped + ' / ' + state.hubDropped;
+    setText('drops', 'dropped ' + state.pageDropped + ' / ' + state.hubDropped);
+    syncSlider();
   }
 
   function redraw() {
     throttled('tick', TICK_MS, () => {
-      $('slider').max = String(Math.max(0, state.frames.length - 1));
       if (state.follow) show(state.frames.length - 1);
     });
     throttled('chart', CHART_MS, drawCharts);
