@@ -1,17 +1,30 @@
 """Safe YAML loading that keeps line numbers for error messages.
 
+Tree, task and motion files are read with the **YAML 1.2 core schema** (YAML 1.2.2
+§10.3.2), not PyYAML's YAML 1.1 default: ``1e6`` and ``1E-3`` are numbers, and only
+``true`` / ``false`` (in three spellings) are booleans, so a skill named ``No``, ``On`` or
+``Yes`` stays a string. It is PyYAML's own resolver machinery
+(:meth:`yaml.resolver.BaseResolver.add_implicit_resolver`) given the core schema's regular
+expressions, so libyaml still does the parsing (``CSafeLoader``). Kept from YAML 1.1
+because files rely on it and it cannot change a value's type silently: merge keys
+(``<<: *base``).
+
 Hardened against hostile files (docs/safety.md, "bad input"): only YAML's plain tags are
 constructed (SafeLoader), an alias graph that would expand beyond
 :data:`MAX_EXPANDED_NODES` ("billion laughs") is rejected before anything is built, and
 numbers that are not finite (``.nan``, ``.inf``, ``1e400``) or too long to convert are
 errors at their line: a NaN threshold would make every comparison false and silently
-disable the guard it configures.
+disable the guard it configures. With ``bad_numbers="keep"`` such a number is kept as a
+:class:`BadNumber` — never a number — so that a loader can report it at the node and field
+it was given for; that loader must then refuse every one (:func:`bad_numbers` finds them).
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+import re
+from collections.abc import Iterator
+from typing import Any, Literal
 
 import yaml
 
@@ -52,7 +65,59 @@ class DuplicateKeyError(TransportableError, yaml.YAMLError):
 
 
 class _MarkLoader(_Base):  # type: ignore[misc, valid-type]
-    """SafeLoader (libyaml when available) building LocDict/LocList; rejects duplicate keys."""
+    """SafeLoader (libyaml when available) building LocDict/LocList with the YAML 1.2 core
+    schema's implicit types; rejects duplicate keys and numbers without a float value."""
+
+    yaml_implicit_resolvers: dict[Any, list[tuple[str, re.Pattern[str]]]] = {}
+    """The core schema's resolvers only, not the YAML 1.1 ones SafeLoader has."""
+
+
+# YAML 1.2.2 §10.3.2, the core schema; PyYAML tries them in this order, the first match wins
+_CORE_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_CORE_FLOAT = re.compile(
+    r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
+)
+for _tag, _regexp, _first in (
+    ("tag:yaml.org,2002:null", re.compile(r"^(?:~|null|Null|NULL|)$"), ["~", "n", "N", ""]),
+    ("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), "tTfF"),
+    ("tag:yaml.org,2002:int", _CORE_INT, "-+0123456789"),
+    ("tag:yaml.org,2002:float", _CORE_FLOAT, "-+0123456789."),
+    ("tag:yaml.org,2002:merge", re.compile(r"^(?:<<)$"), ["<"]),  # kept from YAML 1.1
+):
+    _MarkLoader.add_implicit_resolver(_tag, _regexp, list(_first))
+
+NON_FINITE = "non-finite number"
+"""The reason given for ``.nan``, ``.inf``, ``1e400``: NaN and inf are no parameter values."""
+TOO_LONG = "integer of more than 4300 digits"
+
+
+class BadNumber:
+    """A number from YAML without a float value — ``.nan``, ``.inf``, ``1e400``, an integer
+    of more than 4300 digits — kept (``load_yaml(..., bad_numbers="keep")``) with its text
+    and line so the loader can name the node and field it was given for. Deliberately *not*
+    a number: no type check accepts it; ``repr`` is its text (shortened when long)."""
+
+    __slots__ = ("line", "reason", "text")
+
+    def __init__(self, text: str, line: int, reason: str) -> None:
+        self.text = text
+        self.line = line
+        self.reason = reason
+
+    def __repr__(self) -> str:
+        t = self.text
+        return t if len(t) <= 40 else f"{t[:12]}...{t[-4:]} ({len(t)} characters)"
+
+    def message(self) -> str:
+        """``non-finite number .nan (NaN and inf are not allowed)``, and the like."""
+        if self.reason == NON_FINITE:
+            return f"{NON_FINITE} {self!r} (NaN and inf are not allowed)"
+        return f"{self.reason}: {self!r}"
+
+
+class _KeepLoader(_MarkLoader):
+    """:class:`_MarkLoader` keeping numbers without a float value as :class:`BadNumber`."""
 
 
 def _construct_map(loader: yaml.SafeLoader, node: yaml.MappingNode) -> LocDict:
@@ -80,25 +145,54 @@ def _construct_seq(loader: yaml.SafeLoader, node: yaml.SequenceNode) -> LocList:
     return out
 
 
-def _construct_float(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> float:
-    value = loader.construct_yaml_float(node)
-    if not math.isfinite(value):
+def _core_float(text: str) -> float:
+    """The value of a YAML 1.2 float (or of an explicit ``!!float``); ValueError if none."""
+    low = text.lower()
+    if low in (".inf", "+.inf"):
+        return math.inf
+    if low == "-.inf":
+        return -math.inf
+    if low == ".nan":
+        return math.nan
+    return float(text)
+
+
+def _core_int(text: str) -> int:
+    """The value of a YAML 1.2 int: ``0o17`` octal, ``0x1F`` hexadecimal, decimal otherwise
+    (a leading zero is no octal marker any more); ValueError if none or too long."""
+    if text.startswith("0o"):
+        return int(text[2:], 8)
+    if text.startswith("0x"):
+        return int(text[2:], 16)
+    return int(text, 10)
+
+
+def _number(loader: yaml.SafeLoader, node: yaml.ScalarNode, kind: str) -> Any:
+    text = str(node.value)
+    keep = isinstance(loader, _KeepLoader)
+    try:
+        value: float | int = _core_float(text) if kind == "float" else _core_int(text)
+    except ValueError as e:
+        too_long = "digits" in str(e)  # Python refuses int strings of > 4300 digits
+        if too_long and keep:
+            return BadNumber(text, node.start_mark.line + 1, TOO_LONG)
+        problem = f"integer too large: {e}" if too_long else f"not a number ({kind}): {text!r}"
+        raise yaml.constructor.ConstructorError(None, None, problem, node.start_mark) from None
+    if isinstance(value, float) and not math.isfinite(value):
+        if keep:
+            return BadNumber(text, node.start_mark.line + 1, NON_FINITE)
         raise yaml.constructor.ConstructorError(
-            None,
-            None,
-            f"non-finite number {node.value!r} (NaN/inf are not allowed)",
-            node.start_mark,
+            None, None, f"{NON_FINITE} {text!r} (NaN/inf are not allowed)", node.start_mark
         )
     return value
 
 
-def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
-    try:
-        return loader.construct_yaml_int(node)
-    except ValueError as e:  # Python refuses int strings of > 4300 digits
-        raise yaml.constructor.ConstructorError(
-            None, None, f"integer too large: {e}", node.start_mark
-        ) from None
+def _construct_float(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> Any:
+    return _number(loader, node, "float")
+
+
+def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> Any:
+    return _number(loader, node, "int")
 
 
 _MarkLoader.add_constructor("tag:yaml.org,2002:map", _construct_map)
@@ -153,9 +247,11 @@ def check_expansion(root: yaml.Node, limit: int = MAX_EXPANDED_NODES) -> int:
     return size[id(root)]
 
 
-def load_yaml(text: str) -> Any:
-    """Parse one YAML document safely (no arbitrary tags) keeping line numbers."""
-    loader = _MarkLoader(text)
+def load_yaml(text: str, *, bad_numbers: Literal["error", "keep"] = "error") -> Any:
+    """Parse one YAML document safely (no arbitrary tags; the YAML 1.2 core schema) keeping
+    line numbers. ``bad_numbers="keep"``: NaN, inf and overlong integers become
+    :class:`BadNumber` instead of an error (the caller refuses them, naming the field)."""
+    loader = (_KeepLoader if bad_numbers == "keep" else _MarkLoader)(text)
     try:
         node = loader.get_single_node()
         if node is None:
@@ -167,6 +263,20 @@ def load_yaml(text: str) -> Any:
         raise YamlLimitError("nesting too deep") from None
     finally:
         loader.dispose()
+
+
+def bad_numbers(value: Any, path: str = "") -> Iterator[tuple[str, BadNumber]]:
+    """Every :class:`BadNumber` inside ``value`` with its dotted path below ``path``
+    (``fields.k_3``, ``children[1].timeout_s``), in document order."""
+    stack: list[tuple[str, Any]] = [(path, value)]
+    while stack:
+        where, v = stack.pop()
+        if isinstance(v, BadNumber):
+            yield where, v
+        elif isinstance(v, dict):
+            stack.extend(reversed([(f"{where}.{k}" if where else str(k), x) for k, x in v.items()]))
+        elif isinstance(v, list):
+            stack.extend(reversed([(f"{where}[{i}]", x) for i, x in enumerate(v)]))
 
 
 def line_of(value: Any, default: int = 0) -> int:
