@@ -53,8 +53,19 @@ def test_negative_value_is_out_of_range(key: str) -> None:
     fields = {key: -1.0}
     if key.startswith("A_"):
         fields["f_F1"] = 1.0
-    with pytest.raises(MotionConfigError, match=">= 0"):
+    # a limit must be > 0 (zero allows no motion), the others >= 0
+    with pytest.raises(MotionConfigError, match="> 0" if key.endswith("_max") else ">= 0"):
         MotionContribution("P", fields)
+
+
+@pytest.mark.parametrize("key", ["v_max", "omega_max", "a_max", "alpha_max"])
+def test_a_zero_limit_is_refused_when_written(key: str) -> None:
+    # parameter validity is a load error (issue 14); a MotionConfig built in code may still
+    # hold a zero limit, which check_config reports as non_positive_limit
+    with pytest.raises(MotionConfigError, match=r"must be > 0, got 0\.0") as err:
+        MotionContribution("P", {key: 0.0})
+    assert err.value.field == key
+    assert MotionContribution("P", {"k_1": 0.0}).fields["k_1"] == 0.0  # a zero gain is fine
 
 
 def test_booleans_and_strings_are_not_numbers() -> None:

@@ -49,7 +49,7 @@ def as_float(source: str, name: str, value: Any) -> float:
                 raise TypeError
         except TypeError:
             raise MotionConfigError(
-                source, name, f"expected a number, got {type(value).__name__}"
+                source, name, f"expected a number, got {type(value).__name__} {_shown(value)}"
             ) from None
     try:
         out = float(value)
@@ -60,10 +60,16 @@ def as_float(source: str, name: str, value: Any) -> float:
     return out
 
 
+def _shown(value: Any) -> str:
+    """``repr(value)``, shortened for messages (a 5000-character string is not quoted whole)."""
+    text = repr(value)
+    return text if len(text) <= 60 else f"{text[:40]}... ({len(text)} characters)"
+
+
 def as_vector(source: str, name: str, value: Any, size: int) -> tuple[float, ...]:
     """Return ``value`` as a tuple of ``size`` finite floats or raise MotionConfigError."""
     if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
-        raise MotionConfigError(source, name, f"expected {size} numbers, got {value!r}")
+        raise MotionConfigError(source, name, f"expected {size} numbers, got {_shown(value)}")
     items = list(value.tolist() if hasattr(value, "tolist") else value)
     if len(items) != size:
         raise MotionConfigError(source, name, f"expected {size} numbers, got {len(items)}")
@@ -86,6 +92,14 @@ def as_quaternion(source: str, name: str, value: Any) -> Quat:
 def require_non_negative(source: str, name: str, value: float) -> float:
     if value < 0.0:
         raise MotionConfigError(source, name, f"must be >= 0, got {value}")
+    return value
+
+
+def require_positive(source: str, name: str, value: float) -> float:
+    """A limit (v_max, a_max, ...) of a motion someone *wrote*: zero allows no motion, and
+    its derived damping b = m·a_max/(2·v_max) is infinite."""
+    if value <= 0.0:
+        raise MotionConfigError(source, name, f"must be > 0, got {value}")
     return value
 
 

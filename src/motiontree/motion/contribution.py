@@ -14,6 +14,7 @@ from motiontree.motion.config import (
     as_quaternion,
     as_vector,
     require_non_negative,
+    require_positive,
 )
 from motiontree.motion.errors import MotionConfigError
 
@@ -124,7 +125,9 @@ def _validate_value(source: str, key: str, value: Any) -> Any:
     if key in QUATERNION_KEYS:
         return as_quaternion(source, key, value)
     number = as_float(source, key, value)
-    if key in STIFFNESS_KEYS or key in LIMIT_KEYS or key[:2] in ("A_", "f_"):
+    if key in LIMIT_KEYS:  # parameter validity, a load error; check_config judges the rest
+        require_positive(source, key, number)
+    elif key in STIFFNESS_KEYS or key[:2] in ("A_", "f_"):
         require_non_negative(source, key, number)
     return number
 
