@@ -14,7 +14,7 @@ from typing import Any
 import yaml
 
 from motiontree.interop.btcpp_export import spec_json
-from motiontree.tree import Node, Registry, Tree
+from motiontree.tree import Node, ParamSpec, Registry, Tree
 
 COND_FIELDS = ("pre", "post", "hold")
 
@@ -28,6 +28,13 @@ class _Writer:
                 self.names.setdefault(registry.get(name), name)
         self.skills: dict[str, dict[str, Any]] = {}
         self.reserved = set(self.names.values())
+        #: blackboard key a remap names -> the param bound to it first (tree order)
+        self.targets: dict[str, ParamSpec] = {}
+
+    def remapped(self, node: Node, remap: dict[str, str]) -> dict[str, str]:
+        for param, key in remap.items():
+            self.targets.setdefault(key, node.specs[param])
+        return remap
 
     def impl(self, node: Node) -> str:
         return self.names.get(type(node), type(node).__name__)
@@ -97,7 +104,7 @@ class _Writer:
             inst["name"] = node.name
         if node.consts:
             inst["params"] = dict(node.consts)
-        remap = self.own_remap(node)
+        remap = self.remapped(node, self.own_remap(node))
         if remap:
             inst["remap"] = remap
         self.conds(node, inst)
@@ -117,7 +124,7 @@ class _Writer:
             out["params"] = dict(node.consts)
         remap = {k: v for k, v in node.remap.items() if k not in node.consts and v != k}
         if remap:
-            out["remap"] = remap
+            out["remap"] = self.remapped(node, remap)
         self.conds(node, out)
         return out
 
@@ -150,8 +157,22 @@ def tree_to_yaml(tree: Tree, *, registry: Registry | None = None) -> str:
     w = _Writer(tree, registry)
     root = w.node(tree.root)
     doc: dict[str, Any] = {}
-    if tree.params:
-        doc["params"] = {n: spec_json(s) for n, s in tree.params.items()}
+    params = {n: spec_json(s) for n, s in tree.params.items()}
+    # a remap target is a declared key in a tree file (BT.CPP XML creates {key} entries on
+    # first use): one no compound skill declares becomes a tree param, typed like the param
+    # bound to it and holding its default, so the blackboard starts out the same
+    declared = {n for node in tree.nodes() if node.kind != "primitive" for n in node.specs}
+    for key, spec in w.targets.items():
+        if key not in params and key not in declared:
+            default = list(spec.default) if isinstance(spec.default, tuple) else spec.default
+            decl: dict[str, Any] = {"type": spec.type}
+            if default is not None:
+                decl["default"] = default
+            if spec.object_class:
+                decl["class"] = spec.object_class
+            params[key] = decl
+    if params:
+        doc["params"] = params
     if w.skills:
         doc["skills"] = w.skills
     doc["tree"] = root
