@@ -122,6 +122,8 @@ def test_mapping_vector_and_number_params_from_yaml() -> None:
 
 def test_inline_compound_remap_and_procedure() -> None:
     tree = _load("""\
+        params:
+          count: {type: int, default: 0}
         skills:
           FastAlign: {type: Align, primitive: Contribute, params: {motion: fast}}
           SlowAlign: {type: Align, primitive: Contribute, params: {motion: slow}}

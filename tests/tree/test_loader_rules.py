@@ -132,8 +132,17 @@ def test_remap_maps_declared_params_onto_identifier_keys() -> None:
     assert [e.field for e in errs] == ["remap.n", "remap.zz"]
     errs = _errors("tree: {skill: Two, params: {req: 1.0}, remap: [n]}\n", _two())
     assert errs[-1].field == "remap"
-    tree = load_tree_text("tree: {skill: Two, params: {req: 1.0}, remap: {n: count}}\n", _two())
+    tree = load_tree_text(
+        "params: {count: {type: int, default: 0}}\n"
+        "tree: {skill: Two, params: {req: 1.0}, remap: {n: count}}\n",
+        _two(),
+    )
     assert tree.root.blackboard_key("n") == "count" and "count" in tree.blackboard
+    # a remap target is a declared blackboard key (issue 14): a typo is an error, not a
+    # new, silent key
+    [undeclared] = _errors("tree: {skill: Two, params: {req: 1.0}, remap: {n: cuont}}\n", _two())
+    assert (undeclared.line, undeclared.field) == (1, "remap.n")
+    assert "remap target 'cuont' is no declared blackboard key" in undeclared.reason
 
 
 def test_required_params_and_one_type_per_blackboard_key() -> None:
@@ -271,7 +280,7 @@ def test_primitive_from_a_definition_merges_definition_and_call_site_params() ->
 
 def test_a_remap_in_a_definition_applies_to_every_instance() -> None:
     text = (
-        "params: {count: {type: int, default: 0}}\n"
+        "params: {count: {type: int, default: 0}, other: {type: int, default: 0}}\n"
         "skills:\n  C: {primitive: Counter, remap: {n: count}}\n"
         "tree: {processor: Sequence, children: [C, {skill: C, name: D, remap: {n: other}}]}\n"
     )

@@ -36,10 +36,21 @@ from motiontree.tree.processor import Processor
 from motiontree.tree.registry import Registry
 from motiontree.tree.skill import Procedure, Skill
 from motiontree.tree.tree import Tree
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, line_of, load_yaml
+from motiontree.tree.yaml_marks import (
+    DuplicateKeyError,
+    LocDict,
+    LocList,
+    bad_numbers,
+    line_of,
+    load_yaml,
+)
 
 MAX_TREE_FILE_BYTES = 16 * 1024 * 1024
 """Tree files above this size are refused before reading (a 10 000-node tree is ~0.5 MB)."""
+MAX_TREE_DEPTH = 128
+"""Nodes nested deeper than this are refused at the line of the first one too deep: the
+builder recurses a few frames per level (Python's default limit is 1000 frames), and no
+real tree comes near it."""
 
 TOP_KEYS = frozenset({"params", "skills", "tree"})
 COND_FIELDS = ("pre", "post", "hold")
@@ -97,7 +108,9 @@ def read_tree_file(p: Path) -> str:
 def parse_tree_text(text: str, *, file: str = "<string>") -> Any:
     """The YAML document of a tree file (line numbers kept), or a located error."""
     try:
-        return load_yaml(text)
+        # NaN / inf / overlong integers are kept (BadNumber) so that the builder reports
+        # them at their node and field; TreeBuilder refuses every one
+        return load_yaml(text, bad_numbers="keep")
     except DuplicateKeyError as e:
         raise TreeDefinitionError(str(e), file=file, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
@@ -304,16 +317,37 @@ class TreeBuilder:
         self.by_type: dict[str, list[str]] = {}
         self.key_types: dict[str, tuple[str, str]] = {}
         self.used: set[str] = set()
+        self.depth = 0
+        self._bad_seen: set[int] = set()
+        #: id(ParamSpec) -> (declaring node path, its declaration from YAML, line, overridden)
+        self.decl_at: dict[int, tuple[str, Any, int, bool]] = {}
 
     def err(self, reason: str, *, line: int = 0, path: str = "", field: str = "") -> None:
         self.errors.append(
             TreeDefinitionError(reason, file=self.file, line=line, node_path=path, field=field)
         )
 
+    def bad_value(self, value: Any, path: str, fld: str) -> bool:
+        """Report every NaN / inf / overlong number (:class:`BadNumber`) inside ``value``,
+        given for field ``fld`` of node ``path``, at its own line; True if there was one."""
+        found = False
+        for where, bad in bad_numbers(value, fld):
+            found = True
+            if id(bad) not in self._bad_seen:
+                self._bad_seen.add(id(bad))
+                self.err(bad.message(), line=bad.line, path=path, field=where)
+        return found
+
+    def claim(self, value: Any) -> None:
+        """Mark the NaN / inf numbers inside ``value`` reported: an error about the field
+        that holds them (an unknown key, an unknown param) already refuses them."""
+        self._bad_seen.update(id(b) for _, b in bad_numbers(value))
+
     def check_keys(self, spec: Spec, allowed: Iterable[str], path: str) -> None:
         allowed = frozenset(allowed)
         for k in spec:
             if k not in allowed:
+                self.claim(spec[k])
                 self.err(
                     f"unknown key; expected one of {sorted(allowed)}",
                     line=key_line(spec, k),
@@ -332,6 +366,12 @@ class TreeBuilder:
             return None
         root = self.node(doc["tree"], "", (), Scope(self.tree_params), key_line(doc, "tree"))
         self._check_unused(skills)
+        # the net under bad_value: a NaN where no field reads it (an unknown key, say) is
+        # still an error, located by its place in the document
+        for where, bad in bad_numbers(doc):
+            if id(bad) not in self._bad_seen:
+                self._bad_seen.add(id(bad))
+                self.err(bad.message(), line=bad.line, field=where)
         return root
 
     def _declarations(self, doc: dict[str, Any]) -> dict[Any, Any]:
@@ -387,13 +427,11 @@ class TreeBuilder:
                 )
                 continue
             if not spec.check(value):
-                self.err(
-                    f"override: expected {spec.type}, got {type(value).__name__} {value!r}",
-                    line=line,
-                    field=f"params.{name}",
-                )
+                self.err(f"override: {_misfit(spec, value)}", line=line, field=f"params.{name}")
                 continue
-            self.tree_params[name] = _replace_default(spec, value)
+            self.tree_params[name] = new = _replace_default(spec, value)
+            if id(spec) in self.decl_at:
+                self.decl_at[id(new)] = (*self.decl_at[id(spec)][:3], True)
 
     def _collect_def(self, name: str, d: Any, line: int) -> None:
         path = f"skills/{name}"
@@ -456,6 +494,8 @@ class TreeBuilder:
                     "a param declaration is a type name or a mapping", line=ln, path=path, field=fld
                 )
                 continue
+            if self.bad_value(decl, path, fld):
+                continue
             bad = set(decl) - PARAM_DECL_KEYS
             if bad:
                 self.err(
@@ -465,16 +505,16 @@ class TreeBuilder:
                     field=fld,
                 )
             try:
-                out.append(
-                    ParamSpec(
-                        str(name),
-                        str(decl.get("type", "any")),
-                        default=plain(decl.get("default")),
-                        required=bool(decl.get("required", False)),
-                        description=str(decl.get("description", "")),
-                        object_class=decl.get("class"),
-                    )
+                spec = ParamSpec(
+                    str(name),
+                    str(decl.get("type", "any")),
+                    default=plain(decl.get("default")),
+                    required=bool(decl.get("required", False)),
+                    description=str(decl.get("description", "")),
+                    object_class=decl.get("class"),
                 )
+                out.append(spec)
+                self.decl_at[id(spec)] = (path, decl, ln, False)
             except ValueError as e:
                 self.err(str(e), line=key_line(decl, "default") or ln, path=path, field=fld)
         return out
@@ -500,6 +540,25 @@ class TreeBuilder:
         self, spec: Any, prefix: str, stack: tuple[str, ...], scope: Scope, line: int
     ) -> Node | None:
         """Build the node ``spec`` (a skill name or a mapping) under path ``prefix``."""
+        if self.depth >= MAX_TREE_DEPTH:
+            parts = prefix.split("/")
+            short = "/".join([*parts[:2], "...", *parts[-2:]]) if len(parts) > 6 else prefix
+            self.err(
+                f"nodes nested deeper than {MAX_TREE_DEPTH} levels",
+                line=line_of(spec, line),
+                path=short or "<root>",
+            )
+            self.claim(spec)
+            return None
+        self.depth += 1
+        try:
+            return self._node(spec, prefix, stack, scope, line)
+        finally:
+            self.depth -= 1
+
+    def _node(
+        self, spec: Any, prefix: str, stack: tuple[str, ...], scope: Scope, line: int
+    ) -> Node | None:
         if isinstance(spec, str):
             spec = as_loc({"skill": spec}, line)
         if not isinstance(spec, dict):
@@ -519,6 +578,8 @@ class TreeBuilder:
         label = spec.get(form)
         given = spec.get("name")
         here = f"{prefix}/{label}" if prefix else str(label)
+        if self.bad_value(label, prefix or "<root>", form) or self.bad_value(given, here, "name"):
+            return None
         if given is not None and not (isinstance(given, str) and given):
             self.err(
                 f"a node name is a non-empty string, got {type(given).__name__} {given!r}",
@@ -611,8 +672,8 @@ class TreeBuilder:
             return None
         cls = self.registry.get(impl)
         specs = {s.name: s for s in cls.params}
-        remap = self._remap(specs, d, path) if d is not spec else {}
-        remap.update(self._remap(specs, spec, path))
+        remap = self._remap(specs, d, path, scope) if d is not spec else {}
+        remap.update(self._remap(specs, spec, path, scope))
         values: dict[str, Any] = {}
         seen: set[str] = set()
         raws: dict[str, tuple[Any, int]] = {}  # param -> (its value from YAML, its line)
@@ -657,9 +718,12 @@ class TreeBuilder:
         if hook is None:
             return
         probe = {k: _probe(v, scope) for k, v in values.items()}
+        bound_to: dict[str, ParamSpec] = {}  # param -> the declaration whose default it reads
         for k, s in specs.items():
             bound = scope.specs.get(remap.get(k, k)) if k not in values else None
             probe.setdefault(k, bound.default if bound is not None else s.default)
+            if bound is not None:
+                bound_to[k] = bound
         try:
             problems = list(hook(probe) or ())
         except Exception as e:  # the hook itself failed: report, never crash the loader
@@ -667,6 +731,10 @@ class TreeBuilder:
             return
         for fld, reason in problems:
             top, _, rest = str(fld).partition(".")
+            decl = self.decl_at.get(id(bound_to[top])) if top in bound_to else None
+            if decl is not None:  # the value is the default of a declaration: blame it there
+                self._blame_declaration(bound_to[top], decl, rest, f"{reason} (read by {path})")
+                continue
             raw, ln = raws.get(top, (None, line))
             self.err(
                 reason,
@@ -674,6 +742,20 @@ class TreeBuilder:
                 path=path,
                 field=f"params.{fld}",
             )
+
+    def _blame_declaration(
+        self, spec: ParamSpec, decl: tuple[str, Any, int, bool], rest: str, reason: str
+    ) -> None:
+        """Report ``reason`` at the declaration of ``spec`` whose default (or the value the
+        caller gave for it, ``load_tree(params=...)`` / ``--param``) is wrong."""
+        owner, raw, line, overridden = decl
+        sub = f".{rest}" if rest else ""
+        if overridden:
+            reason += f"; the value is the one given for {spec.name!r} when loading"
+            self.err(reason, line=line, path=owner, field=f"params.{spec.name}{sub}")
+            return
+        ln = path_line(raw, f"default{sub}", line)
+        self.err(reason, line=ln, path=owner, field=f"params.{spec.name}.default{sub}")
 
     def _processor_class(self, d: Spec, form: str, path: str) -> type[Processor] | None:
         """The class named by ``d[form]`` (``processor`` or ``decorator``) or None, reported."""
@@ -723,8 +805,8 @@ class TreeBuilder:
         values: dict[str, Any] = {}
         seen: set[str] = set()
         if d is not spec:
-            remap = self._remap(specs, d, path)
-            remap.update(self._remap(specs, spec, path))
+            remap = self._remap(specs, d, path, scope)
+            remap.update(self._remap(specs, spec, path, scope))
             values = self._values(
                 specs, spec.get("params"), path, key_line(spec, "params"), scope, remap, seen
             )
@@ -883,6 +965,8 @@ class TreeBuilder:
                 continue
             v: Any = d.get(a)
             ln = key_line(d, a)
+            if self.bad_value(v, path, a):
+                continue
             name = ref_name(v)
             if name is not None:
                 ref = scope.specs.get(name)
@@ -950,12 +1034,15 @@ class TreeBuilder:
             if seen is not None:
                 seen.add(str(name))  # given (even if refused): not also "missing"
             if spec is None:
+                self.claim(v)
                 self.err(
                     f"unknown param {name!r}; declared: {sorted(specs)}",
                     line=ln,
                     path=path,
                     field=fld,
                 )
+                continue
+            if self.bad_value(v, path, fld):
                 continue
             ref = ref_name(v)
             if ref is not None and spec.type != "condition":
@@ -1025,7 +1112,11 @@ class TreeBuilder:
         else:
             remap[spec.name] = ref
 
-    def _remap(self, specs: Mapping[str, ParamSpec], spec: Spec, path: str) -> dict[str, str]:
+    def _remap(
+        self, specs: Mapping[str, ParamSpec], spec: Spec, path: str, scope: Scope
+    ) -> dict[str, str]:
+        """The ``remap`` of ``spec``: param -> blackboard key, each key declared in scope (a
+        tree param, a param of an enclosing compound skill or a key its remap names)."""
         given = spec.get("remap")
         if given is None:
             return {}
@@ -1040,6 +1131,8 @@ class TreeBuilder:
         out = {}
         for name, key in given.items():
             ln = key_line(given, name)
+            if self.bad_value(key, path, f"remap.{name}"):
+                continue
             if name not in specs:
                 self.err(
                     f"unknown param {name!r}; declared: {sorted(specs)}",
@@ -1050,6 +1143,14 @@ class TreeBuilder:
             elif not isinstance(key, str) or not key or not key.isidentifier():
                 self.err(
                     f"a blackboard key is an identifier, got {key!r}",
+                    line=ln,
+                    path=path,
+                    field=f"remap.{name}",
+                )
+            elif not scope.has(key):
+                self.err(
+                    f"remap target {key!r} is no declared blackboard key (declare it under "
+                    f"params:); in scope: {sorted(scope.specs)}",
                     line=ln,
                     path=path,
                     field=f"remap.{name}",
@@ -1124,6 +1225,8 @@ class TreeBuilder:
         scope: Scope,
     ) -> Any:
         """One condition spec, parsed and checked in scope (None: reported)."""
+        if self.bad_value(spec, path, fld):
+            return None
         visible = {**scope.specs, **specs}
         types = {n: (s.object_class or s.type) for n, s in visible.items()}
         defaults = {
@@ -1149,6 +1252,17 @@ class TreeBuilder:
             self.err(getattr(e, "reason", str(e)), line=line, path=path, field=f"{fld}{sep}{where}")
             return None
         return c
+
+
+def _misfit(spec: ParamSpec, value: Any) -> str:
+    """Why ``value`` does not fit ``spec``, quoting it: a non-finite number is named so, and a
+    word given for a number is "not a number" (a ``--param x=ten``)."""
+    shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:40] + "..."
+    if isinstance(value, float) and not math.isfinite(value):
+        return f"non-finite number {shown} for {spec.type} (NaN and inf are not allowed)"
+    if spec.type in ("float", "int") and isinstance(value, str):
+        return f"expected {spec.type}, got the string {shown}: not a number"
+    return f"expected {spec.type}, got {type(value).__name__} {shown}"
 
 
 def _leaves(v: Any) -> list[Any]:

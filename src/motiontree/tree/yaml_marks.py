@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Iterator
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import yaml
 
@@ -68,7 +68,7 @@ class _MarkLoader(_Base):  # type: ignore[misc, valid-type]
     """SafeLoader (libyaml when available) building LocDict/LocList with the YAML 1.2 core
     schema's implicit types; rejects duplicate keys and numbers without a float value."""
 
-    yaml_implicit_resolvers: dict[Any, list[tuple[str, re.Pattern[str]]]] = {}
+    yaml_implicit_resolvers: ClassVar[dict[Any, list[tuple[str, re.Pattern[str]]]]] = {}
     """The core schema's resolvers only, not the YAML 1.1 ones SafeLoader has."""
 
 
@@ -258,11 +258,32 @@ def load_yaml(text: str, *, bad_numbers: Literal["error", "keep"] = "error") -> 
             return None
         if "*" in text:  # without an alias the node count is bounded by the text length
             check_expansion(node)
-        return loader.construct_document(node)
+        try:
+            return loader.construct_document(node)
+        except RecursionError:  # the constructor recurses once per level
+            depth, mark = _deepest(node)
+            raise YamlLimitError(f"nesting too deep ({depth} levels)", mark) from None
     except RecursionError:
         raise YamlLimitError("nesting too deep") from None
     finally:
         loader.dispose()
+
+
+def _deepest(root: yaml.Node) -> tuple[int, Any]:
+    """The depth of the deepest node under ``root`` and its mark (iteratively: this runs
+    when recursion failed)."""
+    best, mark = 0, root.start_mark
+    stack = [(root, 1)]
+    seen: set[int] = set()
+    while stack:
+        node, depth = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if depth > best:
+            best, mark = depth, node.start_mark
+        stack.extend((c, depth + 1) for c in _children(node))
+    return best, mark
 
 
 def bad_numbers(value: Any, path: str = "") -> Iterator[tuple[str, BadNumber]]:
