@@ -77,3 +77,54 @@ def test_piston_tree_with_the_default_library(capsys: pytest.CaptureFixture[str]
     assert {"Push", "Push+Shake", "Align+Lift"} <= names
     labels = {c["label"] for c in obj["combinations"]}
     assert "Align+CheckCollision/Lift" in labels
+
+
+# ------------------------------------------------------------------ issue 14: where it is
+PISTON = Path(__file__).resolve().parents[2] / "src/motiontree/tasks/piston/insert.yaml"
+
+
+def _line(text: str, needle: str) -> int:
+    return text[: text.index(needle)].count("\n") + 1
+
+
+def test_an_unsafe_verdict_names_the_file_line_and_field_of_the_value(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # v_max = 1e308 leaves no over-damped stiffness at all: the verdict blames v_max (not
+    # "k_3 = 0 N/m is under-damped: must be < 0 N/m" on the base and Align)
+    text = PISTON.read_text().replace(
+        "params: {fields: {k_3: 0.0}}\n  Push", "params: {fields: {k_3: 0.0, v_max: 1e308}}\n  Push"
+    )
+    path = write(tmp_path, text)
+    assert main(["check", path, "--json"]) == 1
+    obj = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    align = next(c for c in obj["combinations"] if c["names"] == ["Align"])
+    [issue] = align["issues"]
+    assert (issue["code"], issue["field"], issue["skills"]) == (
+        "limit_out_of_range",
+        "v_max",
+        ["Insert/Config/Branch1/Align"],
+    )
+    assert issue["where"] == [f"{path}:{_line(text, 'v_max: 1e308')} params.fields.v_max"]
+
+
+def test_a_base_value_is_located_at_the_tree_param_it_is_the_default_of(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = PISTON.read_text().replace("k_1: 900.0, k_2: 900.0}", "k_1: 1.0e+6, k_2: 900.0}")
+    path = write(tmp_path, text)
+    assert main(["check", path]) == 1
+    out = capsys.readouterr().out
+    line = _line(text, "k_1: 1.0e+6")
+    assert f"set by <base> at {path}:{line} params.base.default.k_1: k_1 = 1e+06 N/m" in out
+
+
+def test_a_zero_base_v_max_is_invalid_at_its_declaration(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = PISTON.read_text().replace("default: {v_max: 0.5,", "default: {v_max: 0,")
+    path = write(tmp_path, text)
+    assert main(["check", path]) == 2
+    err = capsys.readouterr().err
+    line = _line(text, "default: {v_max: 0,")
+    assert f"{path}:{line}: node <tree>: field params.base.default.v_max: must be > 0" in err

@@ -119,3 +119,21 @@ def test_limits_whose_derived_quantities_overflow_are_an_error(
     out = mg.step(cfg, (0.0,) * 6)
     assert out.holding and out.fault is not None and out.fault.code == "unsafe_config"
     assert all(v == v for v in (*out.position, *out.velocity, *out.angular_velocity))
+
+
+@pytest.mark.parametrize(("speed", "accel"), [("v_max", "a_max"), ("omega_max", "alpha_max")])
+def test_a_speed_limit_leaving_no_over_damped_stiffness_is_blamed_itself(
+    speed: str, accel: str
+) -> None:
+    # b = m·a_max/(2·v_max) ~ 1e-306: b²/4m underflows to 0 and even k = 0 is under-damped;
+    # the limit is the cause, so the verdict names it (not every gain)
+    cfg = MotionConfig(**{speed: 1e308})  # type: ignore[arg-type]
+    [issue] = check_config(cfg, P)
+    assert (issue.severity, issue.code, issue.field) == ("error", "limit_out_of_range", speed)
+    assert accel in issue.message and "underflows to 0" in issue.message
+
+
+def test_an_under_damped_message_names_the_speed_limit_behind_its_bound() -> None:
+    issues = check_config(MotionConfig(v_max=50.0), P)
+    assert [i.field for i in issues] == ["k_1", "k_2", "k_3"]
+    assert all(i.code == "underdamped" and "with v_max = 50 m/s" in i.message for i in issues)

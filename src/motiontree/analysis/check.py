@@ -34,16 +34,19 @@ Verdict = Literal["safe", "warning", "unsafe"]
 @dataclass(frozen=True)
 class Finding:
     """One safety issue of a combination and the primitives that set the fields behind it
-    (``("<base>",)`` when only the base config does)."""
+    (``("<base>",)`` when only the base config does); ``where`` locates each of them in the
+    tree file (``insert.yaml:31 params.fields.v_max``) when the tree was loaded from one."""
 
     issue: Issue
     skills: tuple[str, ...]
+    where: tuple[str, ...] = ()
 
     def describe(self) -> str:
         i = self.issue
-        where = f" on axis {i.axis}" if i.axis is not None else ""
+        axis = f" on axis {i.axis}" if i.axis is not None else ""
         bound = f" (bound {i.bound:.6g})" if i.bound is not None else ""
-        return f"{i.code} {i.field}{where}{bound} set by {', '.join(self.skills)}: {i.message}"
+        at = f" at {', '.join(self.where)}" if self.where else ""
+        return f"{i.code} {i.field}{axis}{bound} set by {', '.join(self.skills)}{at}: {i.message}"
 
 
 @dataclass(frozen=True)
@@ -169,6 +172,7 @@ def check_tree(
             if cs:
                 contribs[node.path] = cs
     display = {p: _display(tree.node(p)) for p in contribs}
+    locate = _Locator(tree)
     kw: dict[str, Any] = {} if max_outcomes is None else {"max_outcomes": max_outcomes}
     sets = Enumerator(tree, motion_paths=contribs, **kw).active_sets()
     combos = [
@@ -180,6 +184,7 @@ def check_tree(
             simultaneous,
             witness,
             display,
+            locate,
         )
         for active, (simultaneous, witness) in sets.items()
     ]
@@ -202,18 +207,72 @@ def _combination(
     simultaneous: bool,
     witness: Conj,
     display: Mapping[str, str],
+    locate: _Locator,
 ) -> Combination:
     used = [c for p in paths for c in contribs[p]]
     sup = superpose(used, base)
-    findings = tuple(Finding(i, _setters(i, used)) for i in check_config(sup.config, platform))
+    findings = []
+    for i in check_config(sup.config, platform):
+        who = _setters(i, used)
+        findings.append(Finding(i, who, locate(i.field, who)))
     return Combination(
         tuple(paths),
         sup,
-        findings,
+        tuple(findings),
         simultaneous,
         tuple(sorted(str(lit) for lit in witness)),
         tuple(display[p] for p in paths),
     )
+
+
+class _Locator:
+    """``file:line field`` of the value behind a finding's field, per setter: the node's
+    param that holds it (``params.fields.k_3``), or for ``<base>`` the base mapping of the
+    node that gives it (its own ``base`` param, or the default of the tree param it reads)."""
+
+    def __init__(self, tree: Tree) -> None:
+        self.file = tree.file
+        self.locations = tree.locations
+        self.base: list[tuple[str, str]] = []  # (locations key, field prefix) to look in
+        for node in tree.nodes():
+            if _base_hook(node) is not None and "base" in node.specs:
+                if "base" in node.consts:
+                    self.base = [(node.path, "params.base")]
+                else:
+                    key = node.blackboard_key("base")
+                    self.base = [("<tree>", f"params.{key}.default"), ("<tree>", f"params.{key}")]
+                break
+
+    def __call__(self, field: str, setters: tuple[str, ...]) -> tuple[str, ...]:
+        if not self.locations:
+            return ()
+        out = []
+        names = _field_names(field)
+        for who in setters:
+            spots = self.base if who == "<base>" else [(who, "params")]
+            found = self._find(spots, names)
+            if found is not None:
+                out.append(found)
+        return tuple(out)
+
+    def _find(self, spots: list[tuple[str, str]], names: tuple[str, ...]) -> str | None:
+        for key, prefix in spots:
+            lines = self.locations.get(key, {})
+            for f, line in lines.items():
+                if f.startswith(prefix) and f.rsplit(".", 1)[-1] in names:
+                    return f"{self.file}:{line} {f}"
+            if key in self.locations and "<node>" in lines:
+                return f"{self.file}:{lines['<node>']}"
+        return None
+
+
+def _field_names(field: str) -> tuple[str, ...]:
+    """The keys a tree file may write for an issue's field: ``k_3`` for k_3; ``A_F1``:
+    the sinusoid's A/f/phi; ``c_F3``; a degree alias."""
+    if field.startswith(("A_F", "A_T")) and len(field) == 4:
+        kind, axis = field[2], field[3]
+        return (*(f"{p}_{kind}{axis}" for p in ("A", "f", "phi", "c")), f"phi_{kind}{axis}_deg")
+    return (field,)
 
 
 def _display(node: Any) -> str:

@@ -150,6 +150,7 @@ def to_json(report: CheckReport) -> dict[str, Any]:
                         "bound": f.issue.bound,
                         "message": f.issue.message,
                         "skills": list(f.skills),
+                        "where": list(f.where),
                     }
                     for f in c.findings
                 ],

@@ -46,9 +46,10 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         # Without positive limits the derived bounds are meaningless.
         return issues
     d = derive(config, platform)
-    issues = _overflow_issues(config, d)
+    issues = _overflow_issues(config, d) or _no_damping_bound_issues(config, d)
     if issues:
-        # an infinite F_max or b makes the MG compute inf·0 = NaN
+        # an infinite F_max or b makes the MG compute inf·0 = NaN; a zero bound makes every
+        # axis under-damped, which is the limit's doing, not the gains'
         return issues
     issues.extend(_weight_issues(config, d))
     translation = _Family(
@@ -60,7 +61,7 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         d.force_max_n,
         "N/m",
         "N",
-        "b²/4m",
+        f"b²/4m, b = m·a_max/(2·v_max) with v_max = {config.v_max:.6g} m/s",
     )
     rotation = _Family(
         "kappa",
@@ -71,7 +72,7 @@ def check_config(config: MotionConfig, platform: Platform) -> list[Issue]:
         d.torque_max_nm,
         "N·m/rad",
         "N·m",
-        "b_r²/4I",
+        f"b_r²/4I, b_r = I·alpha_max/(2·omega_max) with omega_max = {config.omega_max:.6g} rad/s",
     )
     _axis_checks(issues, translation, config.force_excitation)
     _axis_checks(issues, rotation, config.torque_excitation)
@@ -116,6 +117,31 @@ def _overflow_issues(config: MotionConfig, d: Derived) -> list[Issue]:
                 "limit_out_of_range",
                 name,
                 f"{name} = {value:.6g} makes {what} overflow the float range",
+                value=value,
+            )
+        )
+    return issues
+
+
+def _no_damping_bound_issues(config: MotionConfig, d: Derived) -> list[Issue]:
+    """A speed limit so large for its acceleration limit that b²/4m (b_r²/4I) underflows
+    to 0: no stiffness, not even 0, is over-damped — blame the limit (issue 14: v_max =
+    1e308 read as "k_3 = 0 N/m is under-damped: must be < 0 N/m")."""
+    issues: list[Issue] = []
+    for bound, speed, accel, what in (
+        (d.stiffness_bound_n_per_m, "v_max", "a_max", "b²/4m"),
+        (d.stiffness_bound_nm_per_rad, "omega_max", "alpha_max", "b_r²/4I"),
+    ):
+        if bound > 0.0:
+            continue
+        value = getattr(config, speed)
+        issues.append(
+            Issue(
+                "error",
+                "limit_out_of_range",
+                speed,
+                f"{speed} = {value:.6g} is too large for {accel} = {getattr(config, accel):.6g}: "
+                f"the over-damping bound {what} underflows to 0, so no stiffness is over-damped",
                 value=value,
             )
         )

@@ -157,9 +157,13 @@ def build_tree(
         raise b.errors[0] if len(b.errors) == 1 else TreeValidationError(b.errors)
     assert root is not None  # no errors means a root was built
     try:
-        return Tree(root, world=world, params=b.tree_params, file=file)
+        tree = Tree(root, world=world, params=b.tree_params, file=file)
     except BlackboardTypeError as e:
         raise TreeDefinitionError(str(e), file=file, node_path=e.skill, field=e.param) from None
+    tree.locations = {n.path: b.locations[id(n)] for n in tree.nodes() if id(n) in b.locations}
+    if b.tree_lines:
+        tree.locations["<tree>"] = b.tree_lines
+    return tree
 
 
 def _default_conditions() -> ModuleType:
@@ -321,6 +325,10 @@ class TreeBuilder:
         self._bad_seen: set[int] = set()
         #: id(ParamSpec) -> (declaring node path, its declaration from YAML, line, overridden)
         self.decl_at: dict[int, tuple[str, Any, int, bool]] = {}
+        #: id(node) -> {"<node>": its line, "params.fields.k_3": the line of that value, ...}
+        self.locations: dict[int, dict[str, int]] = {}
+        #: the tree-level declarations' lines: {"params.base.default.v_max": 26, ...}
+        self.tree_lines: dict[str, int] = {}
 
     def err(self, reason: str, *, line: int = 0, path: str = "", field: str = "") -> None:
         self.errors.append(
@@ -382,6 +390,8 @@ class TreeBuilder:
             for spec in self._param_decls(doc["params"], "<tree>", key_line(doc, "params")):
                 self.tree_params[spec.name] = spec
                 self.key_types[spec.name] = (spec.type, "<tree>")
+                _, decl, line, _ = self.decl_at[id(spec)]
+                _field_lines(self.tree_lines, f"params.{spec.name}", decl, line)
         self._apply_overrides(doc)
         skills = doc.get("skills") or {}
         if not isinstance(skills, dict):
@@ -687,7 +697,7 @@ class TreeBuilder:
         self._validate_hook(cls, specs, values, raws, remap, path, line, scope)
         conds = self._conds([d, spec] if d is not spec else [d], specs, values, path, scope)
         try:
-            return cls(
+            node = cls(
                 str(spec.get("name") or label),
                 params=values,
                 remap=remap,
@@ -699,6 +709,10 @@ class TreeBuilder:
         except Exception as e:  # a user primitive's constructor rejected its arguments
             self.err(f"{impl}: {e}", line=line, path=path)
             return None
+        where = self.locations[id(node)] = {"<node>": line}
+        for k, (raw, ln) in raws.items():
+            _field_lines(where, f"params.{k}", raw, ln)
+        return node
 
     def _validate_hook(
         self,
@@ -843,6 +857,7 @@ class TreeBuilder:
             skill_type=str(d.get("type", name)),
         )
         node.arg_values, node.arg_refs = literal, refs
+        self.locations[id(node)] = {"<node>": line, **{a: key_line(d, a) for a in literal}}
         return node
 
     def _processor(
@@ -945,6 +960,7 @@ class TreeBuilder:
             skill_type=str(d["type"]) if "type" in d else label,
         )
         node.arg_values, node.arg_refs = literal, refs
+        self.locations[id(node)] = {"<node>": line, **{a: key_line(d, a) for a in literal}}
         return node
 
     def _processor_args(
@@ -1252,6 +1268,17 @@ class TreeBuilder:
             self.err(getattr(e, "reason", str(e)), line=line, path=path, field=f"{fld}{sep}{where}")
             return None
         return c
+
+
+def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
+    """``out[prefix] = line`` and, for a mapping from YAML, the line of every key inside it
+    (``params.fields.k_3``): what ``motiontree check`` quotes for a field it judges."""
+    stack = [(prefix, raw, line)]
+    while stack:
+        where, v, ln = stack.pop()
+        out[where] = ln
+        if isinstance(v, dict):
+            stack.extend((f"{where}.{k}", x, key_line(v, k) or ln) for k, x in v.items())
 
 
 def _misfit(spec: ParamSpec, value: Any) -> str:

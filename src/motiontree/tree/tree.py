@@ -53,6 +53,9 @@ class Tree:
     ) -> None:
         self.root = root
         self.file = file
+        self.locations: dict[str, dict[str, int]] = {}
+        """Where the loader read each node (``{path: {"<node>": line, "params.fields.k_3":
+        line, ...}}``; ``"<tree>"``: the tree-level declarations); empty for code-built trees."""
         self.blackboard = blackboard if blackboard is not None else Blackboard()
         self.context = TickContext(self.blackboard, world)
         self.params = dict(params or {})
