@@ -122,5 +122,5 @@ def test_an_override_that_is_no_finite_number_says_so(value: object, reason: str
     text = "params:\n  limit: {type: float, default: 1.0}\n" + SKILLS + "tree: Align\n"
     with pytest.raises(TreeDefinitionError) as info:
         load_tree_text(text, example_registry(), file="x.yaml", params={"limit": value})
-    assert where(info.value) == ("x.yaml", 2, "", "params.limit")
+    assert where(info.value) == ("x.yaml", 2, "<tree>", "params.limit")
     assert info.value.reason == reason

@@ -33,25 +33,70 @@ BAD_INPUT = 2
 
 
 def parse_assignments(items: list[str], what: str) -> dict[str, Any]:
-    """``NAME=JSON`` items as a dict; :class:`TaskFileError` names a bad one."""
+    """``NAME=JSON`` items as a dict; :class:`TaskFileError` names a bad one.
+
+    ``NaN`` / ``Infinity`` / ``1e999`` parse (as JSON's extensions do) and are refused by
+    the declaration they are given for — a ParamSpec may allow them (``finite=False``)."""
     out: dict[str, Any] = {}
     for item in items:
         name, sep, raw = item.partition("=")
         if not sep or not name.isidentifier():
             raise TaskFileError(
-                f"expected NAME=JSON, got {item!r}", file="<command line>", field=what
+                f"expected NAME=JSON, got {_short(item)}", file="<command line>", field=what
             )
         try:
             out[name] = json.loads(raw)
+        except RecursionError:
+            raise TaskFileError(
+                "JSON nested too deeply", file="<command line>", field=f"{what}.{name}"
+            ) from None
         except json.JSONDecodeError as e:
             # a bare word is a string (--set mode=fast); anything else that is no JSON is an error
             if raw.replace("_", "").replace("-", "").isalnum() and not raw[:1].isdigit():
                 out[name] = raw
                 continue
             raise TaskFileError(
-                f"not JSON: {e.msg}: {raw!r}", file="<command line>", field=f"{what}.{name}"
+                f"not JSON: {e.msg}: {_short(raw)}", file="<command line>", field=f"{what}.{name}"
+            ) from None
+        except ValueError:  # Python refuses int strings of > 4300 digits
+            raise TaskFileError(
+                f"a number of more than 4300 digits: {_short(raw)}",
+                file="<command line>",
+                field=f"{what}.{name}",
             ) from None
     return out
+
+
+def _short(text: str) -> str:
+    return repr(text) if len(text) <= 60 else f"{text[:30]!r}... ({len(text)} characters)"
+
+
+def check_scene_assignments(given: dict[str, Any], declared: Any) -> None:
+    """``--scene`` values: a number is finite, and a number where the task file declares
+    one (the scene factory refuses them too, but without saying where the value came from;
+    a task whose scene is built by a factory declares no names, so they are not checked
+    here). :class:`TaskFileError` names ``scene.NAME``."""
+    for name, value in given.items():
+        fld = f"scene.{name}"
+        default = declared.get(name)
+        number = isinstance(value, int | float) and not isinstance(value, bool)
+        if (isinstance(default, int | float) and not isinstance(default, bool)) or number:
+            if not number:
+                raise TaskFileError(
+                    f"expected a number, got {type(value).__name__} {_short(repr(value))}",
+                    file="<command line>",
+                    field=fld,
+                )
+            try:
+                finite = math.isfinite(value)
+            except OverflowError:  # an int beyond the float range
+                finite = False
+            if not finite:
+                raise TaskFileError(
+                    f"non-finite number {value!r} (NaN and inf are not allowed)",
+                    file="<command line>",
+                    field=fld,
+                )
 
 
 def add_run_arguments(p: argparse.ArgumentParser) -> None:
@@ -211,6 +256,8 @@ def spec_from_args(args: argparse.Namespace, extra: list[str]) -> Any:
         if v is not None:
             params[name] = v
     variant = getattr(targs, "task_variant", None) or args.variant
+    scene = parse_assignments(args.scene, "scene")
+    check_scene_assignments(scene, task.scene_params)
     return RunSpec(
         task=args.task,
         robot=args.robot,
@@ -218,7 +265,7 @@ def spec_from_args(args: argparse.Namespace, extra: list[str]) -> Any:
         seed=args.seed,
         params=params,
         tree_params=parse_assignments(args.param, "param"),
-        scene=parse_assignments(args.scene, "scene"),
+        scene=scene,
         time_limit_s=args.time_limit_s,
         tick_hz=args.tick_hz,
         fault=getattr(args, "fault", None),

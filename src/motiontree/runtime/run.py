@@ -217,7 +217,7 @@ def _check_params(
             )
         bad = decl.check(value)
         if bad:
-            raise RunSpecError(bad, file=file, field=f"params.{name}")
+            raise RunSpecError(bad, file=file, line=decl.line, field=f"params.{name}")
         values[name] = value
     return values
 

@@ -68,7 +68,8 @@ class TaskFileError(TransportableError, ValueError):
         return [self, *self.others]
 
     def one_line(self) -> str:
-        return f"{self.file}:{self.line}: field {self.field or '-'}: {self.reason}"
+        where = f"{self.file}:{self.line}" if self.line else self.file  # <command line>
+        return f"{where}: field {self.field or '-'}: {self.reason}"
 
     @classmethod
     def many(cls, errors: Sequence[TaskFileError]) -> TaskFileError:
@@ -93,6 +94,8 @@ class ParamDecl:
     maximum: float | None = None
     nullable: bool = False
     """``null`` is a value (e.g. a direction drawn from the seed when not given)."""
+    line: int = 0
+    """Its line in the task file (a value given per run is refused there)."""
 
     def check(self, value: Any) -> str | None:
         """Why ``value`` is no value of this param (None: it is)."""
@@ -108,7 +111,7 @@ class ParamDecl:
             except OverflowError:
                 finite = False
             if not finite:
-                return f"must be finite, got {value!r}"
+                return f"non-finite number {value!r} (NaN and inf are not allowed)"
             if self.minimum is not None and value < self.minimum:
                 return f"must be >= {self.minimum:g}, got {value!r}"
             if self.maximum is not None and value > self.maximum:
@@ -614,6 +617,7 @@ def _params(doc: LocDict, r: _Reader) -> dict[str, ParamDecl]:
             r.num(d, "min", fld, refs=False),
             r.num(d, "max", fld, refs=False),
             r.flag(d, "nullable", fld, False),
+            ln,
         )
         bad = decl.check(decl.default)
         if bad:

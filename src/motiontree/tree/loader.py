@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -433,11 +433,13 @@ class TreeBuilder:
                 self.err(
                     f"unknown tree param {name!r}; declared: {sorted(self.tree_params)}",
                     line=line,
+                    path="<tree>",
                     field=f"params.{name}",
                 )
                 continue
             if not spec.check(value):
-                self.err(f"override: {_misfit(spec, value)}", line=line, field=f"params.{name}")
+                fld, why = _misfit(spec, value)
+                self.err(f"override: {why}", line=line, path="<tree>", field=f"params.{name}{fld}")
                 continue
             self.tree_params[name] = new = _replace_default(spec, value)
             if id(spec) in self.decl_at:
@@ -1281,15 +1283,30 @@ def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
             stack.extend((f"{where}.{k}", x, key_line(v, k) or ln) for k, x in v.items())
 
 
-def _misfit(spec: ParamSpec, value: Any) -> str:
-    """Why ``value`` does not fit ``spec``, quoting it: a non-finite number is named so, and a
-    word given for a number is "not a number" (a ``--param x=ten``)."""
+def _misfit(spec: ParamSpec, value: Any) -> tuple[str, str]:
+    """Where inside ``value`` (``""`` or ``.v_max``) and why it does not fit ``spec``,
+    quoting it: a non-finite number is named so, and a word given for a number is "not a
+    number" (a ``--param x=ten``)."""
     shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:40] + "..."
-    if isinstance(value, float) and not math.isfinite(value):
-        return f"non-finite number {shown} for {spec.type} (NaN and inf are not allowed)"
+    for where, x in _numbers(value):
+        if not _finite(x):
+            what = f"for {spec.type} " if not where else ""
+            return where, f"non-finite number {x!r} {what}(NaN and inf are not allowed)"
     if spec.type in ("float", "int") and isinstance(value, str):
-        return f"expected {spec.type}, got the string {shown}: not a number"
-    return f"expected {spec.type}, got {type(value).__name__} {shown}"
+        return "", f"expected {spec.type}, got the string {shown}: not a number"
+    return "", f"expected {spec.type}, got {type(value).__name__} {shown}"
+
+
+def _numbers(v: Any, where: str = "") -> Iterator[tuple[str, float]]:
+    """The floats inside ``v`` with their place (``""``, ``.v_max``, ``[2]``)."""
+    if isinstance(v, float):
+        yield where, v
+    elif isinstance(v, dict):
+        for k, x in v.items():
+            yield from _numbers(x, f"{where}.{k}")
+    elif isinstance(v, list | tuple):
+        for i, x in enumerate(v):
+            yield from _numbers(x, f"{where}[{i}]")
 
 
 def _leaves(v: Any) -> list[Any]:
