@@ -31,7 +31,7 @@ from typing import Any
 import yaml
 
 from motiontree._errors import TransportableError
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, load_yaml
+from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, bad_numbers, load_yaml
 
 MAX_TASK_FILE_BYTES = 1024 * 1024
 REF = re.compile(r"^-?\$([A-Za-z_][A-Za-z0-9_]*)$")
@@ -525,7 +525,7 @@ def parse_task(text: str, *, file: Path) -> Task:
     """:func:`load_task` for text in memory (``file`` locates relative paths and errors)."""
     f = str(file)
     try:
-        doc = load_yaml(text)
+        doc = load_yaml(text, bad_numbers="keep")
     except DuplicateKeyError as e:
         raise TaskFileError(str(e), file=f, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
@@ -534,6 +534,9 @@ def parse_task(text: str, *, file: Path) -> Task:
         raise TaskFileError(
             f"YAML syntax: {getattr(e, 'problem', None) or e}", file=f, line=line
         ) from None
+    bad = [TaskFileError(b.message(), file=f, line=b.line, field=w) for w, b in bad_numbers(doc)]
+    if bad:  # NaN / inf / overlong numbers, named by their place in the file
+        raise bad[0] if len(bad) == 1 else TaskFileError.many(bad)
     if not isinstance(doc, dict):
         raise TaskFileError("a task file is a mapping (task:, tree:, scene:, ...)", file=f, line=1)
     r = _Reader(f)

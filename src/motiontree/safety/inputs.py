@@ -33,7 +33,7 @@ from motiontree.motion import (
     ensure_safe,
     superpose,
 )
-from motiontree.tree.yaml_marks import DuplicateKeyError, load_yaml
+from motiontree.tree.yaml_marks import DuplicateKeyError, bad_numbers, load_yaml
 
 MAX_MOTION_FILE_BYTES = 1024 * 1024
 
@@ -83,7 +83,7 @@ def load_motion_file(path: str | Path) -> MotionContribution:
     p = Path(path)
     file = str(p)
     try:
-        doc = load_yaml(_text(p))
+        doc = load_yaml(_text(p), bad_numbers="keep")
     except DuplicateKeyError as e:  # well-formed YAML we refuse: not a syntax error
         raise MotionConfigError("<file>", e.key, f"{e} (line {e.line})", file=file) from None
     except yaml.YAMLError as e:
@@ -91,6 +91,11 @@ def load_motion_file(path: str | Path) -> MotionContribution:
         line = f" (line {mark.line + 1})" if mark is not None else ""
         reason = getattr(e, "problem", None) or str(e)
         raise MotionConfigError("<file>", "-", f"YAML syntax{line}: {reason}", file=file) from None
+    for where, bad in bad_numbers(doc):  # NaN / inf / overlong: the first, by its field
+        source = doc.get("source") if isinstance(doc, dict) else None
+        src = source if isinstance(source, str) and source else "<file>"
+        field = where.removeprefix("fields.")
+        raise MotionConfigError(src, field, f"{bad.message()} (line {bad.line})", file=file)
     if not isinstance(doc, dict):
         raise MotionConfigError(
             "<file>", "-", "expected a mapping with source and fields", file=file
