@@ -23,6 +23,7 @@ from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.errors import InteropError
 from motiontree.interop.xml import Elem, parse_xml
 from motiontree.tree import Node, Registry, Tree, TreeDefinitionError
+from motiontree.tree.loader import paused_gc
 
 
 def load_btcpp(path: str | Path, registry: Registry, *, world: Any = None) -> Tree:
@@ -43,7 +44,8 @@ def load_btcpp_text(
     text: str, registry: Registry, *, file: str = "<string>", world: Any = None
 ) -> Tree:
     """Build a :class:`~motiontree.tree.Tree` from BT.CPP v4 XML text."""
-    return _Importer(file, registry).run(parse_xml(text, file), world)
+    with paused_gc():
+        return _Importer(file, registry).run(parse_xml(text, file), world)
 
 
 class _Importer(NodeMapper):

@@ -11,8 +11,19 @@ from typing import Any
 from motiontree.interop.btcpp_ports import PortReader
 from motiontree.interop.values import decode, is_remap
 from motiontree.interop.xml import Elem
-from motiontree.tree import Node, Procedure, Skill
+from motiontree.tree import Node, ParamSpec, Primitive, Procedure, Skill
 from motiontree.tree.processor import Processor
+
+_SPECS: dict[type, dict[str, ParamSpec]] = {}
+
+
+def _specs(cls: type[Primitive]) -> dict[str, ParamSpec]:
+    """A primitive class's params by name, once per class (an import may have 100,000
+    leaves of a few classes); read only."""
+    got = _SPECS.get(cls)
+    if got is None:
+        got = _SPECS[cls] = {s.name: s for s in cls.params}
+    return got
 
 
 class NodeMapper(PortReader, ABC):
@@ -126,7 +137,7 @@ class NodeMapper(PortReader, ABC):
 
     def leaf(self, el: Elem, tag: str, name: str, path: str, keys: set[str]) -> Node:
         cls = self.registry.get(tag)
-        specs = {s.name: s for s in cls.params}
+        specs = _specs(cls)
         self.check_attrs(el, path, set(specs))
         values: dict[str, Any] = {}
         remap: dict[str, str] = {}

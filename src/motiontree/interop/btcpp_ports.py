@@ -69,9 +69,11 @@ class PortReader:
         return out
 
     def conditions(self, el: Elem, path: str, visible: set[str]) -> dict[str, list[Any]]:
+        out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
+        if not any(f"_mt_{f}" in el.attrs for f in out):
+            return out  # most elements: no import, no parsing (100,000-leaf imports)
         from motiontree.world.conditions import condition_from_spec
 
-        out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
         for f in out:
             attr = f"_mt_{f}"
             if attr not in el.attrs:

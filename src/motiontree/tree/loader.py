@@ -19,9 +19,11 @@ Example::
 
 from __future__ import annotations
 
+import gc
 import math
 import re
 from collections.abc import Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -144,6 +146,32 @@ def build_tree(
     params: Mapping[str, Any] | None = None,
 ) -> Tree:
     """Build a tree from an already parsed document (a mapping with ``skills``/``tree``)."""
+    with paused_gc():
+        return _build_tree(doc, registry, file, world, conditions, params)
+
+
+@contextmanager
+def paused_gc() -> Iterator[None]:
+    """No cyclic garbage collection while a loader builds a tree: every object it makes
+    lives on in the tree, yet each gen-2 pass walks all of them again — ~45 % of a 100,000-
+    leaf BT.CPP import (benchmarks/loaders.py). Collection resumes (if it was on) after."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _build_tree(
+    doc: Any,
+    registry: Registry,
+    file: str,
+    world: Any,
+    conditions: ModuleType | Any,
+    params: Mapping[str, Any] | None,
+) -> Tree:
     b = TreeBuilder(file, registry, world, conditions or _default_conditions(), params)
     try:
         root = b.build(doc)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 from collections.abc import Callable
@@ -83,11 +84,14 @@ def parse_type(type_name: str) -> tuple[str, int | None]:
     return base, length
 
 
+@functools.lru_cache(maxsize=256)
 def make_checker(type_name: str, *, finite: bool = True) -> Checker:
     """A predicate telling whether a value fits ``type_name``; ``None`` (unset) always fits.
 
     With ``finite`` (the default) a NaN or infinite number does not fit a ``float``, nor
-    inside a ``vector`` or ``mapping``."""
+    inside a ``vector`` or ``mapping``. Cached: a pure function of its arguments, called
+    for every param of every node a loader builds (a BT.CPP import of 100,000 leaves spent
+    half its time here, benchmarks/loaders.py)."""
     base, length = parse_type(type_name)
     number = _is_finite_number if finite else _is_number
     checks: dict[str, Checker] = {
