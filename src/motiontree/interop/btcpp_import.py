@@ -21,15 +21,29 @@ from motiontree.interop.btcpp_ids import (
 )
 from motiontree.interop.btcpp_nodes import NodeMapper
 from motiontree.interop.errors import InteropError
-from motiontree.interop.xml import Elem, parse_xml
+from motiontree.interop.xml import MAX_XML_FILE_BYTES, Elem, parse_xml
 from motiontree.tree import Node, Registry, Tree, TreeDefinitionError
 from motiontree.tree.loader import paused_gc
+from motiontree.tree.yaml_marks import MAX_EXPANDED_NODES
 
 
-def load_btcpp(path: str | Path, registry: Registry, *, world: Any = None) -> Tree:
-    """Load a BT.CPP v4 XML file; see :func:`load_btcpp_text`."""
+def load_btcpp(
+    path: str | Path,
+    registry: Registry,
+    *,
+    world: Any = None,
+    max_bytes: int = MAX_XML_FILE_BYTES,
+    max_nodes: int = MAX_EXPANDED_NODES,
+) -> Tree:
+    """Load a BT.CPP v4 XML file; see :func:`load_btcpp_text`. A file larger than
+    ``max_bytes`` is refused unread."""
     p = Path(path)
     try:
+        size = p.stat().st_size
+        if size > max_bytes:  # bounded memory and time: never parse a huge file
+            raise InteropError(
+                f"XML file is {size} bytes, more than {max_bytes} (max_bytes)", file=str(p)
+            )
         text = p.read_text(encoding="utf-8")
     except OSError as e:
         raise InteropError(f"cannot read XML file: {e.strerror}", file=str(p)) from None
@@ -37,28 +51,43 @@ def load_btcpp(path: str | Path, registry: Registry, *, world: Any = None) -> Tr
         raise InteropError(
             f"not UTF-8 text (byte {e.start}): BT.CPP XML files must be UTF-8", file=str(p)
         ) from None
-    return load_btcpp_text(text, registry, file=str(p), world=world)
+    return load_btcpp_text(
+        text, registry, file=str(p), world=world, max_bytes=max_bytes, max_nodes=max_nodes
+    )
 
 
 def load_btcpp_text(
-    text: str, registry: Registry, *, file: str = "<string>", world: Any = None
+    text: str,
+    registry: Registry,
+    *,
+    file: str = "<string>",
+    world: Any = None,
+    max_bytes: int = MAX_XML_FILE_BYTES,
+    max_nodes: int = MAX_EXPANDED_NODES,
 ) -> Tree:
-    """Build a :class:`~motiontree.tree.Tree` from BT.CPP v4 XML text."""
+    """Build a :class:`~motiontree.tree.Tree` from BT.CPP v4 XML text. Refused: a text of
+    more than ``max_bytes`` (UTF-8), and a tree whose SubTrees expand to more than
+    ``max_nodes`` nodes (a few KB of SubTrees referencing SubTrees 10 times each reach
+    billions) — counted before any node is built."""
+    if len(text) > max_bytes:
+        raise InteropError(f"XML text is more than {max_bytes} bytes (max_bytes)", file=file)
     with paused_gc():
-        return _Importer(file, registry).run(parse_xml(text, file), world)
+        return _Importer(file, registry, max_nodes).run(parse_xml(text, file), world)
 
 
 class _Importer(NodeMapper):
     """One import of a document: the ``<root>`` level, node dispatch and SubTrees."""
 
-    def __init__(self, file: str, registry: Registry) -> None:
+    def __init__(self, file: str, registry: Registry, max_nodes: int = MAX_EXPANDED_NODES) -> None:
         super().__init__(file, registry)
         #: BT.CPP ID -> the registered processors (built-in and the user's) it names
         self.processors = processor_ids(registry)
+        self.max_nodes = max_nodes
 
     # ------------------------------------------------------------------ document
     def run(self, root: Elem, world: Any) -> Tree:
         main, bt = self.main_tree(root)
+        self.check_expansion(main)
         tree_params = self.specs(bt, "")
         keys = {s.name for s in tree_params}
         root_node = self.node(bt.children[0], "", keys, (main,))
@@ -109,6 +138,44 @@ class _Importer(NodeMapper):
         if len(bt.children) != 1:
             raise self.err(bt, f"a BehaviorTree has exactly one root node, got {len(bt.children)}")
         return main, bt
+
+    def check_expansion(self, main: str) -> None:
+        """Refuse a main tree whose SubTrees expand to more than ``max_nodes`` nodes: the
+        expanded size of every BehaviorTree, computed once each over the element tree (a
+        recursive or unknown SubTree is left to :meth:`subtree`, which names it)."""
+        sizes: dict[str, int] = {}
+        active: set[str] = set()
+
+        def size(tid: str) -> int:  # recursion depth: the SubTree nesting, not the nodes
+            if tid in sizes:
+                return sizes[tid]
+            if tid in active or tid not in self.trees:
+                return 1
+            active.add(tid)
+            total = 0
+            stack = list(self.trees[tid].children)
+            while stack:
+                el = stack.pop()
+                if el.tag == "SubTree" or (el.tag in EXPLICIT and el.attrs.get("ID") == "SubTree"):
+                    sub = el.attrs.get("ID", "") if el.tag == "SubTree" else ""
+                    total += size(sub)
+                else:
+                    total += 1
+                    stack.extend(el.children)
+                if total > self.max_nodes:
+                    raise self.err(
+                        el,
+                        f"the SubTrees of {main!r} expand to more than {self.max_nodes} "
+                        f"nodes (here, in {tid!r}); a tree of SubTrees that reference "
+                        "SubTrees grows exponentially (load_btcpp's max_nodes raises the limit)",
+                        "",
+                        "ID",
+                    )
+            active.discard(tid)
+            sizes[tid] = total
+            return total
+
+        size(main)
 
     # ------------------------------------------------------------------ nodes
     def node(self, el: Elem, prefix: str, keys: set[str], stack: tuple[str, ...]) -> Node:

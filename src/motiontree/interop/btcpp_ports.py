@@ -5,12 +5,12 @@ the check that every other attribute is a known port; each problem is an
 
 from __future__ import annotations
 
-import json
 import warnings
 from typing import Any
 
 from motiontree.interop.btcpp_ids import IGNORED, MT_ATTRS, SCRIPT_ATTRS
 from motiontree.interop.errors import InteropError, InteropWarning
+from motiontree.interop.values import NonFiniteJsonError, json_value
 from motiontree.interop.xml import Elem
 from motiontree.tree import ParamSpec, Registry
 
@@ -39,9 +39,11 @@ class PortReader:
         if not text.startswith("json:"):
             raise self.err(el, "expected a 'json:' value", path, name)
         try:
-            return json.loads(text[5:])
-        except json.JSONDecodeError as e:
-            raise self.err(el, f"bad json: {e.msg}", path, name) from None
+            return json_value(text[5:])
+        except NonFiniteJsonError as e:
+            raise self.err(el, str(e), path, f"{name}{e.where}") from None
+        except ValueError as e:
+            raise self.err(el, str(e), path, name) from None
 
     def specs(self, el: Elem, path: str) -> list[ParamSpec]:
         if "_mt_params" not in el.attrs:

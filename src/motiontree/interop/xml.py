@@ -8,13 +8,22 @@ from xml.sax import SAXParseException
 from xml.sax.handler import ContentHandler
 
 import defusedxml.sax
-from defusedxml import DefusedXmlException
+from defusedxml import (
+    DefusedXmlException,
+    DTDForbidden,
+    EntitiesForbidden,
+    ExternalReferenceForbidden,
+)
 
 from motiontree.interop.errors import InteropError
 
 #: Deeper element nesting is refused while parsing: the importer recurses once per level,
 #: and no real behavior tree comes near this.
 MAX_DEPTH = 200
+MAX_XML_FILE_BYTES = 16 * 1024 * 1024
+"""XML files (and texts) above this size are refused before parsing: a 100,000-node tree is
+~5 MB, and expat holds a whole attribute value in memory (a 100 MB attribute took > 30 s);
+``load_btcpp(..., max_bytes=...)`` overrides it."""
 
 
 @dataclass
@@ -70,7 +79,23 @@ def parse_xml(text: str, file: str) -> Elem:
     except LookupError as e:  # a damaged encoding="..." declaration (found by fuzzing)
         raise InteropError(f"XML declaration: {e}", file=file) from None
     except DefusedXmlException as e:
-        raise InteropError(f"forbidden XML construct: {e}", file=file) from None
+        line = handler._locator.getLineNumber() if handler._locator is not None else 0
+        raise InteropError(_forbidden(e), file=file, line=int(line or 0)) from None
     if handler.root is None:
         raise InteropError("empty XML document", file=file)
     return handler.root
+
+
+def _forbidden(e: DefusedXmlException) -> str:
+    """What defusedxml refused, in words (its own ``str()`` is a repr)."""
+    why = "BT.CPP files need none, and they are how XML files read other files or expand"
+    why += " without bound"
+    if isinstance(e, EntitiesForbidden):
+        target = f" referring to {e.sysid}" if e.sysid else ""
+        kind = "external entity" if e.sysid or e.pubid else "entity"
+        return f"forbidden XML construct: {kind} declaration {e.name!r}{target} ({why})"
+    if isinstance(e, ExternalReferenceForbidden):
+        return f"forbidden XML construct: external reference to {e.sysid} ({why})"
+    if isinstance(e, DTDForbidden):
+        return f"forbidden XML construct: DOCTYPE {e.name!r} ({why})"
+    return f"forbidden XML construct: {type(e).__name__}"
