@@ -124,3 +124,38 @@ def test_an_override_that_is_no_finite_number_says_so(value: object, reason: str
         load_tree_text(text, example_registry(), file="x.yaml", params={"limit": value})
     assert where(info.value) == ("x.yaml", 2, "<tree>", "params.limit")
     assert info.value.reason == reason
+
+
+def _fan_out(refs: int, levels: int) -> str:
+    lines = ["skills:", "  L9: {primitive: Contribute, params: {motion: a}}"]
+    for i in range(levels - 1, -1, -1):
+        kids = ", ".join([f"L{i + 1}"] * refs)
+        lines.append(f"  L{i}: {{processor: Sequence, children: [{kids}]}}")
+    return "\n".join(lines).replace(f"L{levels}", "L9") + "\ntree: L0\n"
+
+
+def test_skills_naming_skills_many_times_are_refused_before_anything_is_built() -> None:
+    import time
+
+    text = _fan_out(10, 9)  # 10^9 leaves once expanded, 0.8 KB of YAML
+    t0 = time.perf_counter()
+    [e] = errors(text)
+    assert time.perf_counter() - t0 < 1.0
+    assert e.node_path.startswith("skills/L") and e.field == "children"
+    assert "expands to more than 50000 nodes" in e.reason
+    name = e.node_path.split("/")[1]
+    assert (
+        e.line
+        == text.splitlines().index(
+            next(ln for ln in text.splitlines() if ln.startswith(f"  {name}:"))
+        )
+        + 1
+    )
+
+
+def test_the_node_budget_is_exact_and_can_be_raised() -> None:
+    text = _fan_out(10, 2)  # L0 -> 10 x L1 -> 10 x L9: 1 + 10 * 11 = 111 nodes
+    with pytest.raises(TreeDefinitionError, match="more than 110 nodes"):
+        load_tree_text(text, example_registry(), max_nodes=110)
+    tree = load_tree_text(text, example_registry(), max_nodes=111)
+    assert len(tree.paths()) == 111

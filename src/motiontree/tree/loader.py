@@ -32,6 +32,7 @@ from typing import Any
 import yaml
 
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
+from motiontree.tree.expansion import MAX_TREE_NODES, ExpansionError, check_expansion
 from motiontree.tree.node import Node, Ref, find_refs
 from motiontree.tree.params import ParamSpec
 from motiontree.tree.processor import Processor
@@ -76,17 +77,25 @@ def load_tree(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Load and validate a YAML tree file; the tree is bound to ``world`` for its conditions.
 
     ``params`` overrides the defaults of tree-level params (checked like the file's own
     values). ``conditions`` provides ``condition_from_spec`` and ``validate_condition``
-    (default: :mod:`motiontree.world.conditions`).
+    (default: :mod:`motiontree.world.conditions`). A file that expands (skills naming
+    skills) to more than ``max_nodes`` nodes is refused before it is built.
     """
     p = Path(path)
     text = read_tree_file(p)
     return load_tree_text(
-        text, registry, file=str(p), world=world, conditions=conditions, params=params
+        text,
+        registry,
+        file=str(p),
+        world=world,
+        conditions=conditions,
+        params=params,
+        max_nodes=max_nodes,
     )
 
 
@@ -130,10 +139,20 @@ def load_tree_text(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Like :func:`load_tree` for YAML text already in memory."""
-    doc = parse_tree_text(text, file=file)
-    return build_tree(doc, registry, file=file, world=world, conditions=conditions, params=params)
+    with paused_gc():  # the YAML document is all kept until the tree is built
+        doc = parse_tree_text(text, file=file)
+    return build_tree(
+        doc,
+        registry,
+        file=file,
+        world=world,
+        conditions=conditions,
+        params=params,
+        max_nodes=max_nodes,
+    )
 
 
 def build_tree(
@@ -144,10 +163,11 @@ def build_tree(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Build a tree from an already parsed document (a mapping with ``skills``/``tree``)."""
     with paused_gc():
-        return _build_tree(doc, registry, file, world, conditions, params)
+        return _build_tree(doc, registry, file, world, conditions, params, max_nodes)
 
 
 @contextmanager
@@ -171,8 +191,10 @@ def _build_tree(
     world: Any,
     conditions: ModuleType | Any,
     params: Mapping[str, Any] | None,
+    max_nodes: int,
 ) -> Tree:
-    b = TreeBuilder(file, registry, world, conditions or _default_conditions(), params)
+    cond = conditions or _default_conditions()
+    b = TreeBuilder(file, registry, world, cond, params, max_nodes)
     try:
         root = b.build(doc)
     except RecursionError:  # the builder recurses once per nesting level
@@ -335,6 +357,7 @@ class TreeBuilder:
         world: Any,
         cond: Any,
         overrides: Mapping[str, Any] | None = None,
+        max_nodes: int = MAX_TREE_NODES,
     ) -> None:
         self.file = file
         self.registry = registry
@@ -350,6 +373,8 @@ class TreeBuilder:
         self.key_types: dict[str, tuple[str, str]] = {}
         self.used: set[str] = set()
         self.depth = 0
+        self.max_nodes = max_nodes
+        self.built = 0  # nodes made so far (the net under check_expansion)
         self._bad_seen: set[int] = set()
         #: id(ParamSpec) -> (declaring node path, its declaration from YAML, line, overridden)
         self.decl_at: dict[int, tuple[str, Any, int, bool]] = {}
@@ -399,6 +424,18 @@ class TreeBuilder:
         skills = self._declarations(doc)
         if "tree" not in doc:
             self.err("missing 'tree' (the root node)", line=line_of(doc, 1), field="tree")
+            return None
+        try:
+            check_expansion(doc["tree"], self.defs, self.by_type, self.max_nodes)
+        except ExpansionError as e:
+            self.err(
+                f"{e.where} expands to more than {self.max_nodes} nodes: skills naming "
+                "skills many times each grow exponentially (load_tree's max_nodes raises "
+                "the limit)",
+                line=self.def_lines.get(e.skill or "") or line_of(e.spec, key_line(doc, "tree")),
+                path=f"skills/{e.skill}" if e.skill else "",
+                field="children",
+            )
             return None
         root = self.node(doc["tree"], "", (), Scope(self.tree_params), key_line(doc, "tree"))
         self._check_unused(skills)
@@ -580,6 +617,15 @@ class TreeBuilder:
         self, spec: Any, prefix: str, stack: tuple[str, ...], scope: Scope, line: int
     ) -> Node | None:
         """Build the node ``spec`` (a skill name or a mapping) under path ``prefix``."""
+        self.built += 1
+        if self.built > self.max_nodes:  # several definitions each within the budget
+            if self.built == self.max_nodes + 1:
+                self.err(
+                    f"the file builds more than {self.max_nodes} nodes (load_tree's max_nodes)",
+                    line=line_of(spec, line),
+                    path=prefix or "<root>",
+                )
+            return None
         if self.depth >= MAX_TREE_DEPTH:
             parts = prefix.split("/")
             short = "/".join([*parts[:2], "...", *parts[-2:]]) if len(parts) > 6 else prefix
