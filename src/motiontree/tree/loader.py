@@ -118,6 +118,10 @@ def read_tree_file(p: Path) -> str:
 
 def parse_tree_text(text: str, *, file: str = "<string>") -> Any:
     """The YAML document of a tree file (line numbers kept), or a located error."""
+    if len(text) > MAX_TREE_FILE_BYTES:  # text handed in directly: the file cap, too
+        raise TreeDefinitionError(
+            f"tree text is more than {MAX_TREE_FILE_BYTES} characters", file=file
+        )
     try:
         # NaN / inf / overlong integers are kept (BadNumber) so that the builder reports
         # them at their node and field; TreeBuilder refuses every one
@@ -376,6 +380,7 @@ class TreeBuilder:
         self.max_nodes = max_nodes
         self.built = 0  # nodes made so far (the net under check_expansion)
         self._bad_seen: set[int] = set()
+        self._bad_in_doc = True  # until build() has looked
         #: id(ParamSpec) -> (declaring node path, its declaration from YAML, line, overridden)
         self.decl_at: dict[int, tuple[str, Any, int, bool]] = {}
         #: id(node) -> {"<node>": its line, "params.fields.k_3": the line of that value, ...}
@@ -391,6 +396,8 @@ class TreeBuilder:
     def bad_value(self, value: Any, path: str, fld: str) -> bool:
         """Report every NaN / inf / overlong number (:class:`BadNumber`) inside ``value``,
         given for field ``fld`` of node ``path``, at its own line; True if there was one."""
+        if not self._bad_in_doc:
+            return False  # the common case: one walk of the document found none
         found = False
         for where, bad in bad_numbers(value, fld):
             found = True
@@ -402,7 +409,8 @@ class TreeBuilder:
     def claim(self, value: Any) -> None:
         """Mark the NaN / inf numbers inside ``value`` reported: an error about the field
         that holds them (an unknown key, an unknown param) already refuses them."""
-        self._bad_seen.update(id(b) for _, b in bad_numbers(value))
+        if self._bad_in_doc:
+            self._bad_seen.update(id(b) for _, b in bad_numbers(value))
 
     def check_keys(self, spec: Spec, allowed: Iterable[str], path: str) -> None:
         allowed = frozenset(allowed)
@@ -421,6 +429,8 @@ class TreeBuilder:
         if not isinstance(doc, dict):
             self.err("a tree file is a mapping with 'skills' and 'tree'", line=line_of(doc, 1))
             return None
+        bad_in_doc = list(bad_numbers(doc))
+        self._bad_in_doc = bool(bad_in_doc)
         skills = self._declarations(doc)
         if "tree" not in doc:
             self.err("missing 'tree' (the root node)", line=line_of(doc, 1), field="tree")
@@ -441,7 +451,7 @@ class TreeBuilder:
         self._check_unused(skills)
         # the net under bad_value: a NaN where no field reads it (an unknown key, say) is
         # still an error, located by its place in the document
-        for where, bad in bad_numbers(doc):
+        for where, bad in bad_in_doc:
             if id(bad) not in self._bad_seen:
                 self._bad_seen.add(id(bad))
                 self.err(bad.message(), line=bad.line, field=where)

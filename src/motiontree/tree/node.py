@@ -29,6 +29,14 @@ from motiontree.tree.status import FAILURE, IDLE, RUNNING, SUCCESS, Status
 Link = tuple[str, str, Checker]
 
 
+def noop_hook(fn: Any) -> Any:
+    """Mark a lifecycle hook that does nothing: the tick skips calling it (a call per node
+    per tick is a third of the cost of a 1,000-leaf Sequence, benchmarks/tick.py). A
+    subclass that overrides the hook is called as always."""
+    fn.noop = True
+    return fn
+
+
 @dataclass(frozen=True, slots=True)
 class Ref:
     """``$name`` inside a param value (a mapping or list): the value of the param ``name``
@@ -91,6 +99,8 @@ class Node:
     or build :class:`Skill`/:class:`Procedure` nodes; they do not subclass Node directly."""
 
     __slots__ = (
+        "_calls_end",
+        "_calls_start",
         "_cond_ctx",
         "_links",
         "_out",
@@ -148,6 +158,8 @@ class Node:
         #: blackboard renames inherited from enclosing compound skills' remaps
         self._scope: dict[str, str] = {}
         self._cond_ctx: NodeConditionContext | None = None
+        self._calls_start = True  # False when _start is a noop_hook (set by bind)
+        self._calls_end = True
 
     # ----------------------------------------------------------------- introspection
     @property
@@ -224,29 +236,50 @@ class Node:
         self._out = tuple(lk for lk in links if self.specs[lk[0]].writes) if self.pushes else ()
         self._writes = tuple(writes)
         self._cond_ctx = NodeConditionContext(self, ctx)
+        cls = type(self)
+        self._calls_start = not getattr(cls._start, "noop", False)
+        self._calls_end = not getattr(cls._end, "noop", False)
+        inst = getattr(self, "__dict__", None)  # primitives have one; compound nodes do not
+        if inst is not None:
+            plain = not (
+                self._links or self._templates or self._writes or self.pre or self.hold
+            ) and not (self.post or self._out)
+            if plain:
+                inst["tick"] = self._tick_plain
+            else:
+                inst.pop("tick", None)
 
     # ----------------------------------------------------------------- tick
     def tick(self, ctx: TickContext) -> Status:
-        """Tick once (§III-B). Returns SUCCESS, FAILURE or RUNNING."""
+        """Tick once (§III-B). Returns SUCCESS, FAILURE or RUNNING.
+
+        The measured hot path (benchmarks/tick.py, ``ratio_vs_btcpp``): every loop is
+        guarded by the truth of what it loops over, and hooks that do nothing are not
+        called (:func:`noop_hook`) — the same steps in the same order as §III-B."""
         links = self._links
         data = ctx.data
         values = self.values
-        for local, key, _ in links:
-            values[local] = data[key]
-        for t in self._templates:  # values written with $param inside: rebuilt on change
-            values[t.local] = t.value(data, values.get(t.local))
+        if links:
+            for local, key, _ in links:
+                values[local] = data[key]
+        templates = self._templates
+        if templates:  # values written with $param inside: rebuilt on change
+            for t in templates:
+                values[t.local] = t.value(data, values.get(t.local))
         old = self.status
         try:
             if old is not RUNNING:
-                for local, key, v in self._writes:
-                    if self._templates and any(t.local == local for t in self._templates):
-                        v = values[local]  # a literal with $param inside, resolved above
-                    data[key] = v
-                    values[local] = v
+                if self._writes:
+                    for local, key, v in self._writes:
+                        if templates and any(t.local == local for t in templates):
+                            v = values[local]  # a literal with $param inside, resolved above
+                        data[key] = v
+                        values[local] = v
                 if self.pre and not self._conditions_hold(self.pre):
                     # pre-condition failed at activation: FAILURE without ticking the body
                     return self._set(ctx, old, FAILURE)
-                self._start(ctx)
+                if self._calls_start:
+                    self._start(ctx)
                 if ctx.listeners:
                     ctx.emit("activate", self, old, RUNNING)
             elif self.hold and not self._conditions_hold(self.hold):
@@ -257,32 +290,60 @@ class Node:
             if status.__class__ is not Status:
                 raise TypeError(f"the tick returned {status!r}, not a Status")
             if status is not RUNNING:
-                if not self.pushes:
+                if links and not self.pushes:
                     for local, key, _ in links:
                         values[local] = data[key]
                 if status is SUCCESS and self.post and not self._conditions_hold(self.post):
                     status = FAILURE
-                self._end(ctx, False)
+                if self._calls_end:
+                    self._end(ctx, False)
         except TreeError:
             raise
         except Exception as e:  # a user hook failed: say which node, keep the cause
             raise SkillExecutionError(self.path, e) from e
         if self.pushes:
-            for local, key, check in self._out:
-                v = values[local]
-                if v is not data[key]:
-                    if not check(v):
-                        raise BlackboardTypeError(
-                            skill=self.path,
-                            param=local,
-                            key=key,
-                            expected=ctx.blackboard.types[key],
-                            value=v,
-                        )
-                    data[key] = v
-        elif status is RUNNING:
+            out = self._out
+            if out:
+                for local, key, check in out:
+                    v = values[local]
+                    if v is not data[key]:
+                        if not check(v):
+                            raise BlackboardTypeError(
+                                skill=self.path,
+                                param=local,
+                                key=key,
+                                expected=ctx.blackboard.types[key],
+                                value=v,
+                            )
+                        data[key] = v
+        elif links and status is RUNNING:
             for local, key, _ in links:
                 values[local] = data[key]
+        self.status = status
+        if ctx.listeners and old is not status:
+            ctx.emit("status", self, old, status)
+        return status
+
+    def _tick_plain(self, ctx: TickContext) -> Status:
+        """:meth:`tick` of a leaf with nothing to pull, push, publish or check (no params
+        bound to the blackboard, no conditions) — the leaves of large trees: the same
+        steps as :meth:`tick` where the others are empty; :meth:`bind` installs it."""
+        old = self.status
+        try:
+            if old is not RUNNING:
+                if self._calls_start:
+                    self._start(ctx)
+                if ctx.listeners:
+                    ctx.emit("activate", self, old, RUNNING)
+            status = self._body(ctx)
+            if status.__class__ is not Status:
+                raise TypeError(f"the tick returned {status!r}, not a Status")
+            if status is not RUNNING and self._calls_end:
+                self._end(ctx, False)
+        except TreeError:
+            raise
+        except Exception as e:  # a user hook failed: say which node, keep the cause
+            raise SkillExecutionError(self.path, e) from e
         self.status = status
         if ctx.listeners and old is not status:
             ctx.emit("status", self, old, status)
@@ -327,11 +388,13 @@ class Node:
             c.reset()
 
     # ----------------------------------------------------------------- subclass hooks
+    @noop_hook
     def _start(self, ctx: TickContext) -> None:
         """Called at activation (after pre-conditions held)."""
 
     def _body(self, ctx: TickContext) -> Status:
         raise NotImplementedError
 
+    @noop_hook
     def _end(self, ctx: TickContext, preempted: bool) -> None:
         """Called when the node stops: finished (``preempted=False``) or halted."""

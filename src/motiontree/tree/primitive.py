@@ -7,7 +7,7 @@ from typing import Any, ClassVar
 
 from motiontree.tree.context import ConditionLike, TickContext
 from motiontree.tree.errors import ParamAccessError
-from motiontree.tree.node import Node
+from motiontree.tree.node import Node, noop_hook
 from motiontree.tree.params import ParamSpec
 from motiontree.tree.status import Status
 
@@ -111,6 +111,7 @@ class Primitive(Node):
         self.on_end(ctx, preempted)
 
     # ------------------------------------------------------------ user hooks
+    @noop_hook
     def on_start(self, ctx: TickContext) -> None:
         """Called at activation, after the pre-conditions held."""
 
@@ -118,6 +119,7 @@ class Primitive(Node):
         """The execution function: do one step, return SUCCESS, FAILURE or RUNNING."""
         raise NotImplementedError(f"{type(self).__name__}.on_tick")
 
+    @noop_hook
     def on_end(self, ctx: TickContext, preempted: bool) -> None:
         """Called when the primitive stops (finished, or ``preempted`` by its parent)."""
 

@@ -27,10 +27,10 @@ class _Ordered(Processor):
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         nxt = self._next
-        for i, c in enumerate(children):
+        for c in children:  # no enumerate on the hot path: the index only when it stops
             s = c.tick(ctx)
             if s is not nxt:
-                halt_running(children, ctx, i + 1)
+                halt_running(children, ctx, children.index(c) + 1)
                 return s
         return nxt
 
@@ -187,13 +187,13 @@ class ParallelFf(Processor):
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         all_done = True
-        for i, c in enumerate(children):
+        for c in children:  # no enumerate on the hot path: the index only on a failure
             s = c.tick(ctx)
-            if s is FAILURE:
-                halt_running(children, ctx, 0, skip=i)
-                return FAILURE
             if s is RUNNING:
                 all_done = False
+            elif s is FAILURE:
+                halt_running(children, ctx, 0, skip=children.index(c))
+                return FAILURE
         return SUCCESS if all_done else RUNNING
 
     def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
