@@ -1,14 +1,23 @@
-"""Tick cost of motiontree against py_trees on the same tree shapes, measured in one run.
+"""Tick cost of motiontree against py_trees and BehaviorTree.CPP on the same tree shapes,
+measured in one run.
 
 Shapes: the paper's Fig. 6 tree (12 nodes, pre-conditions over a world model, motion
-contributions through the blackboard), a 1 000-node Sequence of succeeding leaves, a 1 000-node
-Parallel of running leaves, and a 10 000-node tree (a Parallel of 100 Selectors of 99 leaves,
-98 failing and one running). py_trees gets the equivalent classic BT: each pre-condition is a
-condition leaf in a Sequence with memory (Fig. 4), blackboard access through a py_trees client.
+contributions on the per-tick channel), a 1 000-node Sequence of succeeding leaves, a
+1 000-node Parallel of running leaves, and a 10 000-node tree (a Parallel of 100 Selectors of
+99 leaves, 98 failing and one running). py_trees gets the equivalent classic BT: each
+pre-condition is a condition leaf in a Sequence with memory (Fig. 4), the contributions on
+its blackboard through a client (py_trees has no per-tick channel). BT.CPP — the real C++
+runtime through ``behaviortreepy`` — gets the three generic shapes with its built-in leaves
+(``AlwaysSuccess``, ``AlwaysFailure``, ``Sleep`` of a day as the running leaf;
+``ReactiveFallback`` for our reactive Selector), ticked with
+``tick_exactly_once`` (one ``executeTick`` of the root, like one of our ticks); Fig. 6 needs
+conditions over a world model, which BT.CPP's built-ins do not have.
 
 Prints µs per tick and per node (each library's own node count), the load+validate time of a
-generated 10 000-node YAML tree, and as its LAST line ``ratio_vs_py_trees=<float>``: the
-geometric mean over the shapes of motiontree's per-node cost divided by py_trees'.
+generated 10 000-node YAML tree, ``ratio_vs_btcpp=<float>`` — the geometric mean over the two
+1 000-node shapes of motiontree's per-node cost divided by BT.CPP's (goal <= 2; issue 11) —
+and as its LAST line ``ratio_vs_py_trees=<float>``: the geometric mean over all shapes of
+motiontree's per-node cost divided by py_trees'.
 """
 
 from __future__ import annotations
@@ -59,21 +68,20 @@ def leaf(name: str, result: Status) -> Leaf:
 
 
 class Contribute(Primitive):
-    params = (ParamSpec("motion", "str", default="x"), ParamSpec("contributions", "list"))
+    """Adds its ``motion`` to the tick's motion channel (what a motion skill does)."""
+
+    params = (ParamSpec("motion", "str", default="x"),)
 
     def on_tick(self, ctx: TickContext) -> Status:
-        c = self["contributions"]
-        if c is None:
-            self["contributions"] = c = []
-        c.append(self["motion"])
+        ctx.contribute(self["motion"])
         return RUNNING
 
 
 class MotionCtrl(Primitive):
-    params = (ParamSpec("contributions", "list"),)
+    """Reads what was contributed this tick (what MotionCtrl superposes)."""
 
     def on_tick(self, ctx: TickContext) -> Status:
-        self["contributions"] = []
+        ctx.contributions()
         return RUNNING
 
 
@@ -278,6 +286,50 @@ def pt_big(groups: int, per: int) -> Any:
     return py_trees.composites.Parallel("root", policy=_all(), children=sels)
 
 
+# ------------------------------------------------------------------ BT.CPP side
+RUNNING_LEAF = '<Sleep msec="86400000"/>'
+"""BT.CPP's built-in leaf that answers RUNNING (for a day): a StatefulActionNode."""
+
+
+def btcpp_xml(body: str) -> str:
+    return (
+        '<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">'
+        f"{body}</BehaviorTree></root>"
+    )
+
+
+def btcpp_shapes() -> dict[str, tuple[str, int]]:
+    """The generic shapes as BT.CPP XML and their node count."""
+    # ReactiveFallback: re-ticked from its first child every tick, as our Selector; BT.CPP's
+    # plain Fallback would resume at the running child and skip the 98 failing ones
+    sel = "<ReactiveFallback>" + "<AlwaysFailure/>" * 98 + RUNNING_LEAF + "</ReactiveFallback>"
+    par = '<Parallel success_count="-1" failure_count="1">'
+    return {
+        "sequence_1000": (
+            btcpp_xml("<Sequence>" + "<AlwaysSuccess/>" * 999 + "</Sequence>"),
+            1000,
+        ),
+        "parallel_1000": (btcpp_xml(par + RUNNING_LEAF * 999 + "</Parallel>"), 1000),
+        "tree_10000": (btcpp_xml(par + sel * 100 + "</Parallel>"), 1 + 100 * 100),
+    }
+
+
+def btcpp_tickers() -> dict[str, tuple[Callable[[], object], int]]:
+    """``shape -> (one tick, node count)`` in BT.CPP; empty without behaviortreepy (it has
+    wheels for cp311 linux x86_64 only: the dev extra)."""
+    try:
+        import behaviortreepy as bt
+    except ImportError:
+        return {}
+    factory = bt.BehaviorTreeFactory()
+    out: dict[str, tuple[Callable[[], object], int]] = {}
+    for name, (xml, nodes) in btcpp_shapes().items():
+        tree = factory.create_tree_from_text(xml)
+        out[name] = (tree.tick_exactly_once, nodes)
+        out[name + "_tree"] = (lambda t=tree: t, nodes)  # keep the tree alive
+    return out
+
+
 # ------------------------------------------------------------------ measuring
 def best_us_per_tick(tick: Callable[[], object], ticks: int, repeats: int = 3) -> float:
     tick()  # warm up (first activation)
@@ -320,9 +372,12 @@ def main() -> None:
         ("tree_10000", mt_big(100, 99), pt_big(100, 99), 8),
     ]
     ratios = []
+    bt_ratios: dict[str, float] = {}
+    btcpp = btcpp_tickers()
     print(
         f"{'shape':15s} {'nodes mt/pt':>12s} {'mt us/tick':>11s} {'pt us/tick':>11s} "
-        f"{'mt us/node':>11s} {'pt us/node':>11s} {'ratio':>6s}"
+        f"{'mt us/node':>11s} {'pt us/node':>11s} {'ratio':>6s} "
+        f"{'bt us/node':>11s} {'vs bt':>6s}"
     )
     for name, mt, pt, ticks in shapes:
         mt_nodes = len(mt.paths())
@@ -336,9 +391,15 @@ def main() -> None:
         pt_us = best_us_per_tick(pt.tick_once, ticks)
         r = (mt_us / mt_nodes) / (pt_us / pt_nodes)
         ratios.append(r)
+        bt_text = f"{'-':>11s} {'-':>6s}"
+        if name in btcpp:
+            bt_tick, bt_nodes = btcpp[name]
+            bt_per_node = best_us_per_tick(bt_tick, ticks * 10) / bt_nodes
+            bt_ratios[name] = (mt_us / mt_nodes) / bt_per_node
+            bt_text = f"{bt_per_node:11.3f} {bt_ratios[name]:6.2f}"
         print(
             f"{name:15s} {mt_nodes:>5d}/{pt_nodes:<6d} {mt_us:11.1f} {pt_us:11.1f} "
-            f"{mt_us / mt_nodes:11.3f} {pt_us / pt_nodes:11.3f} {r:6.3f}"
+            f"{mt_us / mt_nodes:11.3f} {pt_us / pt_nodes:11.3f} {r:6.3f} {bt_text}"
         )
     lib = Registry()
     lib.register(Contribute)
@@ -350,6 +411,12 @@ def main() -> None:
         f"load+validate generated YAML tree: {len(tree.paths())} nodes, "
         f"{text.count(chr(10))} lines, {load_s:.3f} s (target <= 1 s)"
     )
+    one_k = [bt_ratios[k] for k in ("sequence_1000", "parallel_1000") if k in bt_ratios]
+    if one_k:
+        bt_geo = math.exp(sum(math.log(r) for r in one_k) / len(one_k))
+        print(f"ratio_vs_btcpp={bt_geo:.4f}  (1,000-node shapes; goal <= 2)")
+    else:
+        print("ratio_vs_btcpp=nan  (behaviortreepy not installed: pip install -e '.[dev]')")
     geo = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
     print(f"ratio_vs_py_trees={geo:.4f}")
 
