@@ -49,7 +49,7 @@ def as_float(source: str, name: str, value: Any) -> float:
                 raise TypeError
         except TypeError:
             raise MotionConfigError(
-                source, name, f"expected a number, got {type(value).__name__} {_shown(value)}"
+                source, name, f"expected a number, got {_kind(value)} {_shown(value)}"
             ) from None
     try:
         out = float(value)
@@ -58,6 +58,16 @@ def as_float(source: str, name: str, value: Any) -> float:
     if not math.isfinite(out):
         raise MotionConfigError(source, name, f"must be finite, got {out}")
     return out
+
+
+def _kind(value: Any) -> str:
+    """The kind of a value for messages: ``list`` / ``mapping`` for any list or dict (the
+    loaders' line-keeping subclasses included), else its type's name."""
+    if isinstance(value, list):
+        return "list"
+    if isinstance(value, dict):
+        return "mapping"
+    return type(value).__name__
 
 
 def _shown(value: Any) -> str:

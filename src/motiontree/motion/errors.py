@@ -10,7 +10,7 @@ class MotionConfigError(TransportableError, ValueError):
 
     ``source`` is the contribution (primitive / skill name, or ``"MotionConfig"``),
     ``field`` the parameter key as in Table I (``k_3``, ``phi_F2``, ...), ``reason`` a
-    plain sentence. ``file`` and ``node`` are filled in by loaders that know them.
+    plain sentence. ``file``, ``line`` and ``node`` are filled in by loaders that know them.
     """
 
     def __init__(
@@ -21,13 +21,16 @@ class MotionConfigError(TransportableError, ValueError):
         *,
         file: str | None = None,
         node: str | None = None,
+        line: int = 0,
     ) -> None:
         self.source = source
         self.field = field
         self.reason = reason
         self.file = file
         self.node = node
-        where = f"{file}: " if file else ""
+        self.line = line
+        """The line of the value in ``file`` (0: unknown)."""
+        where = f"{file}:{line}: " if file and line else f"{file}: " if file else ""
         at = f"node '{node}', " if node else ""
         super().__init__(f"{where}{at}source '{source}', field '{field}': {reason}")
 

@@ -33,14 +33,17 @@ from motiontree.motion import (
     ensure_safe,
     superpose,
 )
+from motiontree.tree.loader import key_line
 from motiontree.tree.yaml_marks import DuplicateKeyError, bad_numbers, load_yaml
 
 MAX_MOTION_FILE_BYTES = 1024 * 1024
 
 
-def _with_place(e: MotionConfigError, file: str | None, node: str | None) -> MotionConfigError:
+def _with_place(
+    e: MotionConfigError, file: str | None, node: str | None, line: int = 0
+) -> MotionConfigError:
     cls = UnsafeMotionConfig if isinstance(e, UnsafeMotionConfig) else MotionConfigError
-    return cls(e.source, e.field, e.reason, file=file, node=node)
+    return cls(e.source, e.field, e.reason, file=file, node=node, line=line or e.line)
 
 
 def check_motion_fields(
@@ -85,17 +88,21 @@ def load_motion_file(path: str | Path) -> MotionContribution:
     try:
         doc = load_yaml(_text(p), bad_numbers="keep")
     except DuplicateKeyError as e:  # well-formed YAML we refuse: not a syntax error
-        raise MotionConfigError("<file>", e.key, f"{e} (line {e.line})", file=file) from None
+        raise MotionConfigError(
+            "<file>", e.key, f"{e} (line {e.line})", file=file, line=e.line
+        ) from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
-        line = f" (line {mark.line + 1})" if mark is not None else ""
+        line = mark.line + 1 if mark is not None else 0
         reason = getattr(e, "problem", None) or str(e)
-        raise MotionConfigError("<file>", "-", f"YAML syntax{line}: {reason}", file=file) from None
+        raise MotionConfigError(
+            "<file>", "-", f"YAML syntax: {reason}", file=file, line=line
+        ) from None
     for where, bad in bad_numbers(doc):  # NaN / inf / overlong: the first, by its field
         source = doc.get("source") if isinstance(doc, dict) else None
         src = source if isinstance(source, str) and source else "<file>"
         field = where.removeprefix("fields.")
-        raise MotionConfigError(src, field, f"{bad.message()} (line {bad.line})", file=file)
+        raise MotionConfigError(src, field, bad.message(), file=file, line=bad.line)
     if not isinstance(doc, dict):
         raise MotionConfigError(
             "<file>", "-", "expected a mapping with source and fields", file=file
@@ -103,11 +110,20 @@ def load_motion_file(path: str | Path) -> MotionContribution:
     unknown = sorted(str(k) for k in doc if k not in ("source", "fields"))
     if unknown:
         raise MotionConfigError(
-            "<file>", unknown[0], "unknown key; expected source, fields", file=file
+            "<file>",
+            unknown[0],
+            "unknown key; expected source, fields",
+            file=file,
+            line=key_line(doc, unknown[0]),
         )
     source = doc.get("source")
     if not isinstance(source, str) or not source:
         raise MotionConfigError("<file>", "source", "needs a non-empty string", file=file)
     if "fields" not in doc:
-        raise MotionConfigError(source, "fields", "missing", file=file, node=source)
-    return check_motion_fields(source, doc["fields"], file=file, node=source)
+        raise MotionConfigError(source, "fields", "missing", file=file, node=source, line=1)
+    fields = doc["fields"]
+    try:
+        return check_motion_fields(source, fields, file=file, node=source)
+    except MotionConfigError as e:  # at the line of the field it names
+        line = key_line(fields, e.field.split("[")[0]) if isinstance(fields, dict) else 0
+        raise _with_place(e, file, source, line or key_line(doc, "fields")) from None
