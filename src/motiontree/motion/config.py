@@ -63,7 +63,7 @@ def as_float(source: str, name: str, value: Any) -> float:
 def _kind(value: Any) -> str:
     """The kind of a value for messages: ``list`` / ``mapping`` for any list or dict (the
     loaders' line-keeping subclasses included), else its type's name."""
-    if isinstance(value, list):
+    if isinstance(value, list | tuple):
         return "list"
     if isinstance(value, dict):
         return "mapping"
@@ -72,7 +72,7 @@ def _kind(value: Any) -> str:
 
 def _shown(value: Any) -> str:
     """``repr(value)``, shortened for messages (a 5000-character string is not quoted whole)."""
-    text = repr(value)
+    text = repr(list(value) if isinstance(value, tuple) else value)
     return text if len(text) <= 60 else f"{text[:40]}... ({len(text)} characters)"
 
 

@@ -1222,6 +1222,11 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
                 _line(sec, "error"),
                 "judge.error",
             )
+    for key in ("success", "failure"):
+        _check_conditions(sec.get(key), _line(sec, key), f"judge.{key}", r)
+    for i, m in enumerate(mlist):
+        if isinstance(m, dict) and "when" in m:
+            _check_conditions(m["when"], _line(m, "when"), f"judge.modes[{i}].when", r)
     return JudgeDecl(
         points,
         contacts,
@@ -1233,6 +1238,35 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
         tuple(modes),
         err,
     )
+
+
+def _check_conditions(v: Any, line: int, fld: str, r: _Reader) -> None:
+    """The judge's conditions parse (refused when loaded, at their line, not when the run
+    is built): ``$name`` / ``-$name`` stand for task values resolved later."""
+    from motiontree.world.conditions import condition_from_spec
+    from motiontree.world.errors import ConditionSpecError
+
+    if v is None:
+        return
+    specs = v if isinstance(v, list) else [v]
+    for i, spec in enumerate(specs):
+        ln = v.line_of(i) if isinstance(v, LocList) else line
+        try:
+            condition_from_spec(_refs_as_params(plain(spec)))
+        except ConditionSpecError as e:
+            where = str(getattr(e, "path", "") or "")
+            sep = "." if where and not where.startswith("[") else ""
+            r.err(str(getattr(e, "reason", e)), ln, f"{fld}[{i}]{sep}{where}")
+
+
+def _refs_as_params(v: Any) -> Any:
+    if isinstance(v, dict):
+        return {k: _refs_as_params(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_refs_as_params(x) for x in v]
+    if isinstance(v, str) and REF.match(v):
+        return v.lstrip("-")
+    return v
 
 
 def _conds(v: Any) -> tuple[Any, ...]:

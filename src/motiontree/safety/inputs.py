@@ -102,7 +102,8 @@ def load_motion_file(path: str | Path) -> MotionContribution:
         source = doc.get("source") if isinstance(doc, dict) else None
         src = source if isinstance(source, str) and source else "<file>"
         field = where.removeprefix("fields.")
-        raise MotionConfigError(src, field, bad.message(), file=file, line=bad.line)
+        node = src if src != "<file>" else None
+        raise MotionConfigError(src, field, bad.message(), file=file, node=node, line=bad.line)
     if not isinstance(doc, dict):
         raise MotionConfigError(
             "<file>", "-", "expected a mapping with source and fields", file=file

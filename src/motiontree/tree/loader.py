@@ -34,7 +34,7 @@ import yaml
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
 from motiontree.tree.expansion import MAX_TREE_NODES, ExpansionError, check_expansion
 from motiontree.tree.node import Node, Ref, find_refs
-from motiontree.tree.params import ParamSpec
+from motiontree.tree.params import ParamSpec, make_checker
 from motiontree.tree.processor import Processor
 from motiontree.tree.registry import Registry
 from motiontree.tree.skill import Procedure, Skill
@@ -918,7 +918,8 @@ class TreeBuilder:
             return None
         pname = cls.name
         if not children:
-            self.err(f"{pname} needs at least one child", line=line, path=path, field="children")
+            ln = key_line(d, "children") if "children" in d else line
+            self.err(f"{pname} needs at least one child", line=ln, path=path, field="children")
             return None
         made = self._processor(cls, d, path, scope, line)
         if made is None:
@@ -1155,6 +1156,7 @@ class TreeBuilder:
                 if cond is not None:
                     out[str(name)] = cond
                 continue
+            v_raw = v
             v = _with_refs(plain(v))
             refs = find_refs(v)
             for r in refs:
@@ -1170,6 +1172,12 @@ class TreeBuilder:
                 out[str(name)] = v  # a reference without a default: checked when ticked
                 continue
             if not spec.check(probe):
+                entry = _bad_entry(spec, probe)
+                if entry is not None:  # name the entry of the mapping that does not fit
+                    key, why = entry
+                    eln = key_line(v_raw, key) if isinstance(v_raw, dict) else ln
+                    self.err(why, line=eln or ln, path=path, field=f"{fld}.{key}")
+                    continue
                 what = f"{type(probe).__name__} {probe!r}"
                 if isinstance(probe, float) and not math.isfinite(probe):
                     what = f"non-finite {probe!r}"
@@ -1342,7 +1350,7 @@ class TreeBuilder:
             if unknown:
                 self.err(
                     f"condition names unknown param(s) {unknown}; declared: {sorted(types)}",
-                    line=line,
+                    line=_cond_line(spec, "", line, f"${unknown[0]}"),
                     path=path,
                     field=fld,
                 )
@@ -1351,9 +1359,27 @@ class TreeBuilder:
         except Exception as e:  # ConditionSpecError of the world package
             where = str(getattr(e, "path", "") or "")
             sep = "" if not where or where.startswith("[") else "."
-            self.err(getattr(e, "reason", str(e)), line=line, path=path, field=f"{fld}{sep}{where}")
+            self.err(
+                getattr(e, "reason", str(e)),
+                line=_cond_line(spec, where, line),
+                path=path,
+                field=f"{fld}{sep}{where}",
+            )
             return None
         return c
+
+
+def _cond_line(spec: Any, where: str, line: int, needle: str = "") -> int:
+    """The line of the condition an error is about: the list item its path starts with
+    (``[1].distance[4]``), or the item naming ``needle``; else the spec's own line."""
+    if isinstance(spec, LocList):
+        m = re.match(r"^\[(\d+)\]", where)
+        if m:
+            return spec.line_of(int(m.group(1)))
+        for i, item in enumerate(spec):
+            if needle and needle in repr(plain(item)):
+                return spec.line_of(i)
+    return line_of(spec, line) if isinstance(spec, dict) else line
 
 
 def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
@@ -1365,6 +1391,22 @@ def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
         out[where] = ln
         if isinstance(v, dict):
             stack.extend((f"{where}.{k}", x, key_line(v, k) or ln) for k, x in v.items())
+
+
+def _bad_entry(spec: ParamSpec, value: Any) -> tuple[str, str] | None:
+    """The first entry of a ``mapping`` value that does not fit one (a number, a string, a
+    bool or a list of numbers) and why, or None."""
+    if spec.type != "mapping" or not isinstance(value, dict):
+        return None
+    for k, x in value.items():
+        if not make_checker("mapping", finite=spec.finite)({k: x}):
+            shown = repr(x) if len(repr(x)) <= 60 else repr(x)[:40] + "..."
+            kind = "list" if isinstance(x, list) else "mapping" if isinstance(x, dict) else None
+            return str(k), (
+                "a mapping entry is a number, a string, a bool or a list of numbers; got "
+                f"{kind or type(x).__name__} {shown}"
+            )
+    return None
 
 
 def _misfit(spec: ParamSpec, value: Any) -> tuple[str, str]:
