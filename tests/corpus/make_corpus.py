@@ -21,6 +21,7 @@ import shutil
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from tests.corpus.cases_issue14 import GENERATORS_14, line_of
 from tests.tree.example_tree import EXAMPLE_YAML
 
 HERE = Path(__file__).resolve().parent
@@ -829,21 +830,38 @@ GENERATORS: dict[str, tuple[str, Callable[[], Iterator[tuple[str, str | bytes]]]
 
 def main() -> None:
     total = 0
-    for directory, (ext, gen) in GENERATORS.items():
+    names: dict[str, set[str]] = {}
+
+    def write(directory: str, ext: str, name: str, content: str | bytes) -> str:
+        seen = names.setdefault(directory, set())
+        if name in seen:
+            raise SystemExit(f"duplicate corpus case {directory}/{name}")
+        seen.add(name)
+        data = content.encode("utf-8") if isinstance(content, str) else content
+        (HERE / directory / f"{name}.{ext}").write_bytes(data)
+        return f"{directory}/{name}.{ext}"
+
+    for directory in {*GENERATORS, *GENERATORS_14}:
         out = HERE / directory
         if out.exists():
             shutil.rmtree(out)
         out.mkdir()
-        names: set[str] = set()
+    for directory, (ext, gen) in GENERATORS.items():
         for name, content in gen():
-            if name in names:
-                raise SystemExit(f"duplicate corpus case {directory}/{name}")
-            names.add(name)
-            data = content.encode("utf-8") if isinstance(content, str) else content
-            (out / f"{name}.{ext}").write_bytes(data)
-        print(f"{directory}: {len(names)} files")
-        total += len(names)
-    print(f"total: {total} files")
+            write(directory, ext, name, content)
+    # issue 14: each case with its expected refusal (file, line, node, field, reason)
+    rows = ["# path\tline\tnode\tfield\treason (written by make_corpus.py)"]
+    for directory, (ext, gen14) in GENERATORS_14.items():
+        for name, content, expect in gen14():
+            path = write(directory, ext, name, content)
+            text = content if isinstance(content, str) else content.decode("utf-8", "replace")
+            line = line_of(text, expect.needle)
+            rows.append("\t".join([path, str(line), expect.node, expect.field, expect.reason]))
+    (HERE / "expected.tsv").write_text("\n".join(rows) + "\n", encoding="utf-8")
+    for directory in sorted(names):
+        print(f"{directory}: {len(names[directory])} files")
+        total += len(names[directory])
+    print(f"total: {total} files, {len(rows) - 1} with an expected refusal")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,10 @@
 """Every malformed file of the corpus (tests/corpus/make_corpus.py) through its loader.
 
 Each must end in OUR typed error (no traceback to the user) that names the file, within a
-time limit (SIGALRM: no hang) and a tracemalloc peak bound (no memory blow-up).
+time limit (SIGALRM: no hang) and a tracemalloc peak bound (no memory blow-up). The cases of
+issue 14 (``cases_issue14.py``) also say *where*: ``expected.tsv`` holds, per file, the
+line, node, field and reason its refusal must carry, and ``unsafe/`` the finding ``motiontree
+check`` must report (field, setter, and the file:line of the value behind it).
 """
 
 from __future__ import annotations
@@ -16,10 +19,13 @@ from typing import Any
 
 import pytest
 
+from motiontree.analysis.check import check_tree
 from motiontree.interop.btcpp_import import load_btcpp
 from motiontree.motion import MotionConfigError
+from motiontree.runtime.task import TaskFileError, load_task
 from motiontree.safety.inputs import load_motion_file
-from motiontree.tree import TreeDefinitionError, load_tree
+from motiontree.skills import standard_registry
+from motiontree.tree import TreeDefinitionError, TreeValidationError, load_tree
 from motiontree.world.errors import TurtleFormatError
 from motiontree.world.turtle import load_ontology, load_scene
 from tests.tree.example_tree import example_registry, example_world
@@ -41,6 +47,9 @@ LOADERS: dict[str, tuple[Loader, type[Exception]]] = {
         lambda p: load_btcpp(p, example_registry(), world=example_world()),
         TreeDefinitionError,
     ),
+    # issue 14: the piston's Insert tree and task file, each with one bad value
+    "semantic": (lambda p: load_tree(p, standard_registry()), TreeDefinitionError),
+    "task": (load_task, TaskFileError),
 }
 FILES = sorted(p for d in LOADERS for p in (HERE / d).iterdir() if p.is_file())
 
@@ -100,3 +109,82 @@ def test_malformed_file_gives_a_typed_error_naming_the_file(path: Path) -> None:
 def test_nothing_in_the_corpus_ran_code() -> None:
     # tag__python_object_apply would have created this file had it been constructed
     assert not Path("/tmp/pwned").exists()
+
+
+# --------------------------------------------------------------------------- issue 14
+def _rows() -> list[tuple[Path, int, str, str, str]]:
+    rows = []
+    for line in (HERE / "expected.tsv").read_text(encoding="utf-8").splitlines():
+        if line and not line.startswith("#"):
+            path, ln, node, field, reason = line.split("\t")
+            rows.append((HERE / path, int(ln), node, field, reason))
+    return rows
+
+
+ROWS = _rows()
+REFUSED = [r for r in ROWS if r[0].parent.name != "unsafe"]
+UNSAFE = [r for r in ROWS if r[0].parent.name == "unsafe"]
+
+
+def _errors(e: Exception) -> list[Any]:
+    if isinstance(e, TreeValidationError):
+        return list(e.errors)
+    if isinstance(e, TaskFileError):
+        return list(e.errors)
+    return [e]
+
+
+def _node(e: Any) -> str:
+    return str(getattr(e, "node_path", None) or getattr(e, "node", None) or "")
+
+
+def _matches(e: Any, line: int, node: str, field: str, reason: str) -> bool:
+    node_ok = _node(e).startswith(node[:-3]) if node.endswith("...") else _node(e) == node
+    return (
+        getattr(e, "line", 0) == line
+        and node_ok
+        and (getattr(e, "field", "") or "") == field
+        and reason in str(getattr(e, "reason", e))
+    )
+
+
+def test_issue_14_cases_are_many_and_each_has_its_file() -> None:
+    assert len(ROWS) >= 100
+    for path, *_ in ROWS:
+        assert path.is_file(), path
+
+
+@pytest.mark.parametrize("row", REFUSED, ids=lambda r: f"{r[0].parent.name}/{r[0].name}")
+def test_a_refusal_says_where_the_corpus_expects(row: tuple[Path, int, str, str, str]) -> None:
+    path, line, node, field, reason = row
+    load, expected = LOADERS[path.parent.name]
+    with time_limit(TIME_LIMIT_S), pytest.raises(expected) as info:
+        load(path)
+    errors = _errors(info.value)
+    got = [
+        (getattr(e, "line", 0), _node(e), getattr(e, "field", ""), str(getattr(e, "reason", e)))
+        for e in errors
+    ]
+    assert any(_matches(e, line, node, field, reason) for e in errors), (
+        f"expected line {line}, node {node!r}, field {field!r}, reason ~ {reason!r}; got {got}"
+    )
+    if line:  # the line of the offending value, never 0
+        assert all(
+            getattr(e, "line", 1) >= 1 for e in errors if _matches(e, line, node, field, reason)
+        )
+
+
+@pytest.mark.parametrize("row", UNSAFE, ids=lambda r: r[0].name)
+def test_an_unsafe_verdict_names_the_field_that_causes_it(
+    row: tuple[Path, int, str, str, str],
+) -> None:
+    path, line, setter, field, expected = row
+    code, where = expected.split("|")
+    report = check_tree(load_tree(path, standard_registry()))
+    assert report.unsafe > 0
+    findings = [f for c in report.combinations for f in c.findings if f.issue.severity == "error"]
+    hit = [f for f in findings if f.issue.field == field and f.issue.code == code]
+    assert hit, [f.describe() for f in findings][:3]
+    f = hit[0]
+    assert setter in f.skills
+    assert f"{path}:{line} {where}" in f.where, f.describe()

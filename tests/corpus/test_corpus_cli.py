@@ -24,6 +24,8 @@ TREES = sorted(p for p in (HERE / "tree").iterdir() if p.name not in NEEDS_WORLD
         "xml__utf16_declared_utf8.xml",
     }  # interop gaps, see test_corpus.py
 )
+SEMANTIC = sorted((HERE / "semantic").iterdir())
+UNSAFE = sorted((HERE / "unsafe").iterdir())
 SCENES = sorted((HERE / "scene").iterdir())
 GOOD_TREE = Path(__file__).resolve().parents[2] / "src/motiontree/tasks/piston/insert.yaml"
 
@@ -49,3 +51,25 @@ def test_check_refuses_each_malformed_world_file(
     path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     _check(["check", "--world", str(path), str(GOOD_TREE)], path, capsys)
+
+
+@pytest.mark.parametrize("path", SEMANTIC, ids=lambda p: p.name)
+def test_check_refuses_each_bad_value_with_its_line(
+    path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # issue 14: a bad value of the piston's tree is invalid (exit 2), at a line >= 1
+    status = main(["check", str(path)])
+    text = capsys.readouterr().err
+    assert status == 2, text
+    assert f"{path}:" in text and f"{path}:0:" not in text
+    assert "Traceback" not in text
+
+
+@pytest.mark.parametrize("path", UNSAFE, ids=lambda p: p.name)
+def test_check_says_where_the_value_behind_an_unsafe_verdict_is(
+    path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    status = main(["check", str(path)])
+    out = capsys.readouterr().out
+    assert status == 1, out
+    assert "UNSAFE" in out and f" at {path}:" in out
