@@ -15,14 +15,7 @@ HERE = Path(__file__).resolve().parent
 # --world the CLI cannot know (test_corpus.py loads it with the example world)
 NEEDS_WORLD = {"unknown__default_object.yaml"}
 TREES = sorted(p for p in (HERE / "tree").iterdir() if p.name not in NEEDS_WORLD) + sorted(
-    p
-    for p in (HERE / "xml").iterdir()
-    if p.name
-    not in {
-        "xml__deep_nesting.xml",
-        "xml__invalid_utf8.xml",
-        "xml__utf16_declared_utf8.xml",
-    }  # interop gaps, see test_corpus.py
+    (HERE / "xml").iterdir()
 )
 SEMANTIC = sorted((HERE / "semantic").iterdir())
 UNSAFE = sorted((HERE / "unsafe").iterdir())
