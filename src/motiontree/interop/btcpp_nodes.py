@@ -163,6 +163,7 @@ class NodeMapper(PortReader, ABC):
                 and pname not in keys
             ):
                 raise self.err(el, f"missing required port {pname!r} ({spec.type})", path, pname)
+        self.validate(cls, specs, values, remap, el, path)
         conds = self.conditions(el, path, keys | set(specs))
         try:
             return cls(
@@ -170,3 +171,32 @@ class NodeMapper(PortReader, ABC):
             )
         except Exception as e:
             raise self.err(el, f"{tag}: {e}", path) from None
+
+    def validate(
+        self,
+        cls: type[Primitive],
+        specs: dict[str, ParamSpec],
+        values: dict[str, Any],
+        remap: dict[str, str],
+        el: Elem,
+        path: str,
+    ) -> None:
+        """The primitive's own check of its values (``validate_params``, as the YAML loader
+        runs it): parameter validity is a load error in XML too (``duration_s="-5"``,
+        ``v_max`` 0). A port bound to the blackboard is checked when ticked."""
+        hook = getattr(cls, "validate_params", None)
+        if hook is None:
+            return
+        probe = {
+            k: None
+            if (k in remap or (k not in values and k in el.attrs))
+            else values.get(k, s.default)
+            for k, s in specs.items()
+        }
+        try:
+            problems = list(hook(probe) or ())
+        except Exception as e:  # the hook itself failed: report, never crash the importer
+            raise self.err(el, f"validate_params raised {type(e).__name__}: {e}", path) from None
+        if problems:
+            fld, reason = problems[0]
+            raise self.err(el, reason, path, str(fld))
