@@ -659,6 +659,29 @@ def xml_cases() -> Iterator[Case]:
     }
     for case, (body, node, fld, reason) in cases.items():
         yield f"btcpp14__{case}", doc(body), Expect(body.strip()[:20], node, fld, reason)
+    # parameter validity is a load error in XML too: the primitives' own checks
+    validity = {
+        "wait_negative": (
+            '      <Wait duration_s="-5"/>\n',
+            "Insert/Wait",
+            "duration_s",
+            "must be >= 0 s",
+        ),
+        "config_motion_zero_vmax": (
+            '      <ConfigMotion fields=\'json:{"k_3": 0.0, "v_max": 0}\'/>\n',
+            "Insert/ConfigMotion",
+            "fields.v_max",
+            "must be > 0, got 0.0",
+        ),
+        "config_motion_nan": (
+            "      <ConfigMotion fields='json:{\"k_3\": NaN}'/>\n",
+            "Insert/ConfigMotion",
+            "fields",
+            "non-finite number nan",
+        ),
+    }
+    for case, (body, node, fld, reason) in validity.items():
+        yield f"btcpp14__{case}", doc(body), Expect(body.strip()[:16], node, fld, reason)
     decl = '\'json:{"align_step_m": {"type": "float", "default": NaN}}\''
     yield (
         "btcpp14__declaration_default_nan",

@@ -35,6 +35,18 @@ TIME_LIMIT_S = 5.0
 PEAK_LIMIT_MB = 64.0
 
 Loader = Callable[[Path], Any]
+
+
+def _xml_registry() -> Any:
+    """The tree examples' primitives and the standard skills (ConfigMotion, Wait, ...)."""
+    reg = example_registry()
+    std = standard_registry()
+    for name in std:
+        if name not in reg:
+            reg.register(std.get(name), name=name)
+    return reg
+
+
 LOADERS: dict[str, tuple[Loader, type[Exception]]] = {
     "tree": (
         lambda p: load_tree(p, example_registry(), world=example_world()),
@@ -44,7 +56,7 @@ LOADERS: dict[str, tuple[Loader, type[Exception]]] = {
     "ontology": (load_ontology, TurtleFormatError),
     "motion": (load_motion_file, MotionConfigError),
     "xml": (
-        lambda p: load_btcpp(p, example_registry(), world=example_world()),
+        lambda p: load_btcpp(p, _xml_registry(), world=example_world()),
         TreeDefinitionError,
     ),
     # issue 14: the piston's Insert tree and task file, each with one bad value
