@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -266,6 +267,7 @@ def _run_and_kill(path: Path, *args: str, wait_for: str) -> tuple[float, str]:
     return killed_at, line.strip()
 
 
+@pytest.mark.slow
 def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) -> None:
     path = tmp_path / "killed.mcap"
     killed_at, _ = _run_and_kill(path, "1.2", wait_for="steady")
@@ -281,6 +283,7 @@ def test_real_sigkill_leaves_everything_older_than_one_second(tmp_path: Path) ->
     assert [s.t_s for s in recording.samples] == [k * 0.001 for k in range(len(walls))]
 
 
+@pytest.mark.slow
 def test_real_sigkill_after_a_stall_keeps_everything(tmp_path: Path) -> None:
     # The tree stalls 0.7 s (> flush interval + thread period) before the kill: the
     # background thread alone must have made every sample durable.
@@ -291,3 +294,18 @@ def test_real_sigkill_after_a_stall_keeps_everything(tmp_path: Path) -> None:
     assert written > 0
     assert len(recording.samples) == written
     assert recording.partial_samples == 0
+
+
+def test_the_signals_the_tree_read_are_recorded_even_when_infinite(tmp_path: Path) -> None:
+    """A broken sensor's signal reads inf (docs/tasks.md, "Signals"): it is recorded as
+    JSON's tagged "Infinity" and read back as inf."""
+    path = tmp_path / "run.mcap"
+    sigs = [
+        {"ft_sensor": {"ForceZMean": 14.6, "WrenchNorm": 15.25}},
+        {"ft_sensor": {"ForceZMean": math.inf, "WrenchNorm": math.inf}},
+    ]
+    with McapRecorder(path) as rec:
+        for i, sig in enumerate(sigs):
+            rec.write(TickSample(t_s=0.05 * i, signals=sig))
+    back = read_recording(path).samples
+    assert [dict(s.signals) for s in back] == sigs

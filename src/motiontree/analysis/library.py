@@ -1,9 +1,9 @@
 """Resolving the primitive libraries and world model the CLI tools load tree files with.
 
 ``--library MODULE[:ATTR]`` names a :class:`~motiontree.tree.Registry`, or a function
-returning one (default attribute: ``registry``). Without ``--library`` the tools try the
-built-in libraries in :data:`DEFAULT_LIBRARIES` in order and use the first one under which
-the file validates (so both the piston tree and the documented example load).
+returning one (default attribute: ``registry``). Without ``--library`` the tools use the
+libraries in :data:`DEFAULT_LIBRARIES` (the standard skill library) in order and take the
+first one under which the file validates.
 """
 
 from __future__ import annotations
@@ -16,10 +16,7 @@ from typing import Any
 from motiontree.analysis.errors import LibraryError
 from motiontree.tree import Registry, Tree, TreeDefinitionError, TreeValidationError, load_tree
 
-DEFAULT_LIBRARIES: tuple[str, ...] = (
-    "motiontree.skills:standard_registry",
-    "motiontree.tree.examples:example_registry",
-)
+DEFAULT_LIBRARIES: tuple[str, ...] = ("motiontree.skills:standard_registry",)
 
 
 def registry_from(spec: str) -> Registry:
@@ -54,13 +51,10 @@ def merge(registries: Sequence[Registry]) -> Registry:
 
 
 def world_from(spec: str | None) -> Any:
-    """``None``/``"none"`` (no world), ``"piston"`` (the paper's scene) or a Turtle file."""
+    """``None``/``"none"`` (no world) or a Turtle scene file (a task's world is resolved
+    above this layer, by the commands)."""
     if spec is None or spec == "none":
         return None
-    if spec == "piston":
-        from motiontree.world import build_piston_world
-
-        return build_piston_world()
     path = Path(spec)
     if path.suffix in (".ttl", ".turtle"):
         from motiontree.world.turtle import load_scene
@@ -69,7 +63,7 @@ def world_from(spec: str | None) -> Any:
             return load_scene(path)
         except Exception as e:
             raise LibraryError(f"--world {spec}: {e}") from None
-    raise LibraryError(f"--world {spec}: expected 'none', 'piston' or a .ttl scene file")
+    raise LibraryError(f"--world {spec}: expected 'none' or a .ttl scene file")
 
 
 def _count(e: TreeDefinitionError) -> int:

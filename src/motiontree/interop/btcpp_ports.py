@@ -74,7 +74,7 @@ class PortReader:
         out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
         if not any(f"_mt_{f}" in el.attrs for f in out):
             return out  # most elements: no import, no parsing (100,000-leaf imports)
-        from motiontree.world.conditions import condition_from_spec
+        from motiontree.world.condition_spec import condition_from_spec
 
         for f in out:
             attr = f"_mt_{f}"

@@ -544,7 +544,8 @@ def parse_task(text: str, *, file: Path) -> Task:
     task = _build(doc, r, file)  # type: ignore[arg-type]  # a LocDict from load_yaml
     if r.errors:
         raise r.errors[0] if len(r.errors) == 1 else TaskFileError.many(r.errors)
-    assert task is not None
+    if task is None:  # no errors means a task was built
+        raise TaskFileError("the task file gave no task", file=str(file))
     return task
 
 
@@ -1243,7 +1244,7 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
 def _check_conditions(v: Any, line: int, fld: str, r: _Reader) -> None:
     """The judge's conditions parse (refused when loaded, at their line, not when the run
     is built): ``$name`` / ``-$name`` stand for task values resolved later."""
-    from motiontree.world.conditions import condition_from_spec
+    from motiontree.world.condition_spec import condition_from_spec
     from motiontree.world.errors import ConditionSpecError
 
     if v is None:

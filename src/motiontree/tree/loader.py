@@ -83,7 +83,7 @@ def load_tree(
 
     ``params`` overrides the defaults of tree-level params (checked like the file's own
     values). ``conditions`` provides ``condition_from_spec`` and ``validate_condition``
-    (default: :mod:`motiontree.world.conditions`). A file that expands (skills naming
+    (default: :mod:`motiontree.world.condition_spec`). A file that expands (skills naming
     skills) to more than ``max_nodes`` nodes is refused before it is built.
     """
     p = Path(path)
@@ -209,7 +209,8 @@ def _build_tree(
         ) from None
     if b.errors:
         raise b.errors[0] if len(b.errors) == 1 else TreeValidationError(b.errors)
-    assert root is not None  # no errors means a root was built
+    if root is None:  # no errors means a root was built
+        raise TreeDefinitionError("the tree file gave no root", file=file)
     try:
         tree = Tree(root, world=world, params=b.tree_params, file=file)
     except BlackboardTypeError as e:
@@ -221,9 +222,9 @@ def _build_tree(
 
 
 def _default_conditions() -> ModuleType:
-    from motiontree.world import conditions
+    from motiontree.world import condition_spec
 
-    return conditions
+    return condition_spec
 
 
 # --------------------------------------------------------------------------- helpers
