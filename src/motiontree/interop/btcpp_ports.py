@@ -15,6 +15,9 @@ from motiontree.interop.xml import Elem
 from motiontree.tree import ParamSpec, Registry
 
 
+_COND_ATTRS = frozenset({"_mt_pre", "_mt_post", "_mt_hold"})
+
+
 class PortReader:
     """The importer's state (file, registry, the document's trees) and attribute reading."""
 
@@ -72,7 +75,7 @@ class PortReader:
 
     def conditions(self, el: Elem, path: str, visible: set[str]) -> dict[str, list[Any]]:
         out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
-        if not any(f"_mt_{f}" in el.attrs for f in out):
+        if _COND_ATTRS.isdisjoint(el.attrs):
             return out  # most elements: no import, no parsing (100,000-leaf imports)
         from motiontree.world.condition_spec import condition_from_spec
 

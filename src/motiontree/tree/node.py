@@ -239,15 +239,14 @@ class Node:
         cls = type(self)
         self._calls_start = not getattr(cls._start, "noop", False)
         self._calls_end = not getattr(cls._end, "noop", False)
-        inst = getattr(self, "__dict__", None)  # primitives have one; compound nodes do not
-        if inst is not None:
+        if cls.__dictoffset__:  # primitives have an instance dict; compound nodes do not
             plain = not (
                 self._links or self._templates or self._writes or self.pre or self.hold
             ) and not (self.post or self._out)
             if plain:
-                inst["tick"] = self._tick_plain
-            else:
-                inst.pop("tick", None)
+                self.__dict__["tick"] = self._tick_plain
+            elif "tick" in self.__dict__:  # bound again after it changed
+                del self.__dict__["tick"]
 
     # ----------------------------------------------------------------- tick
     def tick(self, ctx: TickContext) -> Status:
