@@ -14,7 +14,6 @@ from motiontree.interop.values import NonFiniteJsonError, json_value
 from motiontree.interop.xml import Elem
 from motiontree.tree import ParamSpec, Registry
 
-
 _COND_ATTRS = frozenset({"_mt_pre", "_mt_post", "_mt_hold"})
 
 
