@@ -5,14 +5,16 @@ the check that every other attribute is a known port; each problem is an
 
 from __future__ import annotations
 
-import json
 import warnings
 from typing import Any
 
 from motiontree.interop.btcpp_ids import IGNORED, MT_ATTRS, SCRIPT_ATTRS
 from motiontree.interop.errors import InteropError, InteropWarning
+from motiontree.interop.values import NonFiniteJsonError, json_value
 from motiontree.interop.xml import Elem
 from motiontree.tree import ParamSpec, Registry
+
+_COND_ATTRS = frozenset({"_mt_pre", "_mt_post", "_mt_hold"})
 
 
 class PortReader:
@@ -39,9 +41,11 @@ class PortReader:
         if not text.startswith("json:"):
             raise self.err(el, "expected a 'json:' value", path, name)
         try:
-            return json.loads(text[5:])
-        except json.JSONDecodeError as e:
-            raise self.err(el, f"bad json: {e.msg}", path, name) from None
+            return json_value(text[5:])
+        except NonFiniteJsonError as e:
+            raise self.err(el, str(e), path, f"{name}{e.where}") from None
+        except ValueError as e:
+            raise self.err(el, str(e), path, name) from None
 
     def specs(self, el: Elem, path: str) -> list[ParamSpec]:
         if "_mt_params" not in el.attrs:
@@ -69,9 +73,11 @@ class PortReader:
         return out
 
     def conditions(self, el: Elem, path: str, visible: set[str]) -> dict[str, list[Any]]:
+        out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
+        if _COND_ATTRS.isdisjoint(el.attrs):
+            return out  # most elements: no import, no parsing (100,000-leaf imports)
         from motiontree.world.condition_spec import condition_from_spec
 
-        out: dict[str, list[Any]] = {"pre": [], "post": [], "hold": []}
         for f in out:
             attr = f"_mt_{f}"
             if attr not in el.attrs:

@@ -31,7 +31,7 @@ from typing import Any
 import yaml
 
 from motiontree._errors import TransportableError
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, load_yaml
+from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, bad_numbers, load_yaml
 
 MAX_TASK_FILE_BYTES = 1024 * 1024
 REF = re.compile(r"^-?\$([A-Za-z_][A-Za-z0-9_]*)$")
@@ -68,7 +68,8 @@ class TaskFileError(TransportableError, ValueError):
         return [self, *self.others]
 
     def one_line(self) -> str:
-        return f"{self.file}:{self.line}: field {self.field or '-'}: {self.reason}"
+        where = f"{self.file}:{self.line}" if self.line else self.file  # <command line>
+        return f"{where}: field {self.field or '-'}: {self.reason}"
 
     @classmethod
     def many(cls, errors: Sequence[TaskFileError]) -> TaskFileError:
@@ -93,6 +94,8 @@ class ParamDecl:
     maximum: float | None = None
     nullable: bool = False
     """``null`` is a value (e.g. a direction drawn from the seed when not given)."""
+    line: int = 0
+    """Its line in the task file (a value given per run is refused there)."""
 
     def check(self, value: Any) -> str | None:
         """Why ``value`` is no value of this param (None: it is)."""
@@ -108,7 +111,7 @@ class ParamDecl:
             except OverflowError:
                 finite = False
             if not finite:
-                return f"must be finite, got {value!r}"
+                return f"non-finite number {value!r} (NaN and inf are not allowed)"
             if self.minimum is not None and value < self.minimum:
                 return f"must be >= {self.minimum:g}, got {value!r}"
             if self.maximum is not None and value > self.maximum:
@@ -522,7 +525,7 @@ def parse_task(text: str, *, file: Path) -> Task:
     """:func:`load_task` for text in memory (``file`` locates relative paths and errors)."""
     f = str(file)
     try:
-        doc = load_yaml(text)
+        doc = load_yaml(text, bad_numbers="keep")
     except DuplicateKeyError as e:
         raise TaskFileError(str(e), file=f, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
@@ -531,6 +534,9 @@ def parse_task(text: str, *, file: Path) -> Task:
         raise TaskFileError(
             f"YAML syntax: {getattr(e, 'problem', None) or e}", file=f, line=line
         ) from None
+    bad = [TaskFileError(b.message(), file=f, line=b.line, field=w) for w, b in bad_numbers(doc)]
+    if bad:  # NaN / inf / overlong numbers, named by their place in the file
+        raise bad[0] if len(bad) == 1 else TaskFileError.many(bad)
     if not isinstance(doc, dict):
         raise TaskFileError("a task file is a mapping (task:, tree:, scene:, ...)", file=f, line=1)
     r = _Reader(f)
@@ -615,6 +621,7 @@ def _params(doc: LocDict, r: _Reader) -> dict[str, ParamDecl]:
             r.num(d, "min", fld, refs=False),
             r.num(d, "max", fld, refs=False),
             r.flag(d, "nullable", fld, False),
+            ln,
         )
         bad = decl.check(decl.default)
         if bad:
@@ -1216,6 +1223,11 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
                 _line(sec, "error"),
                 "judge.error",
             )
+    for key in ("success", "failure"):
+        _check_conditions(sec.get(key), _line(sec, key), f"judge.{key}", r)
+    for i, m in enumerate(mlist):
+        if isinstance(m, dict) and "when" in m:
+            _check_conditions(m["when"], _line(m, "when"), f"judge.modes[{i}].when", r)
     return JudgeDecl(
         points,
         contacts,
@@ -1227,6 +1239,35 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
         tuple(modes),
         err,
     )
+
+
+def _check_conditions(v: Any, line: int, fld: str, r: _Reader) -> None:
+    """The judge's conditions parse (refused when loaded, at their line, not when the run
+    is built): ``$name`` / ``-$name`` stand for task values resolved later."""
+    from motiontree.world.condition_spec import condition_from_spec
+    from motiontree.world.errors import ConditionSpecError
+
+    if v is None:
+        return
+    specs = v if isinstance(v, list) else [v]
+    for i, spec in enumerate(specs):
+        ln = v.line_of(i) if isinstance(v, LocList) else line
+        try:
+            condition_from_spec(_refs_as_params(plain(spec)))
+        except ConditionSpecError as e:
+            where = str(getattr(e, "path", "") or "")
+            sep = "." if where and not where.startswith("[") else ""
+            r.err(str(getattr(e, "reason", e)), ln, f"{fld}[{i}]{sep}{where}")
+
+
+def _refs_as_params(v: Any) -> Any:
+    if isinstance(v, dict):
+        return {k: _refs_as_params(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_refs_as_params(x) for x in v]
+    if isinstance(v, str) and REF.match(v):
+        return v.lstrip("-")
+    return v
 
 
 def _conds(v: Any) -> tuple[Any, ...]:

@@ -19,9 +19,11 @@ Example::
 
 from __future__ import annotations
 
+import gc
 import math
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -30,16 +32,28 @@ from typing import Any
 import yaml
 
 from motiontree.tree.errors import BlackboardTypeError, TreeDefinitionError, TreeValidationError
+from motiontree.tree.expansion import MAX_TREE_NODES, ExpansionError, check_expansion
 from motiontree.tree.node import Node, Ref, find_refs
-from motiontree.tree.params import ParamSpec
+from motiontree.tree.params import ParamSpec, make_checker
 from motiontree.tree.processor import Processor
 from motiontree.tree.registry import Registry
 from motiontree.tree.skill import Procedure, Skill
 from motiontree.tree.tree import Tree
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, line_of, load_yaml
+from motiontree.tree.yaml_marks import (
+    DuplicateKeyError,
+    LocDict,
+    LocList,
+    bad_numbers,
+    line_of,
+    load_yaml,
+)
 
 MAX_TREE_FILE_BYTES = 16 * 1024 * 1024
 """Tree files above this size are refused before reading (a 10 000-node tree is ~0.5 MB)."""
+MAX_TREE_DEPTH = 128
+"""Nodes nested deeper than this are refused at the line of the first one too deep: the
+builder recurses a few frames per level (Python's default limit is 1000 frames), and no
+real tree comes near it."""
 
 TOP_KEYS = frozenset({"params", "skills", "tree"})
 COND_FIELDS = ("pre", "post", "hold")
@@ -63,17 +77,25 @@ def load_tree(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Load and validate a YAML tree file; the tree is bound to ``world`` for its conditions.
 
     ``params`` overrides the defaults of tree-level params (checked like the file's own
     values). ``conditions`` provides ``condition_from_spec`` and ``validate_condition``
-    (default: :mod:`motiontree.world.condition_spec`).
+    (default: :mod:`motiontree.world.condition_spec`). A file that expands (skills naming
+    skills) to more than ``max_nodes`` nodes is refused before it is built.
     """
     p = Path(path)
     text = read_tree_file(p)
     return load_tree_text(
-        text, registry, file=str(p), world=world, conditions=conditions, params=params
+        text,
+        registry,
+        file=str(p),
+        world=world,
+        conditions=conditions,
+        params=params,
+        max_nodes=max_nodes,
     )
 
 
@@ -96,8 +118,14 @@ def read_tree_file(p: Path) -> str:
 
 def parse_tree_text(text: str, *, file: str = "<string>") -> Any:
     """The YAML document of a tree file (line numbers kept), or a located error."""
+    if len(text) > MAX_TREE_FILE_BYTES:  # text handed in directly: the file cap, too
+        raise TreeDefinitionError(
+            f"tree text is more than {MAX_TREE_FILE_BYTES} characters", file=file
+        )
     try:
-        return load_yaml(text)
+        # NaN / inf / overlong integers are kept (BadNumber) so that the builder reports
+        # them at their node and field; TreeBuilder refuses every one
+        return load_yaml(text, bad_numbers="keep")
     except DuplicateKeyError as e:
         raise TreeDefinitionError(str(e), file=file, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
@@ -115,10 +143,20 @@ def load_tree_text(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Like :func:`load_tree` for YAML text already in memory."""
-    doc = parse_tree_text(text, file=file)
-    return build_tree(doc, registry, file=file, world=world, conditions=conditions, params=params)
+    with paused_gc():  # the YAML document is all kept until the tree is built
+        doc = parse_tree_text(text, file=file)
+    return build_tree(
+        doc,
+        registry,
+        file=file,
+        world=world,
+        conditions=conditions,
+        params=params,
+        max_nodes=max_nodes,
+    )
 
 
 def build_tree(
@@ -129,9 +167,38 @@ def build_tree(
     world: Any = None,
     conditions: ModuleType | Any = None,
     params: Mapping[str, Any] | None = None,
+    max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Build a tree from an already parsed document (a mapping with ``skills``/``tree``)."""
-    b = TreeBuilder(file, registry, world, conditions or _default_conditions(), params)
+    with paused_gc():
+        return _build_tree(doc, registry, file, world, conditions, params, max_nodes)
+
+
+@contextmanager
+def paused_gc() -> Iterator[None]:
+    """No cyclic garbage collection while a loader builds a tree: every object it makes
+    lives on in the tree, yet each gen-2 pass walks all of them again — ~45 % of a 100,000-
+    leaf BT.CPP import (benchmarks/loaders.py). Collection resumes (if it was on) after."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _build_tree(
+    doc: Any,
+    registry: Registry,
+    file: str,
+    world: Any,
+    conditions: ModuleType | Any,
+    params: Mapping[str, Any] | None,
+    max_nodes: int,
+) -> Tree:
+    cond = conditions or _default_conditions()
+    b = TreeBuilder(file, registry, world, cond, params, max_nodes)
     try:
         root = b.build(doc)
     except RecursionError:  # the builder recurses once per nesting level
@@ -145,9 +212,13 @@ def build_tree(
     if root is None:  # no errors means a root was built
         raise TreeDefinitionError("the tree file gave no root", file=file)
     try:
-        return Tree(root, world=world, params=b.tree_params, file=file)
+        tree = Tree(root, world=world, params=b.tree_params, file=file)
     except BlackboardTypeError as e:
         raise TreeDefinitionError(str(e), file=file, node_path=e.skill, field=e.param) from None
+    tree.locations = {n.path: b.locations[id(n)] for n in tree.nodes() if id(n) in b.locations}
+    if b.tree_lines:
+        tree.locations["<tree>"] = b.tree_lines
+    return tree
 
 
 def _default_conditions() -> ModuleType:
@@ -291,6 +362,7 @@ class TreeBuilder:
         world: Any,
         cond: Any,
         overrides: Mapping[str, Any] | None = None,
+        max_nodes: int = MAX_TREE_NODES,
     ) -> None:
         self.file = file
         self.registry = registry
@@ -305,16 +377,47 @@ class TreeBuilder:
         self.by_type: dict[str, list[str]] = {}
         self.key_types: dict[str, tuple[str, str]] = {}
         self.used: set[str] = set()
+        self.depth = 0
+        self.max_nodes = max_nodes
+        self.built = 0  # nodes made so far (the net under check_expansion)
+        self._bad_seen: set[int] = set()
+        self._bad_in_doc = True  # until build() has looked
+        #: id(ParamSpec) -> (declaring node path, its declaration from YAML, line, overridden)
+        self.decl_at: dict[int, tuple[str, Any, int, bool]] = {}
+        #: id(node) -> {"<node>": its line, "params.fields.k_3": the line of that value, ...}
+        self.locations: dict[int, dict[str, int]] = {}
+        #: the tree-level declarations' lines: {"params.base.default.v_max": 26, ...}
+        self.tree_lines: dict[str, int] = {}
 
     def err(self, reason: str, *, line: int = 0, path: str = "", field: str = "") -> None:
         self.errors.append(
             TreeDefinitionError(reason, file=self.file, line=line, node_path=path, field=field)
         )
 
+    def bad_value(self, value: Any, path: str, fld: str) -> bool:
+        """Report every NaN / inf / overlong number (:class:`BadNumber`) inside ``value``,
+        given for field ``fld`` of node ``path``, at its own line; True if there was one."""
+        if not self._bad_in_doc:
+            return False  # the common case: one walk of the document found none
+        found = False
+        for where, bad in bad_numbers(value, fld):
+            found = True
+            if id(bad) not in self._bad_seen:
+                self._bad_seen.add(id(bad))
+                self.err(bad.message(), line=bad.line, path=path, field=where)
+        return found
+
+    def claim(self, value: Any) -> None:
+        """Mark the NaN / inf numbers inside ``value`` reported: an error about the field
+        that holds them (an unknown key, an unknown param) already refuses them."""
+        if self._bad_in_doc:
+            self._bad_seen.update(id(b) for _, b in bad_numbers(value))
+
     def check_keys(self, spec: Spec, allowed: Iterable[str], path: str) -> None:
         allowed = frozenset(allowed)
         for k in spec:
             if k not in allowed:
+                self.claim(spec[k])
                 self.err(
                     f"unknown key; expected one of {sorted(allowed)}",
                     line=key_line(spec, k),
@@ -327,12 +430,32 @@ class TreeBuilder:
         if not isinstance(doc, dict):
             self.err("a tree file is a mapping with 'skills' and 'tree'", line=line_of(doc, 1))
             return None
+        bad_in_doc = list(bad_numbers(doc))
+        self._bad_in_doc = bool(bad_in_doc)
         skills = self._declarations(doc)
         if "tree" not in doc:
             self.err("missing 'tree' (the root node)", line=line_of(doc, 1), field="tree")
             return None
+        try:
+            check_expansion(doc["tree"], self.defs, self.by_type, self.max_nodes)
+        except ExpansionError as e:
+            self.err(
+                f"{e.where} expands to more than {self.max_nodes} nodes: skills naming "
+                "skills many times each grow exponentially (load_tree's max_nodes raises "
+                "the limit)",
+                line=self.def_lines.get(e.skill or "") or line_of(e.spec, key_line(doc, "tree")),
+                path=f"skills/{e.skill}" if e.skill else "",
+                field="children",
+            )
+            return None
         root = self.node(doc["tree"], "", (), Scope(self.tree_params), key_line(doc, "tree"))
         self._check_unused(skills)
+        # the net under bad_value: a NaN where no field reads it (an unknown key, say) is
+        # still an error, located by its place in the document
+        for where, bad in bad_in_doc:
+            if id(bad) not in self._bad_seen:
+                self._bad_seen.add(id(bad))
+                self.err(bad.message(), line=bad.line, field=where)
         return root
 
     def _declarations(self, doc: dict[str, Any]) -> dict[Any, Any]:
@@ -343,6 +466,8 @@ class TreeBuilder:
             for spec in self._param_decls(doc["params"], "<tree>", key_line(doc, "params")):
                 self.tree_params[spec.name] = spec
                 self.key_types[spec.name] = (spec.type, "<tree>")
+                _, decl, line, _ = self.decl_at[id(spec)]
+                _field_lines(self.tree_lines, f"params.{spec.name}", decl, line)
         self._apply_overrides(doc)
         skills = doc.get("skills") or {}
         if not isinstance(skills, dict):
@@ -384,17 +509,17 @@ class TreeBuilder:
                 self.err(
                     f"unknown tree param {name!r}; declared: {sorted(self.tree_params)}",
                     line=line,
+                    path="<tree>",
                     field=f"params.{name}",
                 )
                 continue
             if not spec.check(value):
-                self.err(
-                    f"override: expected {spec.type}, got {type(value).__name__} {value!r}",
-                    line=line,
-                    field=f"params.{name}",
-                )
+                fld, why = _misfit(spec, value)
+                self.err(f"override: {why}", line=line, path="<tree>", field=f"params.{name}{fld}")
                 continue
-            self.tree_params[name] = _replace_default(spec, value)
+            self.tree_params[name] = new = _replace_default(spec, value)
+            if id(spec) in self.decl_at:
+                self.decl_at[id(new)] = (*self.decl_at[id(spec)][:3], True)
 
     def _collect_def(self, name: str, d: Any, line: int) -> None:
         path = f"skills/{name}"
@@ -457,6 +582,8 @@ class TreeBuilder:
                     "a param declaration is a type name or a mapping", line=ln, path=path, field=fld
                 )
                 continue
+            if self.bad_value(decl, path, fld):
+                continue
             bad = set(decl) - PARAM_DECL_KEYS
             if bad:
                 self.err(
@@ -466,16 +593,16 @@ class TreeBuilder:
                     field=fld,
                 )
             try:
-                out.append(
-                    ParamSpec(
-                        str(name),
-                        str(decl.get("type", "any")),
-                        default=plain(decl.get("default")),
-                        required=bool(decl.get("required", False)),
-                        description=str(decl.get("description", "")),
-                        object_class=decl.get("class"),
-                    )
+                spec = ParamSpec(
+                    str(name),
+                    str(decl.get("type", "any")),
+                    default=plain(decl.get("default")),
+                    required=bool(decl.get("required", False)),
+                    description=str(decl.get("description", "")),
+                    object_class=decl.get("class"),
                 )
+                out.append(spec)
+                self.decl_at[id(spec)] = (path, decl, ln, False)
             except ValueError as e:
                 self.err(str(e), line=key_line(decl, "default") or ln, path=path, field=fld)
         return out
@@ -501,6 +628,34 @@ class TreeBuilder:
         self, spec: Any, prefix: str, stack: tuple[str, ...], scope: Scope, line: int
     ) -> Node | None:
         """Build the node ``spec`` (a skill name or a mapping) under path ``prefix``."""
+        self.built += 1
+        if self.built > self.max_nodes:  # several definitions each within the budget
+            if self.built == self.max_nodes + 1:
+                self.err(
+                    f"the file builds more than {self.max_nodes} nodes (load_tree's max_nodes)",
+                    line=line_of(spec, line),
+                    path=prefix or "<root>",
+                )
+            return None
+        if self.depth >= MAX_TREE_DEPTH:
+            parts = prefix.split("/")
+            short = "/".join([*parts[:2], "...", *parts[-2:]]) if len(parts) > 6 else prefix
+            self.err(
+                f"nodes nested deeper than {MAX_TREE_DEPTH} levels",
+                line=line_of(spec, line),
+                path=short or "<root>",
+            )
+            self.claim(spec)
+            return None
+        self.depth += 1
+        try:
+            return self._node(spec, prefix, stack, scope, line)
+        finally:
+            self.depth -= 1
+
+    def _node(
+        self, spec: Any, prefix: str, stack: tuple[str, ...], scope: Scope, line: int
+    ) -> Node | None:
         if isinstance(spec, str):
             spec = as_loc({"skill": spec}, line)
         if not isinstance(spec, dict):
@@ -520,6 +675,8 @@ class TreeBuilder:
         label = spec.get(form)
         given = spec.get("name")
         here = f"{prefix}/{label}" if prefix else str(label)
+        if self.bad_value(label, prefix or "<root>", form) or self.bad_value(given, here, "name"):
+            return None
         if given is not None and not (isinstance(given, str) and given):
             self.err(
                 f"a node name is a non-empty string, got {type(given).__name__} {given!r}",
@@ -612,8 +769,8 @@ class TreeBuilder:
             return None
         cls = self.registry.get(impl)
         specs = {s.name: s for s in cls.params}
-        remap = self._remap(specs, d, path) if d is not spec else {}
-        remap.update(self._remap(specs, spec, path))
+        remap = self._remap(specs, d, path, scope) if d is not spec else {}
+        remap.update(self._remap(specs, spec, path, scope))
         values: dict[str, Any] = {}
         seen: set[str] = set()
         raws: dict[str, tuple[Any, int]] = {}  # param -> (its value from YAML, its line)
@@ -627,7 +784,7 @@ class TreeBuilder:
         self._validate_hook(cls, specs, values, raws, remap, path, line, scope)
         conds = self._conds([d, spec] if d is not spec else [d], specs, values, path, scope)
         try:
-            return cls(
+            node = cls(
                 str(spec.get("name") or label),
                 params=values,
                 remap=remap,
@@ -639,6 +796,10 @@ class TreeBuilder:
         except Exception as e:  # a user primitive's constructor rejected its arguments
             self.err(f"{impl}: {e}", line=line, path=path)
             return None
+        where = self.locations[id(node)] = {"<node>": line}
+        for k, (raw, ln) in raws.items():
+            _field_lines(where, f"params.{k}", raw, ln)
+        return node
 
     def _validate_hook(
         self,
@@ -658,9 +819,12 @@ class TreeBuilder:
         if hook is None:
             return
         probe = {k: _probe(v, scope) for k, v in values.items()}
+        bound_to: dict[str, ParamSpec] = {}  # param -> the declaration whose default it reads
         for k, s in specs.items():
             bound = scope.specs.get(remap.get(k, k)) if k not in values else None
             probe.setdefault(k, bound.default if bound is not None else s.default)
+            if bound is not None:
+                bound_to[k] = bound
         try:
             problems = list(hook(probe) or ())
         except Exception as e:  # the hook itself failed: report, never crash the loader
@@ -668,6 +832,10 @@ class TreeBuilder:
             return
         for fld, reason in problems:
             top, _, rest = str(fld).partition(".")
+            decl = self.decl_at.get(id(bound_to[top])) if top in bound_to else None
+            if decl is not None:  # the value is the default of a declaration: blame it there
+                self._blame_declaration(bound_to[top], decl, rest, f"{reason} (read by {path})")
+                continue
             raw, ln = raws.get(top, (None, line))
             self.err(
                 reason,
@@ -675,6 +843,20 @@ class TreeBuilder:
                 path=path,
                 field=f"params.{fld}",
             )
+
+    def _blame_declaration(
+        self, spec: ParamSpec, decl: tuple[str, Any, int, bool], rest: str, reason: str
+    ) -> None:
+        """Report ``reason`` at the declaration of ``spec`` whose default (or the value the
+        caller gave for it, ``load_tree(params=...)`` / ``--param``) is wrong."""
+        owner, raw, line, overridden = decl
+        sub = f".{rest}" if rest else ""
+        if overridden:
+            reason += f"; the value is the one given for {spec.name!r} when loading"
+            self.err(reason, line=line, path=owner, field=f"params.{spec.name}{sub}")
+            return
+        ln = path_line(raw, f"default{sub}", line)
+        self.err(reason, line=ln, path=owner, field=f"params.{spec.name}.default{sub}")
 
     def _processor_class(self, d: Spec, form: str, path: str) -> type[Processor] | None:
         """The class named by ``d[form]`` (``processor`` or ``decorator``) or None, reported."""
@@ -724,8 +906,8 @@ class TreeBuilder:
         values: dict[str, Any] = {}
         seen: set[str] = set()
         if d is not spec:
-            remap = self._remap(specs, d, path)
-            remap.update(self._remap(specs, spec, path))
+            remap = self._remap(specs, d, path, scope)
+            remap.update(self._remap(specs, spec, path, scope))
             values = self._values(
                 specs, spec.get("params"), path, key_line(spec, "params"), scope, remap, seen
             )
@@ -737,7 +919,8 @@ class TreeBuilder:
             return None
         pname = cls.name
         if not children:
-            self.err(f"{pname} needs at least one child", line=line, path=path, field="children")
+            ln = key_line(d, "children") if "children" in d else line
+            self.err(f"{pname} needs at least one child", line=ln, path=path, field="children")
             return None
         made = self._processor(cls, d, path, scope, line)
         if made is None:
@@ -762,6 +945,7 @@ class TreeBuilder:
             skill_type=str(d.get("type", name)),
         )
         node.arg_values, node.arg_refs = literal, refs
+        self.locations[id(node)] = {"<node>": line, **{a: key_line(d, a) for a in literal}}
         return node
 
     def _processor(
@@ -864,6 +1048,7 @@ class TreeBuilder:
             skill_type=str(d["type"]) if "type" in d else label,
         )
         node.arg_values, node.arg_refs = literal, refs
+        self.locations[id(node)] = {"<node>": line, **{a: key_line(d, a) for a in literal}}
         return node
 
     def _processor_args(
@@ -884,6 +1069,8 @@ class TreeBuilder:
                 continue
             v: Any = d.get(a)
             ln = key_line(d, a)
+            if self.bad_value(v, path, a):
+                continue
             name = ref_name(v)
             if name is not None:
                 ref = scope.specs.get(name)
@@ -951,12 +1138,15 @@ class TreeBuilder:
             if seen is not None:
                 seen.add(str(name))  # given (even if refused): not also "missing"
             if spec is None:
+                self.claim(v)
                 self.err(
                     f"unknown param {name!r}; declared: {sorted(specs)}",
                     line=ln,
                     path=path,
                     field=fld,
                 )
+                continue
+            if self.bad_value(v, path, fld):
                 continue
             ref = ref_name(v)
             if ref is not None and spec.type != "condition":
@@ -967,6 +1157,7 @@ class TreeBuilder:
                 if cond is not None:
                     out[str(name)] = cond
                 continue
+            v_raw = v
             v = _with_refs(plain(v))
             refs = find_refs(v)
             for r in refs:
@@ -982,6 +1173,12 @@ class TreeBuilder:
                 out[str(name)] = v  # a reference without a default: checked when ticked
                 continue
             if not spec.check(probe):
+                entry = _bad_entry(spec, probe)
+                if entry is not None:  # name the entry of the mapping that does not fit
+                    key, why = entry
+                    eln = key_line(v_raw, key) if isinstance(v_raw, dict) else ln
+                    self.err(why, line=eln or ln, path=path, field=f"{fld}.{key}")
+                    continue
                 what = f"{type(probe).__name__} {probe!r}"
                 if isinstance(probe, float) and not math.isfinite(probe):
                     what = f"non-finite {probe!r}"
@@ -1026,7 +1223,11 @@ class TreeBuilder:
         else:
             remap[spec.name] = ref
 
-    def _remap(self, specs: Mapping[str, ParamSpec], spec: Spec, path: str) -> dict[str, str]:
+    def _remap(
+        self, specs: Mapping[str, ParamSpec], spec: Spec, path: str, scope: Scope
+    ) -> dict[str, str]:
+        """The ``remap`` of ``spec``: param -> blackboard key, each key declared in scope (a
+        tree param, a param of an enclosing compound skill or a key its remap names)."""
         given = spec.get("remap")
         if given is None:
             return {}
@@ -1041,6 +1242,8 @@ class TreeBuilder:
         out = {}
         for name, key in given.items():
             ln = key_line(given, name)
+            if self.bad_value(key, path, f"remap.{name}"):
+                continue
             if name not in specs:
                 self.err(
                     f"unknown param {name!r}; declared: {sorted(specs)}",
@@ -1051,6 +1254,14 @@ class TreeBuilder:
             elif not isinstance(key, str) or not key or not key.isidentifier():
                 self.err(
                     f"a blackboard key is an identifier, got {key!r}",
+                    line=ln,
+                    path=path,
+                    field=f"remap.{name}",
+                )
+            elif not scope.has(key):
+                self.err(
+                    f"remap target {key!r} is no declared blackboard key (declare it under "
+                    f"params:); in scope: {sorted(scope.specs)}",
                     line=ln,
                     path=path,
                     field=f"remap.{name}",
@@ -1125,6 +1336,8 @@ class TreeBuilder:
         scope: Scope,
     ) -> Any:
         """One condition spec, parsed and checked in scope (None: reported)."""
+        if self.bad_value(spec, path, fld):
+            return None
         visible = {**scope.specs, **specs}
         types = {n: (s.object_class or s.type) for n, s in visible.items()}
         defaults = {
@@ -1138,7 +1351,7 @@ class TreeBuilder:
             if unknown:
                 self.err(
                     f"condition names unknown param(s) {unknown}; declared: {sorted(types)}",
-                    line=line,
+                    line=_cond_line(spec, "", line, f"${unknown[0]}"),
                     path=path,
                     field=fld,
                 )
@@ -1147,9 +1360,80 @@ class TreeBuilder:
         except Exception as e:  # ConditionSpecError of the world package
             where = str(getattr(e, "path", "") or "")
             sep = "" if not where or where.startswith("[") else "."
-            self.err(getattr(e, "reason", str(e)), line=line, path=path, field=f"{fld}{sep}{where}")
+            self.err(
+                getattr(e, "reason", str(e)),
+                line=_cond_line(spec, where, line),
+                path=path,
+                field=f"{fld}{sep}{where}",
+            )
             return None
         return c
+
+
+def _cond_line(spec: Any, where: str, line: int, needle: str = "") -> int:
+    """The line of the condition an error is about: the list item its path starts with
+    (``[1].distance[4]``), or the item naming ``needle``; else the spec's own line."""
+    if isinstance(spec, LocList):
+        m = re.match(r"^\[(\d+)\]", where)
+        if m:
+            return spec.line_of(int(m.group(1)))
+        for i, item in enumerate(spec):
+            if needle and needle in repr(plain(item)):
+                return spec.line_of(i)
+    return line_of(spec, line) if isinstance(spec, dict) else line
+
+
+def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
+    """``out[prefix] = line`` and, for a mapping from YAML, the line of every key inside it
+    (``params.fields.k_3``): what ``motiontree check`` quotes for a field it judges."""
+    stack = [(prefix, raw, line)]
+    while stack:
+        where, v, ln = stack.pop()
+        out[where] = ln
+        if isinstance(v, dict):
+            stack.extend((f"{where}.{k}", x, key_line(v, k) or ln) for k, x in v.items())
+
+
+def _bad_entry(spec: ParamSpec, value: Any) -> tuple[str, str] | None:
+    """The first entry of a ``mapping`` value that does not fit one (a number, a string, a
+    bool or a list of numbers) and why, or None."""
+    if spec.type != "mapping" or not isinstance(value, dict):
+        return None
+    for k, x in value.items():
+        if not make_checker("mapping", finite=spec.finite)({k: x}):
+            shown = repr(x) if len(repr(x)) <= 60 else repr(x)[:40] + "..."
+            kind = "list" if isinstance(x, list) else "mapping" if isinstance(x, dict) else None
+            return str(k), (
+                "a mapping entry is a number, a string, a bool or a list of numbers; got "
+                f"{kind or type(x).__name__} {shown}"
+            )
+    return None
+
+
+def _misfit(spec: ParamSpec, value: Any) -> tuple[str, str]:
+    """Where inside ``value`` (``""`` or ``.v_max``) and why it does not fit ``spec``,
+    quoting it: a non-finite number is named so, and a word given for a number is "not a
+    number" (a ``--param x=ten``)."""
+    shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:40] + "..."
+    for where, x in _numbers(value):
+        if not _finite(x):
+            what = f"for {spec.type} " if not where else ""
+            return where, f"non-finite number {x!r} {what}(NaN and inf are not allowed)"
+    if spec.type in ("float", "int") and isinstance(value, str):
+        return "", f"expected {spec.type}, got the string {shown}: not a number"
+    return "", f"expected {spec.type}, got {type(value).__name__} {shown}"
+
+
+def _numbers(v: Any, where: str = "") -> Iterator[tuple[str, float]]:
+    """The floats inside ``v`` with their place (``""``, ``.v_max``, ``[2]``)."""
+    if isinstance(v, float):
+        yield where, v
+    elif isinstance(v, dict):
+        for k, x in v.items():
+            yield from _numbers(x, f"{where}.{k}")
+    elif isinstance(v, list | tuple):
+        for i, x in enumerate(v):
+            yield from _numbers(x, f"{where}[{i}]")
 
 
 def _leaves(v: Any) -> list[Any]:
