@@ -57,8 +57,9 @@ def _conditions(
             raise
         except Exception as e:  # ConditionSpecError: where inside the spec, and why
             where = str(getattr(e, "path", "") or "")
+            sep = "" if not where or where.startswith("[") else "."
             raise TaskFileError(
-                str(getattr(e, "reason", e)), file=file, field=f"{field}[{i}]{where}"
+                str(getattr(e, "reason", e)), file=file, field=f"{field}[{i}]{sep}{where}"
             ) from None
     return out
 
