@@ -5,9 +5,10 @@ Not a test. For each robot it runs
   * whole trials (experiment C at 0.5 mm and at 3 mm, seed 1, up to 60 s simulated),
 and prints the real-time factor (simulated s / wall s of the loop), ``raw_step_ratio``
 (physics steps per wall second in the loop / raw ``mj_step`` per second replaying the
-run's own joint torques from its start state, :mod:`motiontree.tasks.piston.replay`: the
-same trajectory and contacts) and the wall time per trial. ``--table2`` also times
-``motiontree table2 --trials 20 --workers 2`` on the gantry (the issue's 5 minute budget).
+run's own joint torques from its start state, :mod:`motiontree.sim.replay`: the same
+trajectory and contacts, measured in the same process right after the run) and the wall
+time per trial. ``--table2`` also times ``motiontree table2 --trials 20 --workers 2
+--seed 0`` on each robot of ``--table2-robots`` and prints its cells.
 ``--breakdown`` prints the per-period µs of each piece of the 1 kHz path (timeit at the
 state of a trial after 0.5 s: free flight), and of the whole loop of a trial split into
 the 1 kHz control and the 20 Hz tick side (tree, world sync, truth, sensing).
@@ -28,47 +29,64 @@ from collections.abc import Callable
 from typing import Any
 
 import mujoco
-from motiontree.tasks.piston.experiment import Trial, TrialSpec, run_trial
 
 from motiontree.robot.interface import Reference
+from motiontree.runtime import Run, RunSpec
+from motiontree.runtime.outputs import run_with_outputs
 from motiontree.tasks.piston.table2 import run_table2
 
 TARGETS = {"iiwa": 10.0, "gantry": 30.0}
 
 
-def bench_robot(robot: str, repeat: int = 3) -> list[float]:
+def trial(
+    robot: str, misalignment_mm: float, *, seed: int = 1, time_limit_s: float = 60.0
+) -> RunSpec:
+    """Experiment C at ``misalignment_mm`` (direction drawn from the seed)."""
+    return RunSpec(
+        task="piston",
+        variant="C",
+        params={"misalignment_mm": misalignment_mm},
+        seed=seed,
+        robot=robot,
+        time_limit_s=time_limit_s,
+    )
+
+
+def bench_robot(robot: str, repeat: int = 3) -> tuple[list[float], list[float]]:
     """Each case ``repeat`` times; prints the run with the median real-time factor and the
     spread (single runs on the shared 2-core machine vary up to 2x under outside load).
-    Returns the median real-time factors of the whole-trial cases."""
+    Returns the median real-time factors and raw_step_ratios of the whole-trial cases."""
     cases = [
-        (
-            "free phase 1 s",
-            TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=1.0),
-        ),
-        ("C 0.5 mm", TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot)),
-        ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot)),
+        ("free phase 1 s", trial(robot, 0.5, time_limit_s=1.0)),
+        ("C 0.5 mm", trial(robot, 0.5)),
+        ("C 3 mm", trial(robot, 3.0)),
     ]
-    medians = []
+    rtf_medians, ratio_medians = [], []
     for label, spec in cases:
         runs = []
         for _ in range(repeat):
             t0 = time.perf_counter()
-            runs.append((run_trial(spec, raw_replay=True), time.perf_counter() - t0))
-        runs.sort(key=lambda rt: rt[0].real_time_factor)
-        r, total = runs[len(runs) // 2]
-        rtfs = [x.real_time_factor for x, _ in runs]
-        ratios = [x.raw_step_ratio for x, _ in runs]
+            res = run_with_outputs(spec, raw_replay=True)[0]
+            runs.append((res, res.timing, time.perf_counter() - t0))
+        runs.sort(key=lambda rt: rt[1]["real_time_factor"])
+        r, tm, total = runs[len(runs) // 2]
+        rtfs = [x["real_time_factor"] for _, x, _ in runs]
+        ratios = sorted(x["raw_step_ratio"] for _, x, _ in runs)
+        ratio = ratios[len(ratios) // 2]
         print(
             f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
-            f"loop wall={r.wall_time_s:6.2f} s  real_time_factor={r.real_time_factor:5.1f}x "
+            f"loop wall={tm['wall_time_s']:6.2f} s  "
+            f"real_time_factor={tm['real_time_factor']:5.1f}x "
             f"(target {TARGETS[robot]:.0f}x; {min(rtfs):.1f}-{max(rtfs):.1f} over {repeat})  "
-            f"raw_step_ratio={r.raw_step_ratio:4.2f} ({min(ratios):.2f}-{max(ratios):.2f}; "
-            f"loop {r.loop_steps_per_s:7.0f} steps/s, raw {r.raw_steps_per_s:7.0f}/s)  "
-            f"trial wall incl. build={total:5.2f} s"
+            f"raw_step_ratio={ratio:4.2f} ({min(ratios):.2f}-{max(ratios):.2f}; "
+            f"loop {tm['loop_steps_per_s']:7.0f} steps/s, raw {tm['raw_steps_per_s']:7.0f}/s)  "
+            f"trial wall incl. build={total:5.2f} s",
+            flush=True,
         )
         if label != "free phase 1 s":
-            medians.append(r.real_time_factor)
-    return medians
+            rtf_medians.append(tm["real_time_factor"])
+            ratio_medians.append(ratio)
+    return rtf_medians, ratio_medians
 
 
 def _us(fn: Callable[[], Any], number: int = 5000) -> float:
@@ -80,10 +98,8 @@ def _us(fn: Callable[[], Any], number: int = 5000) -> float:
 def breakdown(robot: str) -> None:
     """Per-period µs of the pieces of the 1 kHz path, and of the whole loop of two trials."""
     logging.disable(logging.CRITICAL)  # a stalled tree below would log its safety stop
-    tr = Trial(
-        TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=0.5)
-    )
-    tr.run(raw_replay=False)
+    tr = Run(trial(robot, 0.5, time_limit_s=0.5))
+    tr.run()
     sup, r = tr.supervisor, tr.sim_robot
     out = sup.last_output
     assert out is not None
@@ -113,27 +129,26 @@ def breakdown(robot: str) -> None:
     sup.watch_tree = True
     print(f"{robot}: " + ", ".join(f"{k} {t:.2f}" for k, t in parts.items()) + " (us/period)")
     for label, spec in (
-        (
-            "free 1 s",
-            TrialSpec(experiment="C", misalignment_mm=0.5, seed=1, robot=robot, time_limit_s=1.0),
-        ),
-        ("C 3 mm", TrialSpec(experiment="C", misalignment_mm=3.0, seed=1, robot=robot)),
+        ("free 1 s", trial(robot, 0.5, time_limit_s=1.0)),
+        ("C 3 mm", trial(robot, 3.0)),
     ):
-        tr = Trial(spec)
+        tr = Run(spec)
         spent: Counter[str] = Counter()
         for obj, name, key in (
             (tr, "_control", "1 kHz control"),
             (tr.guard, "tick", "tree tick"),
-            (tr.task_world, "sync", "world sync"),
-            (tr.scene, "truth", "truth"),
+            (tr.world, "sync", "world sync"),
+            (tr.judge, "observe", "judge (truth)"),
             (tr, "_sense", "sense"),
         ):
             setattr(obj, name, _timed(getattr(obj, name), spent, key))
-        res = tr.run(raw_replay=False)
+        res = tr.run()
         n = tr.control_steps
+        other = res.timing["wall_time_s"] - sum(spent.values())
         print(
-            f"{robot} {label}: loop {res.wall_time_s / n * 1e6:.1f} us/period = "
+            f"{robot} {label}: loop {res.timing['wall_time_s'] / n * 1e6:.1f} us/period = "
             + ", ".join(f"{k} {t / n * 1e6:.2f}" for k, t in spent.items())
+            + f", rest of the tick {other / n * 1e6:.2f}"
         )
     logging.disable(logging.NOTSET)
 
@@ -153,19 +168,29 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--robots", nargs="+", default=["gantry", "iiwa"])
     p.add_argument("--table2", action="store_true", help="also time table2 (20 x 9 trials)")
+    p.add_argument("--table2-robots", nargs="+", default=["gantry"], help="robots of --table2")
     p.add_argument("--breakdown", action="store_true", help="per-period us of each piece")
     p.add_argument("--repeat", type=int, default=3, help="runs per case (median printed)")
     args = p.parse_args()
-    trial_rtf = {robot: min(bench_robot(robot, args.repeat)) for robot in args.robots}
+    trial_rtf, trial_ratio = {}, {}
+    for robot in args.robots:
+        rtfs, ratios = bench_robot(robot, args.repeat)
+        trial_rtf[robot], trial_ratio[robot] = min(rtfs), min(ratios)
+    print(
+        "trials' raw_step_ratio (the lower whole-trial case, median of --repeat): "
+        + " ".join(f"{robot}={v:.2f}" for robot, v in trial_ratio.items())
+    )
     if args.breakdown:
         for robot in args.robots:
             breakdown(robot)
     if args.table2:
-        t0 = time.perf_counter()
-        table = run_table2(trials=20, workers=2, robot="gantry", seed=0)
-        wall = time.perf_counter() - t0
-        print(table.markdown())
-        print(f"table2_wall_s={wall:.1f} (budget 300 s)")
+        for robot in args.table2_robots:
+            t0 = time.perf_counter()
+            table = run_table2(trials=20, workers=2, robot=robot, seed=0)
+            wall = time.perf_counter() - t0
+            print(f"Table II, {robot}, 20 trials/cell, seed 0, 2 workers:")
+            print(table.markdown())
+            print(f"table2_{robot}_wall_s={wall:.1f} (budget 300 s)", flush=True)
     # last line: the slower whole-trial case per robot, median of --repeat runs
     print(" ".join(f"{robot}_trial_rtf={v:.1f}" for robot, v in trial_rtf.items()))
 

@@ -5,7 +5,9 @@ representation of the piston head (and of the bore) would make the gantry trial 
 30x real time, which needs <= ~6 us of ``mj_collision`` per 1 ms period in contact
 (the Python side of a period is ~18 us, MuJoCo's free step ~9 us, the 20 Hz side ~3.5 us).
 
-Variants, all built by rewriting the shipped scene's MJCF (gantry):
+Variants, all built by rewriting the shipped scene's MJCF (the piston task's environment
+and tool, :mod:`motiontree.tasks.piston.scene`) and assembled on the gantry
+(:class:`~motiontree.sim.scene.SimScene`, mounted as the task mounts it):
 
 * ``shipped``: head cylinder vs 64 wall+chamfer mesh prisms + 64 deck-ring boxes (GJK);
 * ``mesh_head``: the head as a 48-gon convex mesh (still GJK);
@@ -34,8 +36,14 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from motiontree.sim.params import PistonSceneParams, default_params
-from motiontree.sim.scene import scene_xml
+from motiontree.sim import GANTRY, Mount, SimScene, ToolModel
+from motiontree.tasks.piston.params import PistonSceneParams
+from motiontree.tasks.piston.scene import engine_block_xml, piston_tool_xml
+
+GANTRY_MOUNT = Mount((0.5, 0.0, 0.7))
+"""Where the piston task mounts the gantry (task.yaml)."""
+Variant = tuple[str, str]
+"""(environment MJCF, tool MJCF) of one collision representation."""
 
 RHO_M = 0.0005
 N_RIM = 64
@@ -45,9 +53,10 @@ def _f(*v: float) -> str:
     return " ".join(f"{x:.9g}" for x in v)
 
 
-def _head_off(xml: str, extra: str) -> str:
+def _head_off(xml: str, p: PistonSceneParams, extra: str) -> str:
     # The cylinder stays as the visual only; ``extra`` is the collision representation.
-    visual = '<geom name="head" type="cylinder" contype="0" conaffinity="0" size="0.04 0.025"/>'
+    size = _f(p.head_radius_m, p.head_height_m / 2)
+    visual = f'<geom name="head" type="cylinder" contype="0" conaffinity="0" size="{size}"/>'
     return re.sub(r'<geom name="head"[^>]*/>', visual + extra, xml)
 
 
@@ -92,8 +101,8 @@ def _box_bore(xml: str, p: PistonSceneParams) -> str:
     return re.sub(r'<geom name="bore(\d+)" class="block" type="mesh"[^>]*/>', rep, xml)
 
 
-def variants(p: PistonSceneParams) -> dict[str, str]:
-    base = scene_xml(p, "gantry")
+def variants(p: PistonSceneParams) -> dict[str, Variant]:
+    env, tool = engine_block_xml(p), piston_tool_xml(p)
     hh = p.head_height_m / 2
     k = 48
     verts = " ".join(
@@ -105,7 +114,9 @@ def variants(p: PistonSceneParams) -> dict[str, str]:
         for i in range(k)
         for z in (-hh, hh)
     )
-    mesh = base.replace("<asset>", f'<asset><mesh name="headmesh" vertex="{verts}"/>')
+    mesh = tool.replace(
+        "<worldbody>", f'<asset><mesh name="headmesh" vertex="{verts}"/></asset><worldbody>'
+    )
     mesh = re.sub(r'type="cylinder"\s+size="[^"]*"', 'type="mesh" mesh="headmesh"', mesh)
 
     def sphere(z: float) -> Callable[[float, float], str]:
@@ -120,25 +131,39 @@ def variants(p: PistonSceneParams) -> dict[str, str]:
         )
 
     rims = _ring(p, sphere(-hh + RHO_M)) + _ring(p, sphere(hh - RHO_M))
+    box_bore = _box_bore(env, p)
     return {
-        "shipped": base,
-        "mesh_head": mesh,
-        "no_multiccd": base.replace('<flag multiccd="enable"/>', ""),
-        "rim_spheres": _box_bore(_head_off(base, rims), p),
-        "side_capsules": _box_bore(_head_off(base, _ring(p, capsule)), p),
+        "shipped": (env, tool),
+        "mesh_head": (env, mesh),
+        "no_multiccd": (env.replace('<flag multiccd="enable"/>', ""), tool),
+        "rim_spheres": (box_bore, _head_off(tool, p, rims)),
+        "side_capsules": (box_bore, _head_off(tool, p, _ring(p, capsule))),
     }
 
 
-def collision_us(xml: str, p: PistonSceneParams, calls: int = 2000) -> dict[str, tuple[float, int]]:
+def scene_of(variant: Variant) -> SimScene:
+    """The gantry scene of one variant, assembled as the piston task assembles it."""
+    env, tool = variant
+    return SimScene(
+        mujoco.MjSpec.from_string(env),
+        GANTRY,
+        ToolModel(lambda: mujoco.MjSpec.from_string(tool), "gripper", "tool", "ft"),
+        GANTRY_MOUNT,
+    )
+
+
+def collision_us(
+    variant: Variant, p: PistonSceneParams, calls: int = 2000
+) -> dict[str, tuple[float, int]]:
     """Mean ``mj_collision`` us (MuJoCo's timer) and contact count at the five states."""
-    m = mujoco.MjModel.from_xml_string(xml)
-    d = mujoco.MjData(m)
-    tool = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, "tool")
+    scene = scene_of(variant)
+    m, d = scene.model, scene.data
+    tool = scene.site_id("tool/tool")
     target = np.array(p.deck_center_m)
     hh = p.head_height_m / 2
 
     def adr(name: str) -> int:
-        return int(m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)])
+        return int(m.jnt_qposadr[scene.joint_id("robot/" + name)])
 
     states = {
         "free": (0.0, 0.05, 0.0),
@@ -168,10 +193,10 @@ def collision_us(xml: str, p: PistonSceneParams, calls: int = 2000) -> dict[str,
 def main() -> None:
     # MuJoCo's timers only run with a time callback installed (microseconds here).
     mujoco.set_mjcb_time(lambda: time.perf_counter() * 1e6)
-    p = default_params("gantry")
-    for label, xml in variants(p).items():
+    p = PistonSceneParams()
+    for label, variant in variants(p).items():
         cells = "  ".join(
-            f"{s} {us:6.1f} us ({n:3d} con)" for s, (us, n) in collision_us(xml, p).items()
+            f"{s} {us:6.1f} us ({n:3d} con)" for s, (us, n) in collision_us(variant, p).items()
         )
         print(f"{label:14s} {cells}")
 

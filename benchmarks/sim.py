@@ -1,112 +1,112 @@
-"""Speed of the simulated robots: real-time factor and loop cost against raw ``mj_step``.
+"""Speed of the 1 kHz controller path against raw ``mj_step``, free flight and contact.
 
-For each robot and each phase (free motion; head pressed on the deck), it runs the 1 kHz
-loop a controller runs — build a :class:`Reference` (a stand-in for the MG: a 5 cm circle
-at 0.5 Hz), ``command``, ``step``, ``state`` — and compares the physics steps per second
-of that loop with raw ``mj_step`` calls replaying the same trajectory. ``--fast`` runs the
-same loop through the float fast path the supervisor uses (``state_floats`` and
-``command_floats``: no RobotState, no Reference; the same values bit for bit).
+For each robot (iiwa, gantry) and phase it builds the piston task's run
+(:class:`~motiontree.runtime.run.Run`: scene, robot, supervisor, signals) and drives the
+runtime's own 1 kHz loop (``Run._control``: supervisor checks + MG step + reference, the
+robot's impedance law, MuJoCo's split step, the signal filters) without the tree:
 
-Targets (issue 4): iiwa loop >= 10x real time, gantry >= 30x, ratio >= 0.5. The MG step
-adds ~10 µs per period on top of what is measured here.
+* ``free``: the MG on a 40 N force circle at 0.5 Hz (a ~2 cm circle in the air, no contact);
+* ``contact``: the head pressed on the deck beside the bore (3 mm misalignment) by an
+  80 N guarded motion (the MG's ``c_F3 = -80`` with ``k_3 = 0``), after 300 ms of settling.
 
-Run: ``.venv/bin/python benchmarks/sim.py [--fast]``; the last line is ``iiwa_rtf=<float>``.
+Each measured window is logged (:class:`~motiontree.sim.replay.ControlLog`) and replayed
+with plain ``mj_step`` from its start state right after, in the same process: the ratio
+``loop physics steps/s ÷ replay mj_step/s`` (``raw_step_ratio``) is the cost of everything
+the controller adds to the physics of the *same* trajectory. Medians of ``--repeat``
+windows; the shared machine's load moves the absolute times, much less the ratios.
+
+Run: ``.venv/bin/python benchmarks/sim.py [--repeat 5] [--steps 4000]``; the last line is
+``iiwa_rtf=<float>``.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
+import logging
+import statistics
+import time
 
-import numpy as np
-from motiontree.sim.piston_sim import PistonSim
-from motiontree.sim.profiling import RawStepProbe
+from motiontree.motion import MotionConfig, circular_search, guarded_motion, superpose
+from motiontree.runtime import Run, RunSpec
+from motiontree.sim.replay import ControlLog
 
-from motiontree.robot.interface import Reference
-from motiontree.sim.scene import RobotKind
-
-STEPS = 4000
-
-
-def _loop(
-    sim: PistonSim, centre: np.ndarray, radius_m: float, steps: int, fast: bool = False
-) -> float | None:
-    """Run the full state/command/step loop for ``steps`` periods; return raw_step_ratio."""
-    robot = sim.robot
-    dt = robot.control_dt_s
-    w = 2.0 * math.pi * 0.5
-    probe = RawStepProbe(sim, window_steps=steps)
-    cx, cy, cz = centre.tolist()
-    upright, still = (1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
-    for k in range(steps):
-        if fast:
-            robot.state_floats()
-        else:
-            robot.state()
-        t = k * dt
-        c, s = math.cos(w * t), math.sin(w * t)
-        # the stand-in MG emits plain floats, as the real one does
-        p = (cx + radius_m * (c - 1.0), cy + radius_m * s, cz)
-        v = (-radius_m * w * s, radius_m * w * c, 0.0)
-        if fast:
-            robot.command_floats(p, upright, v, still)
-        else:
-            robot.command(Reference.from_floats(p, linear_velocity=v))
-        robot.step(1)
-        probe.log()
-    global _LAST_PROBE
-    _LAST_PROBE = probe
-    return probe.ratio()
+ROBOTS = ("iiwa", "gantry")
+PHASES = ("free", "contact")
 
 
-_LAST_PROBE: RawStepProbe | None = None
+def _run(robot: str, phase: str) -> Run:
+    """The piston run's controller and robot, started for ``phase``, the tree unwatched."""
+    run = Run(
+        RunSpec(
+            task="piston",
+            robot=robot,
+            params={"misalignment_mm": 3.0, "direction_deg": 0.0},
+            seed=1,
+        )
+    )
+    sup = run.supervisor
+    if phase == "contact":  # the head bottom 1 mm over the deck at the (wrong) estimate
+        half = run.env["head_half_height_m"]
+        tx, ty, tz = run.estimates["target"]
+        run.sim_robot.reset([tx, ty, tz + half + 0.001])
+        sup.reset()
+    sup.watch_tree = False  # no tree in this loop: no heartbeat is due
+    s = run.sim_robot.state()
+    base = MotionConfig(x_g=tuple(s.position.tolist()), q_g=tuple(s.quaternion.tolist()))
+    motion = circular_search(40.0, 0.5) if phase == "free" else guarded_motion(-80.0)
+    sup.set_config(superpose([motion], base).config)
+    if phase == "contact":
+        run._control(300, None)  # land and settle on the deck
+    return run
 
 
-def measure(kind: RobotKind, phase: str, fast: bool = False) -> dict[str, float]:
-    if phase == "free":
-        sim = PistonSim(kind)
-        centre = sim.robot.state().position
-        radius = 0.05
-    else:  # head pressed on the deck beside the bore (3 mm misalignment), ~80 N
-        sim = PistonSim(kind, misalignment_m=(0.003, 0.0))
-        half = sim.scene.params.head_height_m / 2
-        start = sim.target_estimate() + np.array([0.0, 0.0, half + 0.001])
-        sim.reset(start_position=start)
-        centre = start - np.array([0.0, 0.0, 0.021])
-        sim.robot.command(Reference(position=centre))
-        sim.robot.step(300)
-        radius = 0.0
-    ratio = _loop(sim, centre, radius, STEPS, fast)
-    assert _LAST_PROBE is not None and ratio is not None
-    wall = float(_LAST_PROBE.loop_wall_s or 0.0)
-    sub = sim.physics_steps_per_control_step
+def measure(robot: str, phase: str, steps: int) -> dict[str, float]:
+    """One window of ``steps`` control periods of the runtime's 1 kHz loop."""
+    run = _run(robot, phase)
+    log = ControlLog(run.scene, steps)
+    t0 = time.perf_counter()
+    run._control(steps, log)
+    wall = time.perf_counter() - t0
+    sup = run.supervisor
+    if not sup.outcome.ok:
+        raise RuntimeError(f"{robot} {phase}: the loop stopped: {sup.events}")
+    raw = log.replay_steps_per_s()
+    loop = steps * run.scene.substeps / wall
     return {
-        "rtf": STEPS * sim.robot.control_dt_s / wall,
-        "us_per_control_step": wall / STEPS * 1e6,
-        "raw_step_per_s": STEPS * sub / wall / ratio,
-        "ratio": ratio,
-        "contacts": float(sim.scene.data.ncon),
+        "rtf": steps * run.robot.control_dt_s / wall,
+        "us_per_period": wall / steps * 1e6,
+        "raw_us_per_step": 1e6 / raw,
+        "ratio": loop / raw,
+        "contacts": float(run.scene.data.ncon),
+        "force_n": abs(sup.last_force[2]),
     }
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--fast", action="store_true", help="state_floats / command_floats")
-    fast = ap.parse_args().fast
+    ap.add_argument("--repeat", type=int, default=5, help="windows per case (medians printed)")
+    ap.add_argument("--steps", type=int, default=4000, help="control periods per window")
+    args = ap.parse_args()
+    logging.disable(logging.CRITICAL)
     results: dict[tuple[str, str], dict[str, float]] = {}
-    kinds: tuple[RobotKind, ...] = ("iiwa", "gantry")
-    for kind in kinds:
-        for phase in ("free", "contact"):
-            r = measure(kind, phase, fast)
-            results[(kind, phase)] = r
+    for robot in ROBOTS:
+        for phase in PHASES:
+            runs = [measure(robot, phase, args.steps) for _ in range(args.repeat)]
+            med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+            lo, hi = min(r["ratio"] for r in runs), max(r["ratio"] for r in runs)
+            results[(robot, phase)] = med
             print(
-                f"{kind:6s} {phase:7s}: rtf {r['rtf']:6.1f}x  "
-                f"{r['us_per_control_step']:6.1f} us/control step  "
-                f"raw mj_step {r['raw_step_per_s']:8.0f}/s  "
-                f"raw_step_ratio {r['ratio']:.2f}  (contacts {r['contacts']:.0f})"
+                f"{robot:6s} {phase:7s}: raw_step_ratio {med['ratio']:.2f} "
+                f"({lo:.2f}-{hi:.2f} over {args.repeat})  "
+                f"{med['us_per_period']:6.1f} us/period vs raw mj_step "
+                f"{med['raw_us_per_step']:5.1f} us  rtf {med['rtf']:5.1f}x  "
+                f"(contacts {med['contacts']:.0f}, |F_z| {med['force_n']:.0f} N)",
+                flush=True,
             )
+    for robot in ROBOTS:
+        for phase in PHASES:
+            print(f"{robot}_{phase}_raw_step_ratio={results[(robot, phase)]['ratio']:.2f}")
     print(f"gantry_rtf={results[('gantry', 'free')]['rtf']:.1f}")
-    print(f"iiwa_raw_step_ratio={results[('iiwa', 'free')]['ratio']:.2f}")
     print(f"iiwa_rtf={results[('iiwa', 'free')]['rtf']:.1f}")
 
 
