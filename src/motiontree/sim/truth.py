@@ -48,6 +48,17 @@ class TruthProbe:
             name: (scene.geoms_of(a), None if b is None else scene.geoms_of(b))
             for name, (a, b) in (contacts or {}).items()
         }
+        ngeom = scene.model.ngeom
+
+        def mask(geoms: frozenset[int]) -> NDArray[np.bool_]:
+            out = np.zeros(ngeom, dtype=bool)
+            out[list(geoms)] = True
+            return out
+
+        self._masks = {
+            name: (mask(a), None if b is None else mask(b))
+            for name, (a, b) in self._contacts.items()
+        }
         self._scratch: mujoco.MjData | None = None
 
     def position(self, name: str) -> NDArray[np.float64]:
@@ -89,27 +100,47 @@ class TruthProbe:
 
         Between control periods the data holds the NEXT period's contacts (``mj_step1``
         ran) but the constraint forces of the previous one, so the forces are solved on a
-        scratch copy of the state (``mj_forward``): the simulation itself is not touched."""
+        scratch copy of the state: the simulation itself is not touched. ``mj_step1`` has
+        computed the position and velocity stages of that state (kinematics, collision,
+        constraints, bias forces) exactly as ``mj_forward`` would, so only the rest is run
+        on the copy (``mj_forwardSkip`` past ``mjSTAGE_VEL``: the forces of a whole
+        ``mj_forward`` without a second collision pass), and nothing is solved when no
+        probe's geoms touch."""
         out = dict.fromkeys(self._contacts, (False, 0.0))
         if not self._contacts:
+            return out
+        matches = self._matches(self.scene.data)
+        if not matches:
             return out
         m = self.scene.model
         if self._scratch is None:
             self._scratch = mujoco.MjData(m)
         d = self._scratch
         mujoco.mj_copyData(d, m, self.scene.data)
-        mujoco.mj_forward(m, d)
+        mujoco.mj_forwardSkip(m, d, mujoco.mjtStage.mjSTAGE_VEL, 1)
         f6 = np.zeros(6)
-        for k in range(d.ncon):
-            c = d.contact[k]
-            if c.dist > 0.0:
-                continue
-            g1, g2 = int(c.geom1), int(c.geom2)
-            for name, (a, b) in self._contacts.items():
-                if (g1 in a and (b is None or g2 in b)) or (g2 in a and (b is None or g1 in b)):
-                    mujoco.mj_contactForce(m, d, k, f6)
-                    out[name] = (True, out[name][1] + abs(float(f6[0])))
+        for name, ks in matches.items():
+            total = 0.0
+            for k in ks:
+                mujoco.mj_contactForce(m, d, k, f6)
+                total = total + abs(float(f6[0]))
+            out[name] = (True, total)
         return out
+
+    def _matches(self, d: mujoco.MjData) -> dict[str, list[int]]:
+        """Per probe with a penetrating contact in ``d``: its contacts' indices, in order."""
+        if d.ncon == 0:
+            return {}
+        con = d.contact
+        touching = ~(con.dist > 0.0)
+        g1, g2 = con.geom1, con.geom2
+        found = {}
+        for name, (a, b) in self._masks.items():
+            hit = a[g1] | a[g2] if b is None else (a[g1] & b[g2]) | (a[g2] & b[g1])
+            ks = np.flatnonzero(hit & touching)
+            if ks.size:
+                found[name] = ks.tolist()
+        return found
 
     def max_penetration_m(self) -> float:
         """Deepest penetration of any contact now, m (0 without contact)."""
