@@ -6,7 +6,8 @@ STAMP := $(VENV)/.installed
 
 .PHONY: test demo setup lint bench clean
 
-$(STAMP): pyproject.toml
+# the compiled 1 kHz path is built by the install: a changed C source reinstalls too
+$(STAMP): pyproject.toml src/motiontree/runtime/compiled/_kernels.c
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'

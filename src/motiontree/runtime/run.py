@@ -242,11 +242,27 @@ def _check_tick_rate(tick_hz: float, control_dt_s: float, file: str) -> None:
 class Run:
     """A built run (see the module docstring); :meth:`run` runs it once."""
 
-    def __init__(self, spec: RunSpec, *, task: Task | None = None, threaded: bool = False) -> None:
+    def __init__(
+        self,
+        spec: RunSpec,
+        *,
+        task: Task | None = None,
+        threaded: bool = False,
+        compiled: bool | None = None,
+    ) -> None:
         """``threaded``: the tree ticks in its own thread (a
         :class:`~motiontree.safety.TreeRunner`), in lock-step with the simulated clock —
-        what the ``tree_death`` fault needs to kill a real thread."""
+        what the ``tree_death`` fault needs to kill a real thread. ``compiled``: the 1 kHz
+        loop on the compiled path (:mod:`motiontree.runtime.compiled`, bit-identical to
+        the reference loop; ``True`` raises where it is unavailable), or the reference
+        Python loop (``False``); None: compiled where available, unless the environment
+        says ``MOTIONTREE_COMPILED=0``."""
         self.spec = spec
+        self._want_compiled = compiled
+        self._loop: Any = None
+        self.compiled_reason: str | None = None
+        """Why the run's 1 kHz loop is the reference one (None: compiled, or not decided
+        before the first control period)."""
         self.threaded = threaded or spec.fault == "tree_death"
         self.task = task if task is not None else load_task(task_path(spec.task))
         t = self.task
@@ -537,7 +553,8 @@ class Run:
         self._hold_after_stop_s = hold_after_stop_s
         if self.threaded:
             self.runner = TreeRunner(_ThreadTicks(self))  # type: ignore[arg-type]  # a guard's shape
-        wall0 = time.perf_counter()
+        self._compiled_loop()  # loading the kernels is no loop time either
+        wall0, cpu0 = time.perf_counter(), time.process_time()
         t = 0.0
         try:
             with signals_to_estop(self.supervisor, handle_signals):
@@ -550,6 +567,7 @@ class Run:
             if self.runner is not None:
                 self.runner.stop(1.0)
         wall = time.perf_counter() - wall0
+        self._cpu_s = time.process_time() - cpu0
         return self._result(t, wall, tally, control_log)
 
     def _sample_emitter(self, on_sample: SampleSink | None) -> Callable[..., None] | None:
@@ -669,13 +687,17 @@ class Run:
         self, n_steps: int, log: Any, on_period: Callable[[float], None] | None = None
     ) -> None:
         """``n_steps`` control periods: supervisor (guards + MG + reference), robot step,
-        the signal filters (and the torque log, the harness's hook)."""
+        the signal filters (and the torque log, the harness's hook) — on the compiled path
+        when the run has one (:meth:`_compiled_loop`), else this reference loop."""
         step, robot_step = self.supervisor.step_fast, self.stepper.step
         sup, add = self.supervisor, self.signals.add
         pending = self._removals
         if pending and pending[0][0] <= sup.now() + n_steps * self.robot.control_dt_s + 1e-9:
             on_period = self._removing(pending, on_period)
-        if on_period is not None:
+        loop = self._compiled_loop()
+        if loop is not None:
+            loop.control(n_steps, log, on_period)
+        elif on_period is not None:
             for _ in range(n_steps):
                 step()
                 robot_step(1)
@@ -696,6 +718,28 @@ class Run:
                 robot_step(1)
                 add(*sup.last_force)
         self.control_steps += n_steps
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the 1 kHz loop runs on the compiled path (decided at the first period)."""
+        return self._compiled_loop() is not None
+
+    def _compiled_loop(self) -> Any:
+        """The run's :class:`~motiontree.runtime.compiled.loop.CompiledLoop`, built at the
+        first control period (numba and the kernels load then, not when a run is only
+        built), or None for the reference loop (``compiled_reason`` says why)."""
+        if self._loop is not None or self.compiled_reason is not None:
+            return self._loop
+        from motiontree.runtime import compiled
+
+        want = self._want_compiled
+        if want is False or (want is None and not compiled.enabled_by_env()):
+            self.compiled_reason = "switched off"
+            return None
+        self._loop, self.compiled_reason = compiled.loop_for(self)
+        if self._loop is None and want:
+            raise RuntimeError(f"the compiled 1 kHz path is unavailable: {self.compiled_reason}")
+        return self._loop
 
     def _removing(
         self, pending: list[tuple[float, str]], inner: Callable[[float], None] | None
@@ -719,6 +763,8 @@ class Run:
         substeps = self.scene.substeps
         loop_rate = self.control_steps * substeps / wall if wall > 0 else 0.0
         raw = log.replay_steps_per_s() if log is not None else 0.0
+        cpu = getattr(self, "_cpu_s", 0.0)
+        raw_cpu = log.replay_cpu_s if log is not None and raw > 0 else 0.0
         success = tally.success_t is not None
         if success:
             ended = "success"
@@ -760,6 +806,11 @@ class Run:
                 "raw_step_ratio": loop_rate / raw if raw > 0 else 0.0,
                 "loop_steps_per_s": loop_rate,
                 "raw_steps_per_s": raw,
+                # the same ratio in process CPU time: what the loop costs, whatever else
+                # the machine runs (a shared machine's load moves the wall-clock one)
+                "cpu_time_s": cpu,
+                "raw_step_ratio_cpu": raw_cpu / cpu if cpu > 0 and raw_cpu > 0 else 0.0,
+                "compiled": 1.0 if self._loop is not None else 0.0,
             },
         )
 

@@ -230,12 +230,18 @@ class EStopAt:
         self._armed = True
 
     def step(self, n: int = 1) -> None:
-        sup = self.supervisor
         for _ in range(n):
             self.inner.step(1)
-            if self._armed and sup.now() >= self.at_s and not sup.stopped:
-                raise_estop(sup)
-                self._armed = False
+            self.after_period()
+
+    def after_period(self) -> None:
+        """What the wrapper adds to a control period once the robot has stepped: the
+        e-stop, in the period that brings the clock to ``at_s`` (the compiled loop, which
+        steps the robot itself, calls this after each period)."""
+        sup = self.supervisor
+        if self._armed and sup.now() >= self.at_s and not sup.stopped:
+            raise_estop(sup)
+            self._armed = False
 
     def __getattr__(self, name: str) -> Any:  # state, command, reset: the robot's own
         return getattr(self.inner, name)
