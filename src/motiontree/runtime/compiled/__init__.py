@@ -19,6 +19,7 @@ environment, or ``Run(spec, compiled=False)``, runs the reference loop instead.
 
 from __future__ import annotations
 
+import logging
 import os
 from typing import Any
 
@@ -44,6 +45,10 @@ def native_path() -> tuple[Any, str | None]:
             _native = native()
         except OSError as e:  # not built, no MuJoCo library, a BLAS that is not numpy's
             _reason = str(e)
+            logging.getLogger("motiontree.runtime").warning(
+                "the compiled 1 kHz path is unavailable, runs use the reference loop: %s",
+                _reason,
+            )
     return _native, _reason
 
 
