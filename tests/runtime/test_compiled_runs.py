@@ -143,3 +143,29 @@ def test_a_loop_the_kernels_do_not_know_runs_the_reference(monkeypatch: pytest.M
     run.run()
     assert not run.compiled
     assert run.compiled_reason is not None and "clock" in run.compiled_reason
+
+
+@needs_compiled
+def test_limits_changed_between_ticks_are_the_ones_enforced() -> None:
+    """The compiled loop reads the supervisor's limits in force at every call: lowering the
+    force limit mid-press stops both paths in the same period, with the same message."""
+    from motiontree.motion import MotionConfig, guarded_motion, superpose
+    from motiontree.safety import SafetyLimits
+
+    outcomes = []
+    for compiled in (False, True):
+        run = Run(_piston("gantry", "A", 3.0, direction_deg=0.0, seed=1), compiled=compiled)
+        sup = run.supervisor
+        tx, ty, tz = run.estimates["target"]
+        run.sim_robot.reset([tx, ty, tz + run.env["head_half_height_m"] + 0.001])
+        sup.reset()
+        sup.watch_tree = False
+        s = run.sim_robot.state()
+        base = MotionConfig(x_g=tuple(s.position.tolist()))
+        sup.set_config(superpose([guarded_motion(-80.0)], base).config)
+        run._control(400, None)  # pressing ~80 N on the deck
+        sup.limits = SafetyLimits(force_limit_n=40.0, force_limit_samples=3)
+        run._control(50, None)
+        outcomes.append(exact([(e.t_s, e.kind, e.cause) for e in sup.events]))
+        assert run.compiled is compiled
+    assert outcomes[0] == outcomes[1] and "force_limit" in str(outcomes[0])

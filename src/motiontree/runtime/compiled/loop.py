@@ -133,6 +133,7 @@ class CompiledLoop:
         m, d = self.scene.model, self.scene.data
         self.ss = np.zeros(layout.SS_SIZE)
         self.lim = layout.limits_of(self.sup)
+        self._limits, self._feedback = self.sup.limits, self.sup.torque_feedback
         self.mgst = np.zeros(layout.MG_SIZE)
         self.sample = np.zeros(layout.SAMPLE_SIZE)
         self.sig = np.zeros(layout.SG_SIZE)
@@ -274,7 +275,11 @@ class CompiledLoop:
         return ran, code
 
     def _pack(self, log: Any, special: bool) -> None:
-        layout.pack_supervisor(self.sup, self.ss, special=special)
+        sup = self.sup
+        if sup.limits is not self._limits or sup.torque_feedback is not self._feedback:
+            self._limits, self._feedback = sup.limits, sup.torque_feedback
+            self.lim[:] = layout.limits_of(sup)  # the limits in force, should they change
+        layout.pack_supervisor(sup, self.ss, special=special)
         layout.pack_mg(self.mg, self.mgst)
         L, sg, sig = self.L, self.signals, self.sig
         L.time = self.scene.data.time
