@@ -9,19 +9,27 @@ run's own joint torques from its start state, :mod:`motiontree.sim.replay`: the 
 trajectory and contacts, measured in the same process right after the run) and the wall
 time per trial. ``--table2`` also times ``motiontree table2 --trials 20 --workers 2
 --seed 0`` on each robot of ``--table2-robots`` and prints its cells.
-``--breakdown`` prints the per-period µs of each piece of the 1 kHz path (timeit at the
-state of a trial after 0.5 s: free flight), and of the whole loop of a trial split into
-the 1 kHz control and the 20 Hz tick side (tree, world sync, truth, sensing).
+``--breakdown`` prints the per-period µs of each piece of the reference 1 kHz path
+(timeit at the state of a trial after 0.5 s: free flight), and of the whole loop of a
+trial on each path split into the 1 kHz control and the 20 Hz tick side (tree, world sync,
+truth, sensing), in process CPU time.
+
+Both paths of the 1 kHz loop run, interleaved: ``reference`` (the Python objects) and
+``compiled`` (:mod:`motiontree.runtime.compiled`, the default where available; Table II's
+workers get the path through ``MOTIONTREE_COMPILED``). ``raw_step_ratio`` is printed with
+its twin in process CPU time, which the shared machine's load moves least.
 
 Run: ``.venv/bin/python benchmarks/piston.py [--repeat 3] [--table2] [--breakdown]
-[--robots iiwa gantry]``. Last line: ``gantry_trial_rtf=… iiwa_trial_rtf=…``, the slower
-whole-trial case per robot, median of ``--repeat`` runs.
+[--robots iiwa gantry] [--paths ...] [--table2-robots gantry iiwa]``. Last line:
+``gantry_trial_rtf=… iiwa_trial_rtf=…``, the slower whole-trial case per robot (of the
+last path, the compiled one by default), median of ``--repeat`` runs.
 """
 
 from __future__ import annotations
 
 import argparse
 import logging
+import os
 import time
 import timeit
 from collections import Counter
@@ -32,6 +40,7 @@ import mujoco
 
 from motiontree.robot.interface import Reference
 from motiontree.runtime import Run, RunSpec
+from motiontree.runtime.compiled import ENV
 from motiontree.runtime.outputs import run_with_outputs
 from motiontree.tasks.piston.table2 import run_table2
 
@@ -52,41 +61,51 @@ def trial(
     )
 
 
-def bench_robot(robot: str, repeat: int = 3) -> tuple[list[float], list[float]]:
-    """Each case ``repeat`` times; prints the run with the median real-time factor and the
-    spread (single runs on the shared 2-core machine vary up to 2x under outside load).
-    Returns the median real-time factors and raw_step_ratios of the whole-trial cases."""
+PATHS = {"reference": False, "compiled": True}
+
+
+def bench_robot(
+    robot: str, repeat: int, paths: list[str]
+) -> dict[str, tuple[list[float], list[float], list[float]]]:
+    """Each case ``repeat`` times per path, the paths interleaved (the same outside load);
+    prints the run with the median real-time factor, the spread and the medians of
+    raw_step_ratio (wall clock, and in process CPU time). Returns per path the medians of
+    the whole-trial cases: real-time factors, raw_step_ratios, CPU-time ratios."""
     cases = [
         ("free phase 1 s", trial(robot, 0.5, time_limit_s=1.0)),
         ("C 0.5 mm", trial(robot, 0.5)),
         ("C 3 mm", trial(robot, 3.0)),
     ]
-    rtf_medians, ratio_medians = [], []
+    out: dict[str, tuple[list[float], list[float], list[float]]] = {p: ([], [], []) for p in paths}
     for label, spec in cases:
-        runs = []
+        runs: dict[str, list[Any]] = {p: [] for p in paths}
         for _ in range(repeat):
-            t0 = time.perf_counter()
-            res = run_with_outputs(spec, raw_replay=True)[0]
-            runs.append((res, res.timing, time.perf_counter() - t0))
-        runs.sort(key=lambda rt: rt[1]["real_time_factor"])
-        r, tm, total = runs[len(runs) // 2]
-        rtfs = [x["real_time_factor"] for _, x, _ in runs]
-        ratios = sorted(x["raw_step_ratio"] for _, x, _ in runs)
-        ratio = ratios[len(ratios) // 2]
-        print(
-            f"{robot:6s} {label:15s} success={r.success!s:5s} sim={r.sim_time_s:6.2f} s "
-            f"loop wall={tm['wall_time_s']:6.2f} s  "
-            f"real_time_factor={tm['real_time_factor']:5.1f}x "
-            f"(target {TARGETS[robot]:.0f}x; {min(rtfs):.1f}-{max(rtfs):.1f} over {repeat})  "
-            f"raw_step_ratio={ratio:4.2f} ({min(ratios):.2f}-{max(ratios):.2f}; "
-            f"loop {tm['loop_steps_per_s']:7.0f} steps/s, raw {tm['raw_steps_per_s']:7.0f}/s)  "
-            f"trial wall incl. build={total:5.2f} s",
-            flush=True,
-        )
-        if label != "free phase 1 s":
-            rtf_medians.append(tm["real_time_factor"])
-            ratio_medians.append(ratio)
-    return rtf_medians, ratio_medians
+            for path in paths:
+                t0 = time.perf_counter()
+                res = run_with_outputs(Run(spec, compiled=PATHS[path]), raw_replay=True)[0]
+                runs[path].append((res, res.timing, time.perf_counter() - t0))
+        for path in paths:
+            rs = sorted(runs[path], key=lambda rt: rt[1]["real_time_factor"])
+            r, tm, total = rs[len(rs) // 2]
+            rtfs = [x["real_time_factor"] for _, x, _ in rs]
+            ratios = sorted(x["raw_step_ratio"] for _, x, _ in rs)
+            cpu = sorted(x["raw_step_ratio_cpu"] for _, x, _ in rs)
+            ratio, ratio_cpu = ratios[len(ratios) // 2], cpu[len(cpu) // 2]
+            print(
+                f"{robot:6s} {label:15s} {path:9s} success={r.success!s:5s} "
+                f"sim={r.sim_time_s:6.2f} s loop wall={tm['wall_time_s']:6.2f} s  "
+                f"real_time_factor={tm['real_time_factor']:5.1f}x "
+                f"(target {TARGETS[robot]:.0f}x; {min(rtfs):.1f}-{max(rtfs):.1f} over {repeat})  "
+                f"raw_step_ratio={ratio:4.2f} ({min(ratios):.2f}-{max(ratios):.2f}; "
+                f"in CPU time {ratio_cpu:4.2f}; loop {tm['loop_steps_per_s']:7.0f} steps/s, "
+                f"raw {tm['raw_steps_per_s']:7.0f}/s)  trial wall incl. build={total:5.2f} s",
+                flush=True,
+            )
+            if label != "free phase 1 s":
+                out[path][0].append(tm["real_time_factor"])
+                out[path][1].append(ratio)
+                out[path][2].append(ratio_cpu)
+    return out
 
 
 def _us(fn: Callable[[], Any], number: int = 5000) -> float:
@@ -128,11 +147,15 @@ def breakdown(robot: str) -> None:
     )
     sup.watch_tree = True
     print(f"{robot}: " + ", ".join(f"{k} {t:.2f}" for k, t in parts.items()) + " (us/period)")
-    for label, spec in (
-        ("free 1 s", trial(robot, 0.5, time_limit_s=1.0)),
-        ("C 3 mm", trial(robot, 3.0)),
+    for label, spec, path in (
+        (label, spec, path)
+        for label, spec in (
+            ("free 1 s", trial(robot, 0.5, time_limit_s=1.0)),
+            ("C 3 mm", trial(robot, 3.0)),
+        )
+        for path in PATHS
     ):
-        tr = Run(spec)
+        tr = Run(spec, compiled=PATHS[path])
         spent: Counter[str] = Counter()
         for obj, name, key in (
             (tr, "_control", "1 kHz control"),
@@ -144,9 +167,10 @@ def breakdown(robot: str) -> None:
             setattr(obj, name, _timed(getattr(obj, name), spent, key))
         res = tr.run()
         n = tr.control_steps
-        other = res.timing["wall_time_s"] - sum(spent.values())
+        other = res.timing["cpu_time_s"] - sum(spent.values())
         print(
-            f"{robot} {label}: loop {res.timing['wall_time_s'] / n * 1e6:.1f} us/period = "
+            f"{robot} {label} {path}: loop {res.timing['cpu_time_s'] / n * 1e6:.1f} us/period "
+            "(CPU) = "
             + ", ".join(f"{k} {t / n * 1e6:.2f}" for k, t in spent.items())
             + f", rest of the tick {other / n * 1e6:.2f}"
         )
@@ -155,11 +179,11 @@ def breakdown(robot: str) -> None:
 
 def _timed(fn: Callable[..., Any], spent: Counter[str], key: str) -> Callable[..., Any]:
     def timed(*args: Any, **kwargs: Any) -> Any:
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         try:
             return fn(*args, **kwargs)
         finally:
-            spent[key] += time.perf_counter() - t0
+            spent[key] += time.process_time() - t0
 
     return timed
 
@@ -167,32 +191,41 @@ def _timed(fn: Callable[..., Any], spent: Counter[str], key: str) -> Callable[..
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--robots", nargs="+", default=["gantry", "iiwa"])
+    p.add_argument("--paths", nargs="+", choices=sorted(PATHS), default=list(PATHS))
     p.add_argument("--table2", action="store_true", help="also time table2 (20 x 9 trials)")
     p.add_argument("--table2-robots", nargs="+", default=["gantry"], help="robots of --table2")
     p.add_argument("--breakdown", action="store_true", help="per-period us of each piece")
     p.add_argument("--repeat", type=int, default=3, help="runs per case (median printed)")
     args = p.parse_args()
-    trial_rtf, trial_ratio = {}, {}
-    for robot in args.robots:
-        rtfs, ratios = bench_robot(robot, args.repeat)
-        trial_rtf[robot], trial_ratio[robot] = min(rtfs), min(ratios)
-    print(
-        "trials' raw_step_ratio (the lower whole-trial case, median of --repeat): "
-        + " ".join(f"{robot}={v:.2f}" for robot, v in trial_ratio.items())
-    )
+    for path in args.paths:  # load the compiled library before anything is timed
+        Run(trial("gantry", 0.5, time_limit_s=0.01), compiled=PATHS[path]).run()
+    results = {robot: bench_robot(robot, args.repeat, args.paths) for robot in args.robots}
+    for path in args.paths:
+        print(
+            f"{path}: trials' raw_step_ratio (the lower whole-trial case, median of "
+            f"--repeat; in CPU time): "
+            + " ".join(
+                f"{robot}={min(r[path][1]):.2f} ({min(r[path][2]):.2f})"
+                for robot, r in results.items()
+            )
+        )
     if args.breakdown:
         for robot in args.robots:
             breakdown(robot)
     if args.table2:
-        for robot in args.table2_robots:
-            t0 = time.perf_counter()
-            table = run_table2(trials=20, workers=2, robot=robot, seed=0)
-            wall = time.perf_counter() - t0
-            print(f"Table II, {robot}, 20 trials/cell, seed 0, 2 workers:")
-            print(table.markdown())
-            print(f"table2_{robot}_wall_s={wall:.1f} (budget 300 s)", flush=True)
+        for path in args.paths:
+            os.environ[ENV] = "1" if PATHS[path] else "0"  # the pool's workers inherit it
+            for robot in args.table2_robots:
+                t0 = time.perf_counter()
+                table = run_table2(trials=20, workers=2, robot=robot, seed=0)
+                wall = time.perf_counter() - t0
+                print(f"Table II, {robot}, {path} loop, 20 trials/cell, seed 0, 2 workers:")
+                print(table.markdown())
+                print(f"table2_{robot}_{path}_wall_s={wall:.1f} (budget 300 s)", flush=True)
+        os.environ.pop(ENV, None)
     # last line: the slower whole-trial case per robot, median of --repeat runs
-    print(" ".join(f"{robot}_trial_rtf={v:.1f}" for robot, v in trial_rtf.items()))
+    last = args.paths[-1]
+    print(" ".join(f"{robot}_trial_rtf={min(r[last][0]):.1f}" for robot, r in results.items()))
 
 
 if __name__ == "__main__":

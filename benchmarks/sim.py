@@ -13,10 +13,14 @@ Each measured window is logged (:class:`~motiontree.sim.replay.ControlLog`) and 
 with plain ``mj_step`` from its start state right after, in the same process: the ratio
 ``loop physics steps/s ÷ replay mj_step/s`` (``raw_step_ratio``) is the cost of everything
 the controller adds to the physics of the *same* trajectory. Medians of ``--repeat``
-windows; the shared machine's load moves the absolute times, much less the ratios.
+windows; the shared machine's load moves the absolute times, much less the ratios, and
+the ratio in process CPU time (printed beside it) least.
 
-Run: ``.venv/bin/python benchmarks/sim.py [--repeat 5] [--steps 4000]``; the last line is
-``iiwa_rtf=<float>``.
+Both paths of the loop are measured, interleaved: ``reference`` (the Python objects) and
+``compiled`` (:mod:`motiontree.runtime.compiled`, the default where available).
+
+Run: ``.venv/bin/python benchmarks/sim.py [--repeat 5] [--steps 4000] [--paths ...]``; the
+last line is ``iiwa_rtf=<float>`` (of the last path, the compiled one by default).
 """
 
 from __future__ import annotations
@@ -34,7 +38,7 @@ ROBOTS = ("iiwa", "gantry")
 PHASES = ("free", "contact")
 
 
-def _run(robot: str, phase: str) -> Run:
+def _run(robot: str, phase: str, compiled: bool) -> Run:
     """The piston run's controller and robot, started for ``phase``, the tree unwatched."""
     run = Run(
         RunSpec(
@@ -42,7 +46,8 @@ def _run(robot: str, phase: str) -> Run:
             robot=robot,
             params={"misalignment_mm": 3.0, "direction_deg": 0.0},
             seed=1,
-        )
+        ),
+        compiled=compiled,
     )
     sup = run.supervisor
     if phase == "contact":  # the head bottom 1 mm over the deck at the (wrong) estimate
@@ -60,13 +65,13 @@ def _run(robot: str, phase: str) -> Run:
     return run
 
 
-def measure(robot: str, phase: str, steps: int) -> dict[str, float]:
+def measure(robot: str, phase: str, steps: int, compiled: bool) -> dict[str, float]:
     """One window of ``steps`` control periods of the runtime's 1 kHz loop."""
-    run = _run(robot, phase)
+    run = _run(robot, phase, compiled)
     log = ControlLog(run.scene, steps)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     run._control(steps, log)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     sup = run.supervisor
     if not sup.outcome.ok:
         raise RuntimeError(f"{robot} {phase}: the loop stopped: {sup.events}")
@@ -77,37 +82,54 @@ def measure(robot: str, phase: str, steps: int) -> dict[str, float]:
         "us_per_period": wall / steps * 1e6,
         "raw_us_per_step": 1e6 / raw,
         "ratio": loop / raw,
+        "ratio_cpu": log.replay_cpu_s / cpu,
         "contacts": float(run.scene.data.ncon),
         "force_n": abs(sup.last_force[2]),
     }
+
+
+PATHS = {"reference": False, "compiled": True}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--repeat", type=int, default=5, help="windows per case (medians printed)")
     ap.add_argument("--steps", type=int, default=4000, help="control periods per window")
+    ap.add_argument("--paths", nargs="+", choices=sorted(PATHS), default=list(PATHS))
     args = ap.parse_args()
     logging.disable(logging.CRITICAL)
-    results: dict[tuple[str, str], dict[str, float]] = {}
+    for compiled in {PATHS[p] for p in args.paths}:  # compile / load the kernels first
+        measure("gantry", "free", 10, compiled)
+        measure("iiwa", "free", 10, compiled)
+    results: dict[tuple[str, str, str], dict[str, float]] = {}
     for robot in ROBOTS:
         for phase in PHASES:
-            runs = [measure(robot, phase, args.steps) for _ in range(args.repeat)]
-            med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
-            lo, hi = min(r["ratio"] for r in runs), max(r["ratio"] for r in runs)
-            results[(robot, phase)] = med
-            print(
-                f"{robot:6s} {phase:7s}: raw_step_ratio {med['ratio']:.2f} "
-                f"({lo:.2f}-{hi:.2f} over {args.repeat})  "
-                f"{med['us_per_period']:6.1f} us/period vs raw mj_step "
-                f"{med['raw_us_per_step']:5.1f} us  rtf {med['rtf']:5.1f}x  "
-                f"(contacts {med['contacts']:.0f}, |F_z| {med['force_n']:.0f} N)",
-                flush=True,
-            )
-    for robot in ROBOTS:
-        for phase in PHASES:
-            print(f"{robot}_{phase}_raw_step_ratio={results[(robot, phase)]['ratio']:.2f}")
-    print(f"gantry_rtf={results[('gantry', 'free')]['rtf']:.1f}")
-    print(f"iiwa_rtf={results[('iiwa', 'free')]['rtf']:.1f}")
+            runs: dict[str, list[dict[str, float]]] = {p: [] for p in args.paths}
+            for _ in range(args.repeat):  # the paths interleaved: the same outside load
+                for path in args.paths:
+                    runs[path].append(measure(robot, phase, args.steps, PATHS[path]))
+            for path in args.paths:
+                rs = runs[path]
+                med = {k: statistics.median(r[k] for r in rs) for k in rs[0]}
+                lo, hi = min(r["ratio"] for r in rs), max(r["ratio"] for r in rs)
+                results[(robot, phase, path)] = med
+                print(
+                    f"{robot:6s} {phase:7s} {path:9s}: raw_step_ratio {med['ratio']:.2f} "
+                    f"({lo:.2f}-{hi:.2f} over {args.repeat}; in CPU time "
+                    f"{med['ratio_cpu']:.2f})  "
+                    f"{med['us_per_period']:6.1f} us/period vs raw mj_step "
+                    f"{med['raw_us_per_step']:5.1f} us  rtf {med['rtf']:5.1f}x  "
+                    f"(contacts {med['contacts']:.0f}, |F_z| {med['force_n']:.0f} N)",
+                    flush=True,
+                )
+    for path in args.paths:
+        for robot in ROBOTS:
+            for phase in PHASES:
+                r = results[(robot, phase, path)]
+                print(f"{path}_{robot}_{phase}_raw_step_ratio={r['ratio']:.2f}")
+    last = args.paths[-1]
+    print(f"gantry_rtf={results[('gantry', 'free', last)]['rtf']:.1f}")
+    print(f"iiwa_rtf={results[('iiwa', 'free', last)]['rtf']:.1f}")
 
 
 if __name__ == "__main__":
