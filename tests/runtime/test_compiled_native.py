@@ -57,6 +57,14 @@ def test_the_librarys_layout_is_the_python_sides() -> None:
         layout.check(bad)
 
 
+def test_the_loop_struct_is_the_librarys() -> None:
+    from motiontree.runtime.compiled.loop import struct_mismatch
+
+    assert NATIVE is not None
+    assert struct_mismatch(NATIVE.layout) is None
+    assert struct_mismatch((*NATIVE.layout[:-1], NATIVE.layout[-1] + 8)) is not None
+
+
 def test_a_library_older_than_its_source_is_refused(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

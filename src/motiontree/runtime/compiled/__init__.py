@@ -57,9 +57,9 @@ def loop_for(run: Any) -> tuple[Any, str | None]:
     nat, reason = native_path()
     if nat is None:
         return None, reason
-    from motiontree.runtime.compiled.loop import CompiledLoop, ineligible
+    from motiontree.runtime.compiled.loop import CompiledLoop, ineligible, struct_mismatch
 
-    why = ineligible(run)
+    why = struct_mismatch(nat.layout) or ineligible(run)
     if why is not None:
         return None, why
     return CompiledLoop(run, nat), None

@@ -93,6 +93,19 @@ class MtLoop(ctypes.Structure):
     ]
 
 
+def struct_mismatch(reported: tuple[int, ...]) -> str | None:
+    """Why :class:`MtLoop` is not the library's struct (None: it is): its size and the
+    offsets ``mt_layout`` reports after the array layout."""
+    mine = (
+        ctypes.sizeof(MtLoop), MtLoop.time.offset, MtLoop.ss.offset, MtLoop.ipiv.offset,
+        MtLoop.dctrl.offset,
+    )  # fmt: skip
+    theirs = tuple(reported[len(layout.PYTHON_LAYOUT) :])
+    if theirs != mine:
+        return f"_kernels' MtLoop (size, offsets) {theirs} differs from loop.py's {mine}"
+    return None
+
+
 def ineligible(run: Any) -> str | None:
     """Why ``run``'s loop cannot run compiled (None: it can)."""
     sup, robot = run.supervisor, run.sim_robot
@@ -185,7 +198,7 @@ class CompiledLoop:
         for fn in _FUNCTIONS:
             setattr(L, fn, getattr(native, fn))
         L.model, L.data = m._address, d._address
-        L.site, L.substeps, L.d0, L.n, L.arm, L.nv, L.nu = r._tool, r._substeps, d0, n, 0, nv, nu
+        L.site, L.substeps, L.d0, L.n, L.nv, L.nu = r._tool, r._substeps, d0, n, nv, nu
         L.arm = 1 if self.arm else 0
         if self.arm:
             L.refresh = a._refresh

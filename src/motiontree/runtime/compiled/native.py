@@ -33,6 +33,8 @@ class Native:
     """The loaded library and the addresses of the C functions its kernels call."""
 
     lib: ctypes.CDLL
+    layout: tuple[int, ...]
+    """What ``mt_layout`` reports: the array layout, then the loop struct's size and offsets."""
     mj_step1: int
     mj_step2: int
     mj_jac_site: int
@@ -183,6 +185,7 @@ def native() -> Native:
     check_blas(lib, gemv, gemm, gesv)
     return Native(
         lib=lib,
+        layout=tuple(int(x) for x in reported[:count]),
         mj_step1=_address(mj, "mj_step1"),
         mj_step2=_address(mj, "mj_step2"),
         mj_jac_site=_address(mj, "mj_jacSite"),
