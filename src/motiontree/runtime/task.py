@@ -31,7 +31,15 @@ from typing import Any
 import yaml
 
 from motiontree._errors import TransportableError
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, bad_numbers, load_yaml
+from motiontree.tree.yaml_marks import (
+    DuplicateKeyError,
+    LocDict,
+    LocList,
+    as_loc,
+    bad_numbers,
+    load_yaml,
+    plain,
+)
 
 MAX_TASK_FILE_BYTES = 1024 * 1024
 REF = re.compile(r"^-?\$([A-Za-z_][A-Za-z0-9_]*)$")
@@ -357,10 +365,10 @@ class _Reader:
         if v is None:
             if required:
                 self.err("missing", _line(doc), fld)
-            return _empty_loc(_line(doc, key))
+            return as_loc({}, _line(doc, key))
         if not isinstance(v, dict):
             self.err(f"must be a mapping, got {type(v).__name__}", _line(doc, key), fld)
-            return _empty_loc(_line(doc, key))
+            return as_loc({}, _line(doc, key))
         return v  # type: ignore[return-value]
 
     def keys(self, m: Any, allowed: Sequence[str], fld: str) -> None:
@@ -481,21 +489,6 @@ class _Reader:
 
 def _join(a: str, b: str) -> str:
     return f"{a}.{b}" if a else b
-
-
-def _empty_loc(line: int) -> LocDict:
-    out = LocDict()
-    out.line = line
-    out.key_lines = {}
-    return out
-
-
-def plain(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {k: plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [plain(x) for x in v]
-    return v
 
 
 TOP_KEYS = (

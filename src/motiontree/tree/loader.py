@@ -43,9 +43,11 @@ from motiontree.tree.yaml_marks import (
     DuplicateKeyError,
     LocDict,
     LocList,
+    as_loc,
     bad_numbers,
     line_of,
     load_yaml,
+    plain,
 )
 
 MAX_TREE_FILE_BYTES = 16 * 1024 * 1024
@@ -244,22 +246,6 @@ def path_line(m: Any, dotted: str, default: int) -> int:
         line = key_line(m, part) or line
         m = m[part]
     return line
-
-
-def as_loc(d: dict[str, Any], line: int) -> LocDict:
-    out = LocDict(d)
-    out.line = line
-    out.key_lines = {}
-    return out
-
-
-def plain(v: Any) -> Any:
-    """LocDict/LocList -> plain dict/list (values kept in the tree must not carry marks)."""
-    if isinstance(v, dict):
-        return {k: plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [plain(x) for x in v]
-    return v
 
 
 def ref_name(v: Any) -> str | None:

@@ -302,3 +302,21 @@ def bad_numbers(value: Any, path: str = "") -> Iterator[tuple[str, BadNumber]]:
 
 def line_of(value: Any, default: int = 0) -> int:
     return int(getattr(value, "line", default) or default)
+
+
+def as_loc(d: dict[str, Any], line: int) -> LocDict:
+    """``d`` as a :class:`LocDict` of ``line`` (a node written inline, without marks)."""
+    out = LocDict(d)
+    out.line = line
+    out.key_lines = {}
+    return out
+
+
+def plain(v: Any) -> Any:
+    """LocDict/LocList -> plain dict/list (values kept in a tree or task must not carry
+    marks)."""
+    if isinstance(v, dict):
+        return {k: plain(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [plain(x) for x in v]
+    return v
