@@ -1,0 +1,414 @@
+"""Sweep results as a table: one row per trial in a Parquet dataset (pyarrow).
+
+A results directory holds ``part-*.parquet`` files (each written whole: to a hidden
+temporary file first, then renamed, so a killed sweep leaves complete parts and nothing a
+reader sees half-written), ``_sweep.yaml`` (the spec that ran) and ``_lock`` (one sweep at a
+time). Readers skip names starting with ``_`` or ``.``: ``pyarrow.parquet.read_table(DIR)``,
+``pandas.read_parquet(DIR)`` and ``polars.read_parquet(DIR / "*.parquet")`` read the rows.
+
+The columns (docs/sweeps.md, "Reading the results"):
+
+* the trial: ``trial_key`` (:func:`~motiontree.sweep.design.trial_key`), ``index``,
+  ``sweep``, ``cell`` and ``cell.<factor>`` (its level), ``stratum``, ``situation``,
+  ``code_version``, ``host``, ``error`` (null unless the run raised);
+* the spec: ``spec.<field>``, its mappings per entry (``spec.params.misalignment_mm``);
+* the result (:class:`~motiontree.runtime.RunResult`): ``success``, ``time_s``, ...,
+  its mappings per entry (``metrics.head_depth_m``, ``params.direction_deg``,
+  ``timing.wall_time_s``, ``activations.Shake``, ``placement.block`` a list of 3 floats),
+  ``skills`` a list, ``safety_events`` and ``events`` as JSON text.
+
+Every part has the same schema (:func:`results_schema`, from the spec and the task's
+declarations), so the dataset reads as one table.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import functools
+import hashlib
+import importlib.metadata
+import json
+import os
+import socket
+import subprocess
+import uuid
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import asdict, fields
+from pathlib import Path
+from typing import Any
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from motiontree._errors import TransportableError
+from motiontree.runtime.run import RunResult, RunSpec
+from motiontree.runtime.task import Task
+from motiontree.sweep.design import Trial
+from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
+
+SPEC_FILE = "_sweep.yaml"
+LOCK_FILE = "_lock"
+JSON_FIELDS = ("safety_events", "events")
+RESULT_TYPES: dict[str, pa.DataType] = {
+    "task": pa.string(),
+    "robot": pa.string(),
+    "variant": pa.string(),
+    "success": pa.bool_(),
+    "time_s": pa.float64(),
+    "outcome": pa.string(),
+    "ended": pa.string(),
+    "failure_mode": pa.string(),
+    "tree_status": pa.string(),
+    "skills": pa.list_(pa.string()),
+    "sim_time_s": pa.float64(),
+    "max_force_n": pa.float64(),
+    "max_force_tick_n": pa.float64(),
+    "max_contact_force_n": pa.float64(),
+    "max_over_force_periods": pa.int64(),
+    "safety_events": pa.string(),
+    "events": pa.string(),
+}
+"""The scalar result fields; the mappings (activations, metrics, placement, params, timing)
+get a column per entry."""
+RESULT_MAPPINGS = ("activations", "metrics", "placement", "params", "timing")
+TIMING_KEYS = (
+    "wall_time_s", "real_time_factor", "raw_step_ratio", "loop_steps_per_s", "raw_steps_per_s",
+    "trial_s",
+)  # fmt: skip
+"""``RunResult.timing`` and ``trial_s``, the worker's wall time for the whole trial (build
+and run), s."""
+ALWAYS = ("success", "failure_mode")
+PARAM_TYPES = {"float": pa.float64(), "int": pa.int64(), "bool": pa.bool_(), "str": pa.string()}
+
+
+class SweepResultsError(TransportableError, RuntimeError):
+    """A results directory cannot be used: names it and says why."""
+
+    def __init__(self, reason: str, *, path: str) -> None:
+        self.reason = reason
+        self.path = path
+        super().__init__(f"{path}: {reason}")
+
+
+# ----------------------------------------------------------------------------- the schema
+def _type_of(values: Iterable[Any]) -> pa.DataType:
+    """A column's type from its values: bool, int64, float64 (ints and floats), string;
+    anything else (lists, mappings, a mix) is JSON text."""
+    kinds = {type(v) for v in values if v is not None}
+    if not kinds:
+        return pa.float64()
+    if kinds == {bool}:
+        return pa.bool_()
+    if kinds == {int}:
+        return pa.int64()
+    if kinds <= {int, float}:
+        return pa.float64()
+    if kinds == {str}:
+        return pa.string()
+    return pa.string()  # JSON
+
+
+def _spec_columns(trials: Sequence[Trial], task: Task) -> list[tuple[str, pa.DataType]]:
+    out: list[tuple[str, pa.DataType]] = [
+        ("spec.task", pa.string()),
+        ("spec.robot", pa.string()),
+        ("spec.variant", pa.string()),
+        ("spec.seed", pa.int64()),
+        ("spec.time_limit_s", pa.float64()),
+        ("spec.tick_hz", pa.float64()),
+        ("spec.fault", pa.string()),
+        ("spec.fault_at_s", pa.float64()),
+    ]
+    for mapping in MAPPING_FIELDS:
+        keys: dict[str, list[Any]] = {}
+        for t in trials:
+            for k, v in getattr(t.spec, mapping).items():
+                keys.setdefault(k, []).append(v)
+        for k, values in keys.items():
+            decl = task.params.get(k) if mapping == "params" else None
+            typ = PARAM_TYPES[decl.type] if decl is not None else _type_of(values)
+            out.append((f"spec.{mapping}.{k}", typ))
+    return out
+
+
+def results_schema(sweep: SweepSpec, task: Task, trials: Sequence[Trial]) -> pa.Schema:
+    """The columns of ``sweep``'s results (module docstring): the trial, its spec, the
+    outputs the spec keeps. Mappings get one column per entry the task declares."""
+    cols: list[tuple[str, pa.DataType]] = [
+        ("trial_key", pa.string()),
+        ("index", pa.int64()),
+        ("sweep", pa.string()),
+        ("cell", pa.string()),
+        *((f"cell.{f.name}", pa.string()) for f in sweep.cell_factors()),
+        ("stratum", pa.int64()),
+        ("situation", pa.int64()),
+        ("code_version", pa.string()),
+        ("host", pa.string()),
+        ("error", pa.string()),
+        *_spec_columns(trials, task),
+    ]
+    keep = set(sweep.outputs) | set(ALWAYS)
+    for name, typ in RESULT_TYPES.items():
+        if name in keep:
+            cols.append((name, typ))
+    entries: dict[str, list[tuple[str, pa.DataType]]] = {
+        "activations": [(s, pa.int64()) for s in task.report_skills],
+        "metrics": [(m.name, pa.float64()) for m in task.judge.metrics],
+        "placement": [(p.body, pa.list_(pa.float64())) for p in task.placement],
+        "params": [(n, PARAM_TYPES[d.type]) for n, d in task.params.items()],
+        "timing": [(k, pa.float64()) for k in TIMING_KEYS],
+    }
+    for mapping in RESULT_MAPPINGS:
+        if mapping in keep:
+            cols.extend((f"{mapping}.{k}", typ) for k, typ in entries[mapping])
+    return pa.schema(cols)
+
+
+# ----------------------------------------------------------------------------- one row
+@functools.cache
+def code_version() -> str:
+    """The motiontree that runs here: its version, a hash of its source files (``.py``,
+    ``.yaml``, ...), and ``git describe`` where the source is a git checkout."""
+    import motiontree
+
+    pkg = Path(motiontree.__file__).resolve().parent
+    h = hashlib.sha256()
+    for p in sorted(pkg.rglob("*")):
+        if p.suffix in (".py", ".yaml", ".ttl", ".xml") and "__pycache__" not in p.parts:
+            h.update(p.relative_to(pkg).as_posix().encode())
+            h.update(p.read_bytes())
+    try:
+        version = importlib.metadata.version("motiontree")
+    except importlib.metadata.PackageNotFoundError:
+        version = motiontree.__version__
+    out = f"{version}+src.{h.hexdigest()[:12]}"
+    try:
+        git = subprocess.run(
+            ["git", "describe", "--always", "--dirty", "--tags"],
+            cwd=pkg,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=False,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return out
+    desc = git.stdout.strip()
+    return f"{out} (git {desc})" if git.returncode == 0 and desc else out
+
+
+def _json(v: Any) -> str:
+    return json.dumps(
+        v, sort_keys=True, default=lambda o: o.item() if hasattr(o, "item") else str(o)
+    )
+
+
+def _plain(v: Any, typ: pa.DataType) -> Any:
+    """A value for a typed column (a non-scalar one in a string column is JSON)."""
+    if v is None:
+        return None
+    if pa.types.is_string(typ) and not isinstance(v, str):
+        return _json(v)
+    if pa.types.is_floating(typ) and isinstance(v, int | float):
+        return float(v)
+    return v
+
+
+def spec_entries(spec: RunSpec) -> dict[str, Any]:
+    """The ``spec.*`` columns of a RunSpec."""
+    out: dict[str, Any] = {}
+    for k, v in asdict(spec).items():
+        if k in MAPPING_FIELDS:
+            out.update({f"spec.{k}.{sub}": x for sub, x in (v or {}).items()})
+        else:
+            out[f"spec.{k}"] = v
+    return out
+
+
+def trial_row(
+    trial: Trial,
+    sweep_name: str,
+    result: RunResult | None,
+    *,
+    error: str | None = None,
+    trial_s: float | None = None,
+) -> dict[str, Any]:
+    """One row: the trial, its spec, and the result (``None`` with ``error`` when the run
+    raised: the result's columns are null, ``ended`` and ``failure_mode`` are ``error``)."""
+    row: dict[str, Any] = {
+        "trial_key": trial.key,
+        "index": trial.index,
+        "sweep": sweep_name,
+        "cell": trial.cell_label,
+        **{f"cell.{k}": v for k, v in trial.cell},
+        "stratum": trial.stratum,
+        "situation": trial.situation,
+        "code_version": code_version(),
+        "host": socket.gethostname(),
+        "error": error,
+        **spec_entries(trial.spec),
+    }
+    if result is None:
+        row.update(success=False, ended="error", failure_mode="error")
+        return row
+    d = asdict(result)
+    for name in RESULT_TYPES:
+        row[name] = d[name]
+    for mapping in RESULT_MAPPINGS:
+        entries = dict(d[mapping])
+        if mapping == "timing" and trial_s is not None:
+            entries["trial_s"] = trial_s
+        row.update({f"{mapping}.{k}": v for k, v in entries.items()})
+    return row
+
+
+def result_fields() -> tuple[str, ...]:
+    """The fields of a RunResult a row stores (all but ``spec``, stored as ``spec.*``)."""
+    return tuple(f.name for f in fields(RunResult) if f.name != "spec")
+
+
+def rows_table(rows: Sequence[Mapping[str, Any]], schema: pa.Schema) -> pa.Table:
+    """``rows`` as a table of ``schema``; a row entry the schema lacks is an error (a result
+    the task's declarations did not announce), not a silently dropped value."""
+    names = set(schema.names)
+    for r in rows:
+        extra = sorted(
+            k
+            for k, v in r.items()
+            if k not in names and not _dropped_output(k, schema) and v is not None
+        )
+        if extra:
+            raise SweepResultsError(
+                f"row entries without a column: {extra}", path=str(r.get("trial_key"))
+            )
+    cols = {
+        f.name: pa.array([_plain(_get(r, f.name), f.type) for r in rows], type=f.type)
+        for f in schema
+    }
+    return pa.table(cols, schema=schema)
+
+
+def _get(row: Mapping[str, Any], name: str) -> Any:
+    """A row's entry; a skill a run never activated was activated 0 times."""
+    if name.startswith("activations.") and row.get("ended") not in (None, "error"):
+        return row.get(name, 0)
+    return row.get(name)
+
+
+def _dropped_output(key: str, schema: pa.Schema) -> bool:
+    """An entry of a result field the spec's ``outputs`` leaves out."""
+    head = key.split(".", 1)[0]
+    return (head in RESULT_TYPES or head in RESULT_MAPPINGS) and not any(
+        n == head or n.startswith(head + ".") for n in schema.names
+    )
+
+
+# ----------------------------------------------------------------------------- the store
+class ResultStore:
+    """A results directory being written (module docstring): :meth:`write` adds one part
+    atomically; :meth:`stored_keys` says which trials are done. Holds ``_lock`` while open,
+    so two sweeps cannot write one directory (the lock goes with the process that held it).
+    """
+
+    def __init__(
+        self, path: str | Path, schema: pa.Schema, *, spec_text: str | None = None
+    ) -> None:
+        self.path = Path(path)
+        self.schema = schema
+        self.path.mkdir(parents=True, exist_ok=True)
+        self._lock = open(self.path / LOCK_FILE, "a+")  # noqa: SIM115 (held until close)
+        try:
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            self._lock.close()
+            raise SweepResultsError("another sweep is writing here", path=str(self.path)) from None
+        for tmp in self.path.glob(".part-*.tmp"):  # a write killed before its rename
+            tmp.unlink()
+        self._check_schema()
+        if spec_text is not None:
+            _atomic_write(self.path / SPEC_FILE, spec_text.encode("utf-8"))
+
+    def parts(self) -> list[Path]:
+        return sorted(self.path.glob("part-*.parquet"))
+
+    def _check_schema(self) -> None:
+        parts = self.parts()
+        if not parts:
+            return
+        old = pq.read_schema(parts[0])
+        if not old.remove_metadata().equals(self.schema):
+            added = sorted(set(self.schema.names) - set(old.names))
+            gone = sorted(set(old.names) - set(self.schema.names))
+            retyped = sorted(
+                n for n in set(old.names) & set(self.schema.names)
+                if old.field(n).type != self.schema.field(n).type
+            )  # fmt: skip
+            raise SweepResultsError(
+                "holds results with other columns (another sweep, task or version?): "
+                f"new {added}, missing {gone}, retyped {retyped}; write to another directory",
+                path=str(self.path),
+            )
+
+    def stored_keys(self) -> set[str]:
+        if not self.parts():
+            return set()
+        return set(read_results(self.path, columns=["trial_key"]).column("trial_key").to_pylist())
+
+    def write(self, rows: Sequence[Mapping[str, Any]]) -> Path | None:
+        """Add ``rows`` as one part (none for no rows); returns its path."""
+        if not rows:
+            return None
+        table = rows_table(rows, self.schema)
+        name = f"part-{len(self.parts()):05d}-{uuid.uuid4().hex[:8]}.parquet"
+        tmp = self.path / f".{name}.tmp"
+        pq.write_table(table, tmp)
+        with open(tmp, "rb") as fh:
+            os.fsync(fh.fileno())
+        os.replace(tmp, self.path / name)
+        _fsync_dir(self.path)
+        return self.path / name
+
+    def close(self) -> None:
+        if not self._lock.closed:
+            fcntl.flock(self._lock, fcntl.LOCK_UN)
+            self._lock.close()
+
+    def __enter__(self) -> ResultStore:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
+
+
+def read_results(path: str | Path, *, columns: Sequence[str] | None = None) -> pa.Table:
+    """Every row of a results directory (in sweep order); a trial stored twice is an error
+    (a sweep never writes one twice: see :class:`ResultStore`)."""
+    p = Path(path)
+    parts = sorted(p.glob("part-*.parquet")) if p.is_dir() else [p]
+    if not parts or not all(x.is_file() for x in parts):
+        raise SweepResultsError("no sweep results (part-*.parquet) here", path=str(p))
+    want = list(columns) if columns is not None else None
+    if want is not None and "index" not in want:
+        want = [*want, "index"]
+    table = pa.concat_tables(pq.read_table(x, columns=want) for x in parts)
+    keys = table.column("trial_key").to_pylist() if "trial_key" in table.column_names else []
+    if len(set(keys)) != len(keys):
+        raise SweepResultsError(f"{len(keys) - len(set(keys))} trial(s) stored twice", path=str(p))
+    table = table.sort_by("index")
+    if columns is not None and "index" not in columns:
+        table = table.drop(["index"])
+    return table
