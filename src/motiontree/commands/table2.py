@@ -1,8 +1,11 @@
 """``motiontree table2``: the paper's Table II from physics (experiments A, B, C x 3 bins).
 
-Runs ``--trials`` seeded trials per cell in a process pool with a progress bar, prints the
-table, writes JSON and Markdown (``--out``, default ``out/table2``); with ``--json`` the last
-line printed is ``{"A": {"0-1": rate, "1-2": rate, "2-5": rate}, "B": {...}, "C": {...}}``.
+Runs the shipped sweep spec ``tasks/piston/table2.yaml`` (``--trials`` seeded trials per
+cell) through the sweep machinery — local processes or ``--backend ray`` — with a progress
+bar, prints the table with the paper's marks and the 95 % confidence intervals, writes JSON
+and Markdown (``--out``, default ``out/table2``; the trials as Parquet in ``OUT/results``,
+where a re-run finds them); with ``--json`` the last line printed is
+``{"A": {"0-1": rate, "1-2": rate, "2-5": rate}, "B": {...}, "C": {...}}``.
 """
 
 from __future__ import annotations
@@ -10,7 +13,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +27,9 @@ def register(subparsers: Any) -> None:
         "table2", help="reproduce Table II (success rates) in simulation", description=__doc__
     )
     p.add_argument("--trials", type=int, default=20, help="trials per cell (default 20)")
-    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--workers", type=int, default=2, help="worker processes / Ray CPUs (2)")
+    p.add_argument("--backend", choices=("local", "ray"), default="local", help="default local")
+    p.add_argument("--address", default=None, help="(ray) an existing cluster's address")
     p.add_argument("--robot", choices=("iiwa", "gantry"), default="gantry")
     p.add_argument("--seed", type=int, default=0, help="seed of the whole grid")
     p.add_argument("--time-limit-s", type=float, default=60.0, help="simulated s per trial")
@@ -39,39 +43,44 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=handler)
 
 
-def _bar(quiet: bool) -> Any:
-    if quiet:
-        return None
-    from tqdm import tqdm
-
-    def wrap(it: Iterable[Any], total: int) -> Iterable[Any]:
-        return tqdm(it, total=total, desc="table2", unit="trial", file=sys.stderr)
-
-    return wrap
-
-
 def handler(args: argparse.Namespace) -> int:
+    from motiontree.sweep import SweepResultsError, cell_table, make_backend
     from motiontree.tasks.piston.table2 import run_table2
 
+    out = Path(args.out)
     try:
+        backend = None
+        if args.backend == "ray":
+            backend = make_backend("ray", workers=args.workers, address=args.address)
         table = run_table2(
             trials=args.trials,
             workers=args.workers,
             robot=args.robot,
             seed=args.seed,
             time_limit_s=args.time_limit_s,
-            progress=_bar(args.no_progress),
+            progress=not args.no_progress,
             tree_params=parse_assignments(args.param, "param"),
             scene=parse_assignments(args.scene, "scene"),
+            backend=backend,
+            out=out / "results",
         )
-    except (TaskFileError, TreeDefinitionError, SimulationError) as e:
+    except (TaskFileError, TreeDefinitionError, SimulationError, SweepResultsError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    done = table.sweep
+    if done.interrupted:
+        print(
+            f"motiontree table2: stopped; {done.table.num_rows} of {done.total} trials are "
+            f"stored in {out / 'results'}: run the same command again to run the rest",
+            file=sys.stderr,
+        )
+        return 130
+    reused = f", {done.skipped} trials reused from {out / 'results'}" if done.skipped else ""
     md = (
         f"Table II on the {table.robot}, {args.trials} trials per cell, seed {args.seed}, "
-        f"{table.wall_time_s:.0f} s wall with {args.workers} workers\n\n{table.markdown()}\n"
+        f"{table.wall_time_s:.0f} s wall on {done.backend} with {done.workers} workers"
+        f"{reused}\n\n{table.markdown()}\n\n95 % confidence intervals (Wilson):\n\n"
+        f"{cell_table(done.table, done.sweep)}\n"
     )
     (out / "table2.md").write_text(md, encoding="utf-8")
     (out / "table2.json").write_text(

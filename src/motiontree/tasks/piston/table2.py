@@ -1,10 +1,10 @@
 """Table II of the paper: success rate per experiment (A, B, C) and misalignment bin.
 
-Every cell runs ``trials`` seeded runs of the piston task (:mod:`motiontree.runtime`).
-Trial ``i`` of a bin has the same misalignment (magnitude uniform in the bin, direction
-uniform) and the same start pose in A, B and C, so the three experiments are compared on
-identical situations; only the tree differs. The grid runs in a process pool (each run
-builds its own MuJoCo model).
+The grid is a shipped sweep spec, ``table2.yaml`` beside this file, run through the sweep
+machinery (:mod:`motiontree.sweep`: local processes or Ray, results as a Parquet table);
+this module adds the paper's marks. Trial ``i`` of a bin has the same misalignment
+(magnitude uniform in the bin, direction uniform) and the same start pose in A, B and C, so
+the three experiments are compared on identical situations; only the tree differs.
 
 Example::
 
@@ -15,29 +15,62 @@ Example::
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from motiontree.runtime import Run, RunSpec
-from motiontree.runtime.run import RunSpecError
+from motiontree.runtime import RunSpec
+from motiontree.runtime.run import RunSpecError, run_task
+from motiontree.sweep import LocalBackend, SweepSpec, check_sweep, load_sweep, run_sweep
+from motiontree.sweep.design import sweep_trials
 
 EXPERIMENTS = ("A", "B", "C")
+TABLE2_SPEC = Path(__file__).with_name("table2.yaml")
+"""The grid as a sweep spec: ``motiontree sweep`` runs it as it is."""
+BIN_FACTOR = "params.misalignment_mm"
 
-BINS_MM: tuple[tuple[str, float, float], ...] = (
-    ("0-1", 0.0, 1.0),
-    ("1-2", 1.0, 2.0),
-    ("2-5", 2.0, 5.0),
-)
+
+def _bins() -> tuple[tuple[str, float, float], ...]:
+    f = load_sweep(TABLE2_SPEC, check=False).factor(BIN_FACTOR)
+    return tuple((name, lo, hi) for name, (lo, hi) in zip(f.levels(), f.strata(), strict=True))
+
+
+BINS_MM: tuple[tuple[str, float, float], ...] = _bins()
+"""(name, lo, hi) of each misalignment bin, mm: the strata of the spec."""
 PAPER_TABLE2 = {
     "A": {"0-1": True, "1-2": False, "2-5": False},
     "B": {"0-1": True, "1-2": True, "2-5": False},
     "C": {"0-1": True, "1-2": True, "2-5": True},
 }
 """The paper's Table II (✓ = True)."""
+
+
+def table2_sweep(
+    *,
+    trials: int = 20,
+    robot: str = "gantry",
+    seed: int = 0,
+    time_limit_s: float = 60.0,
+    experiments: Sequence[str] = EXPERIMENTS,
+    tree_params: Mapping[str, Any] | None = None,
+    scene: Mapping[str, Any] | None = None,
+) -> SweepSpec:
+    """The shipped spec with these choices (checked against the task)."""
+    if isinstance(trials, bool) or not isinstance(trials, int) or trials < 1:
+        raise RunSpecError(f"must be >= 1, got {trials}", field="trials")
+    base = load_sweep(TABLE2_SPEC, check=False)
+    run: dict[str, Any] = {**base.run, "robot": robot, "time_limit_s": float(time_limit_s)}
+    if tree_params:
+        run["tree_params"] = dict(tree_params)
+    if scene:
+        run["scene"] = dict(scene)
+    factors = tuple(
+        replace(f, values=tuple(experiments)) if f.name == "variant" else f for f in base.factors
+    )
+    sweep = base.replace(trials_per_cell=trials, seed=seed, run=run, factors=factors)
+    check_sweep(sweep)
+    return sweep
 
 
 def trial_specs(
@@ -51,30 +84,16 @@ def trial_specs(
     scene: Mapping[str, Any] | None = None,
 ) -> list[RunSpec]:
     """The grid's run specs, experiment-major, in a fixed order."""
-    if trials < 1:
-        raise RunSpecError(f"must be >= 1, got {trials}", field="trials")
-    specs: list[RunSpec] = []
-    for exp in experiments:
-        for b, (_, lo, hi) in enumerate(BINS_MM):
-            for i in range(trials):
-                # one generator per (bin, trial): the same situation for A, B and C
-                rng = np.random.default_rng([seed, b, i])
-                magnitude = float(rng.uniform(lo, hi))
-                direction = float(rng.uniform(0.0, 360.0))
-                start_seed = int(rng.integers(0, 2**31 - 1))
-                specs.append(
-                    RunSpec(
-                        task="piston",
-                        variant=exp,
-                        params={"misalignment_mm": magnitude, "direction_deg": direction},
-                        seed=start_seed,
-                        robot=robot,
-                        time_limit_s=time_limit_s,
-                        tree_params=dict(tree_params or {}),
-                        scene=dict(scene or {}),
-                    )
-                )
-    return specs
+    sweep = table2_sweep(
+        trials=trials,
+        robot=robot,
+        seed=seed,
+        time_limit_s=time_limit_s,
+        experiments=experiments,
+        tree_params=tree_params,
+        scene=scene,
+    )
+    return [t.spec for t in sweep_trials(sweep)]
 
 
 def bin_of(misalignment_mm: float) -> str:
@@ -93,6 +112,8 @@ class Table2:
     trials: list[dict[str, Any]] = field(default_factory=list)
     wall_time_s: float = 0.0
     robot: str = "gantry"
+    sweep: Any = None
+    """The :class:`~motiontree.sweep.SweepRun` it comes from (its table, backend, start-up)."""
 
     def mark(self, exp: str, bin_name: str) -> str:
         """✓ (>= 90 %), ✗ (<= 20 %) or ~ (in between), the issue's thresholds."""
@@ -130,21 +151,6 @@ class Table2:
         return "\n".join(rows)
 
 
-def _check_overrides(specs: Sequence[RunSpec]) -> None:
-    """Build (not run) the first run of each experiment here, so a bad tree param or
-    scene override raises its own error in this process before any worker starts. About
-    10 ms per experiment."""
-    seen: set[str | None] = set()
-    for spec in specs:
-        if spec.variant not in seen:
-            seen.add(spec.variant)
-            Run(spec)
-
-
-def _run_summary(spec: RunSpec) -> dict[str, Any]:
-    return Run(spec).run().summary()
-
-
 def run_table2(
     *,
     trials: int = 20,
@@ -152,16 +158,20 @@ def run_table2(
     robot: str = "gantry",
     seed: int = 0,
     time_limit_s: float = 60.0,
-    progress: Callable[[Iterable[Any], int], Iterable[Any]] | None = None,
+    progress: bool = False,
     tree_params: Mapping[str, Any] | None = None,
     scene: Mapping[str, Any] | None = None,
+    backend: Any = None,
+    out: str | Path | None = None,
 ) -> Table2:
-    """Run the 3 x 3 grid. ``progress(iterable, total)`` wraps the results (a tqdm bar)."""
-    import time
-
-    if workers < 1:
-        raise RunSpecError(f"must be >= 1, got {workers}", field="workers")
-    specs = trial_specs(
+    """Run the 3 x 3 grid (:func:`motiontree.sweep.run_sweep`): on ``backend`` (default:
+    ``workers`` local processes), stored in ``out`` when given (a re-run reuses the trials
+    stored there), with a progress bar when ``progress``."""
+    if backend is None:
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+            raise RunSpecError(f"must be >= 1, got {workers}", field="workers")
+        backend = LocalBackend(workers)
+    sweep = table2_sweep(
         trials=trials,
         robot=robot,
         seed=seed,
@@ -169,24 +179,21 @@ def run_table2(
         tree_params=tree_params,
         scene=scene,
     )
-    _check_overrides(specs)
-    t0 = time.perf_counter()
-    results: list[dict[str, Any]]
-    if workers == 1:
-        it: Iterable[Any] = map(_run_summary, specs)
-        results = list(progress(it, len(specs)) if progress else it)
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            it = pool.map(_run_summary, specs, chunksize=1)
-            results = list(progress(it, len(specs)) if progress else it)
-    wall = time.perf_counter() - t0
+    done = run_sweep(sweep, out=out, backend=backend, progress=progress, execute=run_task)
+    rows = done.table.to_pylist()
     counts: dict[str, dict[str, tuple[int, int]]] = {}
-    for spec, res in zip(specs, results, strict=True):
-        cell = counts.setdefault(str(spec.variant), {b: (0, 0) for b, _, _ in BINS_MM})
-        b = bin_of(spec.params["misalignment_mm"])
-        ok, n = cell[b]
-        cell[b] = (ok + int(bool(res["success"])), n + 1)
+    for row in rows:
+        cell = counts.setdefault(str(row["cell.variant"]), {b: (0, 0) for b, _, _ in BINS_MM})
+        ok, n = cell[row[f"cell.{BIN_FACTOR}"]]
+        cell[row[f"cell.{BIN_FACTOR}"]] = (ok + int(bool(row["success"])), n + 1)
     rates = {
         e: {b: (ok / n if n else math.nan) for b, (ok, n) in c.items()} for e, c in counts.items()
     }
-    return Table2(rates=rates, counts=counts, trials=results, wall_time_s=wall, robot=robot)
+    return Table2(
+        rates=rates,
+        counts=counts,
+        trials=rows,
+        wall_time_s=done.wall_s,
+        robot=robot,
+        sweep=done,
+    )
