@@ -244,9 +244,13 @@ def parse_sweep(text: str, *, file: Path, check: bool = True) -> SweepSpec:
     r = _SweepReader(f)
     r.keys(doc, TOP_KEYS, "")
     sweep = _build(doc, r, file)  # type: ignore[arg-type]  # a LocDict from load_yaml
-    _raise(r.errors)
-    if check:
-        check_sweep(sweep)
+    errors = list(r.errors)
+    if check and sweep.task != "?":
+        try:
+            check_sweep(sweep)
+        except SweepSpecError as e:  # reported with the file's other mistakes, in line order
+            errors.extend(e.errors)
+    _raise(sorted(errors, key=lambda e: e.line))
     return sweep
 
 
@@ -366,20 +370,20 @@ def _numbers(r: _SweepReader, v: Any, ln: int, fld: str) -> list[float] | None:
 def _factor(r: _SweepReader, name: str, spec: Any, ln: int, fld: str) -> Factor | None:
     if isinstance(spec, LocList):
         spec_d: Any = {"values": spec}
-    elif isinstance(spec, dict):
-        spec_d = spec
-        r.keys(spec, (*GRID_FORMS, *SAMPLED_FORMS), fld)
     else:
-        spec_d = None
+        spec_d = spec if isinstance(spec, dict) else None
     forms = [k for k in (*GRID_FORMS, *SAMPLED_FORMS) if isinstance(spec_d, dict) and k in spec_d]
     if len(forms) != 1:
+        got = sorted(spec_d) if isinstance(spec_d, dict) else spec
         r.err(
             "a factor is a list of values or one of {values: [...]}, {linspace: [lo, hi, n]}, "
-            "{uniform: [lo, hi]}, {strata: [e0, e1, ...]}",
+            f"{{uniform: [lo, hi]}}, {{strata: [e0, e1, ...]}}; got {got!r}",
             ln,
             fld,
         )
         return None
+    if spec_d is spec:
+        r.keys(spec, (*GRID_FORMS, *SAMPLED_FORMS), fld)
     form = forms[0]
     v = spec_d[form]
     vln = _line(spec_d, form) or ln
@@ -502,6 +506,10 @@ def check_sweep(sweep: SweepSpec, task: Task | None = None) -> Task:
             _check_value(task, key, value, f"run.{key}", sweep, err)
     for fac in sweep.factors:
         fld = f"factors.{fac.name}"
+        head, _, sub = fac.name.partition(".")
+        if head == "params" and sub not in task.params:
+            err(f"unknown task param {sub!r}; declared: {sorted(task.params)}", fld, fac.line)
+            continue
         if fac.sampled and not _numeric(task, fac.name):
             err("a drawn factor needs a numeric field (a float param, a time, ...)", fld, fac.line)
             continue
