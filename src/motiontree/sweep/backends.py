@@ -28,6 +28,9 @@ from typing import Any
 from motiontree.sweep.spec import SweepSpecError
 
 BACKENDS = ("local", "ray")
+LOOPBACK_ENV = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
+"""Ray's switch between a single-machine instance on 127.0.0.1 (``0``) and a node other
+machines can join (its default on Linux)."""
 
 
 class SweepBackendError(SweepSpecError):
@@ -150,7 +153,14 @@ class RayBackend:
         self.startup_s = 0.0
         self._started = False
 
-    def _ray(self) -> Any:
+    def ray_module(self) -> Any:
+        """The ``ray`` module (imported here the first time: see :data:`LOOPBACK_ENV`)."""
+        if self.address is None and "ray" not in sys.modules:
+            # a local instance stays on the loopback interface: Ray then takes 127.0.0.1 as
+            # the node's address (as it does on macOS and Windows) instead of the address
+            # other machines reach it by; read when Ray is imported, inherited by its
+            # processes
+            os.environ.setdefault(LOOPBACK_ENV, "0")
         try:
             import ray
         except ImportError:
@@ -162,7 +172,7 @@ class RayBackend:
     def start(self) -> float:
         """Connect to the cluster or start the local instance; returns the seconds it took
         (also ``startup_s``)."""
-        ray = self._ray()
+        ray = self.ray_module()
         if ray.is_initialized():
             return 0.0
         t0 = time.perf_counter()
@@ -172,7 +182,6 @@ class RayBackend:
             kw.update(
                 num_cpus=self.num_cpus,
                 include_dashboard=False,
-                _node_ip_address="127.0.0.1",
                 runtime_env=env,
             )
         else:
@@ -183,24 +192,33 @@ class RayBackend:
             raise SweepBackendError(f"cannot start or reach Ray: {e}", field="address") from None
         self._started = True
         self.startup_s = time.perf_counter() - t0
+        if self.address is None:
+            where = {n["NodeManagerAddress"] for n in ray.nodes()}
+            if where != {"127.0.0.1"}:
+                print(
+                    f"motiontree sweep: the local Ray instance listens on {sorted(where)}, not "
+                    f"only 127.0.0.1 (Ray was imported before the backend; set {LOOPBACK_ENV}=0 "
+                    "before importing it)",
+                    file=sys.stderr,
+                )
         return self.startup_s
 
     @property
     def workers(self) -> int:
-        ray = self._ray()
+        ray = self.ray_module()
         if not ray.is_initialized():
             return self.num_cpus or os.cpu_count() or 1
         return int(ray.cluster_resources().get("CPU", 1) // self.cpus_per_trial)
 
     def close(self) -> None:
         if self._started:
-            self._ray().shutdown()
+            self.ray_module().shutdown()
             self._started = False
 
     def map_unordered(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> Iterator[Any]:
         """``fn(item)`` as Ray tasks, yielded as each completes; closing the iterator
         cancels the tasks still queued or running."""
-        ray = self._ray()
+        ray = self.ray_module()
         self.start()
         task = ray.remote(_call).options(
             num_cpus=self.cpus_per_trial, max_retries=self.max_retries, retry_exceptions=False
