@@ -1,32 +1,26 @@
 """``motiontree table2``: the printed table, the files, the JSON last line.
 
-The physics is stubbed here (a trial "succeeds" below 2 mm) so the test checks the command's
-plumbing in milliseconds; the real grid is a benchmark (benchmarks/piston.py).
+The physics is stubbed here (a trial "succeeds" below 2 mm, or in C) so the test checks the
+command's plumbing in milliseconds; the real grid is a benchmark (benchmarks/piston.py,
+benchmarks/sweep.py).
 """
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
 
 import pytest
 
 from motiontree.cli import main
-from motiontree.runtime import RunSpec
 from motiontree.tasks.piston import table2 as t2
-
-
-def _fake(spec: RunSpec) -> dict[str, Any]:
-    mm = spec.params["misalignment_mm"]
-    ok = mm < 2.0 or spec.variant == "C"
-    return {"success": ok, "misalignment_mm": mm, "spec": {}}
+from tests.sweep.fakes import below_2mm
 
 
 def test_rates_json_last_and_files(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    monkeypatch.setattr(t2, "_run_summary", _fake)
+    monkeypatch.setattr(t2, "run_task", below_2mm)
     out = tmp_path / "t2"
     assert (
         main(
@@ -55,6 +49,9 @@ def test_rates_json_last_and_files(
     assert "| C | ✓ 3/3" in md and "✗ 0/3" in md
     saved = json.loads((out / "table2.json").read_text(encoding="utf-8"))
     assert saved["rates"] == rates and len(saved["trials"]) == 27
+    # the trials are a sweep's results too, with their intervals in the report
+    assert len(list((out / "results").glob("part-*.parquet"))) >= 1
+    assert "| C | 2-5 | 3 | 3 | 100 | 44–100 | - |" in md
 
 
 def test_bad_counts_are_exit_2(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
