@@ -103,9 +103,12 @@ def run(args: argparse.Namespace) -> int:
         sweep = sweep.replace(**changes)
     backend = make_backend(args.backend, workers=args.workers, address=args.address)
     out = Path(args.out) if args.out else Path("out/sweeps") / sweep.name
-    done = run_sweep(
-        sweep, out=out, backend=backend, progress=not args.no_progress, batch_size=args.batch
-    )
+    try:
+        done = run_sweep(
+            sweep, out=out, backend=backend, progress=not args.no_progress, batch_size=args.batch
+        )
+    finally:
+        backend.close()  # a local Ray instance it started; nothing for the others
     print(
         f"sweep {sweep.name}: ran {done.ran} trial(s), {done.skipped} stored before, "
         f"{done.table.num_rows}/{done.total} stored in {out}; {done.wall_s:.1f} s wall on "

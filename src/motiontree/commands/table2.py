@@ -48,8 +48,8 @@ def handler(args: argparse.Namespace) -> int:
     from motiontree.tasks.piston.table2 import run_table2
 
     out = Path(args.out)
+    backend = None
     try:
-        backend = None
         if args.backend == "ray":
             backend = make_backend("ray", workers=args.workers, address=args.address)
         table = run_table2(
@@ -67,6 +67,9 @@ def handler(args: argparse.Namespace) -> int:
     except (TaskFileError, TreeDefinitionError, SimulationError, SweepResultsError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)
         return 2
+    finally:
+        if backend is not None:
+            backend.close()  # the local Ray instance it started
     done = table.sweep
     if done.interrupted:
         print(

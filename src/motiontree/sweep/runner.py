@@ -197,6 +197,7 @@ def run_sweep(
         stored = store.stored_keys() if store is not None else set()
         todo = [t for t in trials if t.key not in stored]
         startup_s = backend.start() if todo else 0.0
+        workers = backend.workers
         skipped = len(trials) - len(todo)
         bar = _bar(progress, len(trials), skipped, sweep.name)
         fn = functools.partial(execute_trial, sweep_name=sweep.name, execute=execute)
@@ -243,7 +244,7 @@ def run_sweep(
         wall_s=wall,
         startup_s=startup_s,
         backend=backend.name,
-        workers=backend.workers,
+        workers=workers,
         out=store.path if store is not None else None,
     )
 
