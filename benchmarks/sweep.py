@@ -56,6 +56,13 @@ def _rows(done: Any) -> list[dict[str, Any]]:
     ]
 
 
+def _busy(done: Any) -> float:
+    """The share of the workers' wall time spent in trials (build and run): 1.0 is a backend
+    that never lets a worker wait — what scaling is left when the cores are free."""
+    busy = sum(done.table.column("timing.trial_s").to_pylist())
+    return busy / (done.wall_s * done.workers)
+
+
 def scaling(trials: int) -> None:
     sweep = table2_sweep(trials=trials, robot="gantry", seed=0)
     n = 9 * trials
@@ -64,7 +71,10 @@ def scaling(trials: int) -> None:
     for name, backend in (("local-1", LocalBackend(1)), ("local-2", LocalBackend(2))):
         done = run_sweep(sweep, backend=backend, progress=False)
         runs[name] = done
-        print(f"  {name}: {done.wall_s:.1f} s, {done.throughput():.3f} trials/s; {_load()}")
+        print(
+            f"  {name}: {done.wall_s:.1f} s, {done.throughput():.3f} trials/s, workers busy "
+            f"{100 * _busy(done):.0f} %; {_load()}"
+        )
     ray_backend = RayBackend(num_cpus=2)
     startup = ray_backend.start()
     try:
@@ -74,10 +84,16 @@ def scaling(trials: int) -> None:
     runs["ray-2"] = done
     print(
         f"  ray-2: start-up {startup:.1f} s (apart), {done.wall_s:.1f} s, "
-        f"{done.throughput():.3f} trials/s; {_load()}"
+        f"{done.throughput():.3f} trials/s, workers busy {100 * _busy(done):.0f} %; {_load()}"
     )
     t1, t2, tr = (runs[k].throughput() for k in ("local-1", "local-2", "ray-2"))
     print(f"  local 2 workers / 1 worker = {t2 / t1:.2f}x (asked >= 1.8x)")
+    cpu = {k: sum(r.table.column("timing.trial_s").to_pylist()) for k, r in runs.items()}
+    print(
+        "  trial time summed (s): "
+        + ", ".join(f"{k} {v:.1f}" for k, v in cpu.items())
+        + " (grows when the cores are shared)"
+    )
     print(f"  ray / local 2 workers = {tr / t2:.2f}x (asked >= 0.9x)")
     same = _rows(runs["local-1"]) == _rows(runs["local-2"]) == _rows(runs["ray-2"])
     print(f"  the three give the same rows outside wall-clock columns: {same}")

@@ -166,6 +166,10 @@ def test_linspace_grids_and_whole_numbers_of_float_params(tmp_path: Path) -> Non
     assert [t.cell for t in trials][1] == (("params.misalignment_mm", "0.5"),)
     # 90 and 90.0 are one run with one key
     assert all(type(t.spec.params["direction_deg"]) is float for t in trials)
+    whole = sweep_trials(sweep.replace(run={**sweep.run, "time_limit_s": 5}))
+    assert [t.key for t in whole] == [
+        t.key for t in sweep_trials(sweep.replace(run={**sweep.run, "time_limit_s": 5.0}))
+    ]
     spec = trials[0].spec
     assert trial_key(spec, "piston") == trials[0].key
     renamed = RunSpec(**{**spec.__dict__, "task": "/elsewhere/piston/task.yaml"})

@@ -40,7 +40,7 @@ from scipy.stats import qmc
 
 from motiontree.runtime.run import RunSpec, task_path
 from motiontree.runtime.task import Task, load_task
-from motiontree.sweep.spec import MAPPING_FIELDS, Factor, SweepSpec, SweepSpecError
+from motiontree.sweep.spec import MAPPING_FIELDS, SCALAR_FIELDS, Factor, SweepSpec, SweepSpecError
 
 SEED_BOUND = 2**31 - 1
 """A run's seed is drawn from ``[0, SEED_BOUND)``."""
@@ -159,7 +159,8 @@ def sweep_trials(sweep: SweepSpec, *, task: Task | None = None) -> list[Trial]:
 
 def _run_spec(sweep: SweepSpec, task: Task, values: Mapping[str, Any], seed: int) -> RunSpec:
     """The RunSpec of one trial: ``run:`` with the factor values over it, in ``seed``. A
-    float param given as a whole number is a float: one run, one spelling, one key."""
+    float field or param given as a whole number is a float: one run, one spelling, one
+    key."""
     fields: dict[str, Any] = {
         k: dict(v) if k in MAPPING_FIELDS else v for k, v in sweep.run.items()
     }
@@ -174,4 +175,10 @@ def _run_spec(sweep: SweepSpec, task: Task, values: Mapping[str, Any], seed: int
         decl = task.params.get(k)
         if decl is not None and decl.type == "float" and type(v) is int:
             params[k] = float(v)
+    for k, kind in SCALAR_FIELDS.items():
+        if kind is float and type(fields.get(k)) is int:
+            fields[k] = float(fields[k])
+    removals = fields.get("remove_at_s", {})
+    for k, v in removals.items():
+        removals[k] = float(v) if type(v) is int else v
     return RunSpec(task=sweep.task, seed=seed, **fields)

@@ -192,37 +192,19 @@ def run_sweep(
     if out is not None:
         text = yaml.safe_dump(sweep_document(sweep), sort_keys=False, allow_unicode=True)
         store = ResultStore(out, schema, spec_text=text)
-    kept: list[dict[str, Any]] = []
+    sink = _Sink(store, schema, batch_size, flush_s)
     try:
         stored = store.stored_keys() if store is not None else set()
         todo = [t for t in trials if t.key not in stored]
         startup_s = backend.start() if todo else 0.0
         workers = backend.workers
-        skipped = len(trials) - len(todo)
-        bar = _bar(progress, len(trials), skipped, sweep.name)
+        bar = _bar(progress, len(trials), len(trials) - len(todo), sweep.name)
         fn = functools.partial(execute_trial, sweep_name=sweep.name, execute=execute)
-        buffer: list[dict[str, Any]] = []
-        ran, interrupted, ok = 0, False, 0
-        t0 = last_flush = time.perf_counter()
-        results = backend.map_unordered(fn, todo)
+        t0 = time.perf_counter()
         try:
-            for row in results:
-                buffer.append(row)
-                ran += 1
-                ok += bool(row.get("success"))
-                bar.update(1)
-                bar.set_postfix(success=f"{ok}/{ran}", refresh=False)
-                if on_result is not None:
-                    on_result(row)
-                now = time.perf_counter()
-                if len(buffer) >= batch_size or now - last_flush >= flush_s:
-                    _flush(store, buffer, kept)
-                    buffer, last_flush = [], now
-        except KeyboardInterrupt:
-            interrupted = True
+            ran, interrupted = _drain(backend.map_unordered(fn, todo), sink, bar, on_result)
         finally:
-            results.close()  # cancels what has not finished
-            _flush(store, buffer, kept)
+            sink.flush()  # everything that finished is kept, also on a stop or an error
             wall = time.perf_counter() - t0
             bar.close()
     finally:
@@ -230,16 +212,12 @@ def run_sweep(
             store.close()
         if own:
             backend.close()
-    if store is not None:
-        table = read_results(store.path) if store.parts() else schema.empty_table()
-    else:
-        table = rows_table(kept, schema).sort_by("index")
     return SweepRun(
         sweep=sweep,
-        table=table,
+        table=sink.table(),
         total=len(trials),
         ran=ran,
-        skipped=skipped,
+        skipped=len(trials) - len(todo),
         interrupted=interrupted,
         wall_s=wall,
         startup_s=startup_s,
@@ -249,10 +227,56 @@ def run_sweep(
     )
 
 
-def _flush(
-    store: ResultStore | None, buffer: list[dict[str, Any]], kept: list[dict[str, Any]]
-) -> None:
-    if store is not None:
-        store.write(buffer)
-    else:
-        kept.extend(buffer)
+def _drain(
+    results: Any, sink: _Sink, bar: Any, on_result: Callable[[Mapping[str, Any]], None] | None
+) -> tuple[int, bool]:
+    """Take the rows as they come until the last, or Ctrl-C; returns (rows, stopped)."""
+    ran = ok = 0
+    try:
+        for row in results:
+            sink.add(row)
+            ran += 1
+            ok += bool(row.get("success"))
+            bar.update(1)
+            bar.set_postfix(success=f"{ok}/{ran}", refresh=False)
+            if on_result is not None:
+                on_result(row)
+    except KeyboardInterrupt:
+        return ran, True
+    finally:
+        results.close()  # cancels what has not finished
+    return ran, False
+
+
+class _Sink:
+    """Where finished rows go: the store, a part every ``batch_size`` rows or ``flush_s``
+    seconds; or memory, without a store."""
+
+    def __init__(
+        self, store: ResultStore | None, schema: pa.Schema, batch_size: int, flush_s: float
+    ) -> None:
+        self.store, self.schema = store, schema
+        self.batch_size, self.flush_s = batch_size, flush_s
+        self.buffer: list[dict[str, Any]] = []
+        self.kept: list[dict[str, Any]] = []
+        self.last = time.perf_counter()
+
+    def add(self, row: dict[str, Any]) -> None:
+        self.buffer.append(row)
+        if len(self.buffer) >= self.batch_size or time.perf_counter() - self.last >= self.flush_s:
+            self.flush()
+
+    def flush(self) -> None:
+        if self.store is not None:
+            self.store.write(self.buffer)
+        else:
+            self.kept.extend(self.buffer)
+        self.buffer, self.last = [], time.perf_counter()
+
+    def table(self) -> pa.Table:
+        """Every stored row (earlier runs' too), or the rows kept in memory."""
+        if self.store is None:
+            return rows_table(self.kept, self.schema).sort_by("index")
+        if not self.store.parts():
+            return self.schema.empty_table()
+        return read_results(self.store.path)
