@@ -21,6 +21,10 @@ def test_a_sweep_then_its_report(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert "| variant | params.misalignment_mm | n | success | rate % | 95 % CI (Wilson) |" in text
     assert "| A | 0-1 | 2 | 0 | 0 | 0–66 | timeout 2 |" in text  # 0.3 s: no time to insert
     assert (out / "failure_modes.png").stat().st_size > 0 and (out / "_sweep.yaml").is_file()
+    assert main([*args, "--plan"]) == 0
+    assert "8 trials in 4 cells of 2; 8 stored in" in capsys.readouterr().out
+    assert main([*args, "--plan", "--trials-per-cell", "3"]) == 0
+    assert "12 trials in 4 cells of 3; 8 stored in" in capsys.readouterr().out
     assert main([*args, "--no-plots"]) == 0  # everything stored: nothing runs again
     assert "ran 0 trial(s), 8 stored before" in capsys.readouterr().out
     assert main(["sweep", "report", str(out), "--json", "--ci", "clopper-pearson"]) == 0

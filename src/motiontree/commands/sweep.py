@@ -45,6 +45,10 @@ def register(subparsers: Any) -> None:
     p.add_argument("--trials-per-cell", type=int, default=None, help="override the spec's")
     p.add_argument("--batch", type=int, default=100, help="rows per Parquet part (default 100)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--plan", action="store_true", help="only say how many trials and cells, and how many "
+        "are stored already"
+    )  # fmt: skip
     add_report_arguments(p)
     p.set_defaults(func=handler)
 
@@ -103,6 +107,8 @@ def run(args: argparse.Namespace) -> int:
         sweep = sweep.replace(**changes)
     backend = make_backend(args.backend, workers=args.workers, address=args.address)
     out = Path(args.out) if args.out else Path("out/sweeps") / sweep.name
+    if args.plan:
+        return plan(sweep, out)
     try:
         done = run_sweep(
             sweep, out=out, backend=backend, progress=not args.no_progress, batch_size=args.batch
@@ -124,6 +130,24 @@ def run(args: argparse.Namespace) -> int:
         )
         return INTERRUPTED
     report(out, args, sweep=sweep, table=done.table)
+    return 0
+
+
+def plan(sweep: Any, out: Path) -> int:
+    """Print the sweep's size and what ``out`` holds of it; run nothing."""
+    from motiontree.sweep import check_sweep, read_results, sweep_trials
+
+    task = check_sweep(sweep)
+    trials = sweep_trials(sweep, task=task)
+    cells = len({t.cell for t in trials})
+    stored: set[str] = set()
+    if any(out.glob("part-*.parquet")):
+        stored = set(read_results(out, columns=["trial_key"]).column("trial_key").to_pylist())
+    done = sum(t.key in stored for t in trials)
+    print(
+        f"sweep {sweep.name}: {len(trials)} trials in {cells} cells of {sweep.trials_per_cell}; "
+        f"{done} stored in {out}, {len(trials) - done} to run"
+    )
     return 0
 
 
