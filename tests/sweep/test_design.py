@@ -188,3 +188,14 @@ def test_the_same_run_twice_in_one_sweep_is_an_error(tmp_path: Path) -> None:
     twice = Factor("params.misalignment_mm", "values", values=(1.0, 1))
     with pytest.raises(SweepSpecError, match="trials 0 and 1 are the same run"):
         sweep_trials(sweep.replace(factors=(twice,)))
+
+
+@pytest.mark.parametrize(
+    ("design", "kept"), [("random", True), ("sobol", True), ("halton", True), ("lhs", False)]
+)
+def test_more_trials_per_cell_keep_the_first_ones_but_in_a_latin_hypercube(
+    tmp_path: Path, design: str, kept: bool
+) -> None:
+    # what makes raising trials_per_cell on stored results run only the new trials
+    few, more = _drawn(tmp_path, design, 8), _drawn(tmp_path, design, 16)
+    assert np.array_equal(few, more[:8]) is kept
