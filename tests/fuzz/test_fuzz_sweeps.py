@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from motiontree.sweep import SweepSpecError
 from motiontree.sweep.design import sweep_trials
-from motiontree.sweep.spec import parse_sweep
+from motiontree.sweep.loader import parse_sweep
 from tests.fuzz.test_fuzz_loaders import FUZZ, YAML_TOKENS, load_or_typed_error, mutate
 
 PISTON = Path(__file__).resolve().parents[2] / "src" / "motiontree" / "tasks" / "piston"

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from motiontree.sweep import SweepSpecError, load_sweep
-from motiontree.sweep.spec import parse_sweep
+from motiontree.sweep.loader import parse_sweep
 from motiontree.tasks.piston.table2 import TABLE2_SPEC
 
 TASKS = Path(__file__).resolve().parents[2] / "src" / "motiontree" / "tasks"

@@ -16,11 +16,13 @@ Example::
 """
 
 from motiontree.sweep.backends import LocalBackend, RayBackend, SweepBackendError, make_backend
+from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials, trial_key
+from motiontree.sweep.loader import load_sweep
 from motiontree.sweep.report import CellStats, cell_stats, cell_table
 from motiontree.sweep.results import SweepResultsError, code_version, read_results
 from motiontree.sweep.runner import SweepRun, run_sweep
-from motiontree.sweep.spec import Factor, SweepSpec, SweepSpecError, check_sweep, load_sweep
+from motiontree.sweep.spec import Factor, SweepSpec, SweepSpecError
 
 __all__ = [
     "CellStats",

@@ -34,6 +34,7 @@ import yaml
 from motiontree.runtime.run import Run, RunResult, RunSpec, run_task, task_path
 from motiontree.runtime.task import Task, load_task
 from motiontree.sweep.backends import LocalBackend
+from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials
 from motiontree.sweep.results import (
     ResultStore,
@@ -42,7 +43,7 @@ from motiontree.sweep.results import (
     rows_table,
     trial_row,
 )
-from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec, check_sweep
+from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
 
 Execute = Callable[[RunSpec], RunResult]
 
