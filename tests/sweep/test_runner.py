@@ -24,7 +24,8 @@ from motiontree.sweep import (
     run_sweep,
     trial_key,
 )
-from motiontree.sweep.results import RESULT_MAPPINGS, RESULT_TYPES, ResultStore, result_fields
+from motiontree.sweep.results import RESULT_MAPPINGS, RESULT_TYPES, result_fields
+from motiontree.sweep.store import ResultStore
 from motiontree.tree import TreeDefinitionError
 from tests.sweep.fakes import ROOT, below_2mm, raises_in_a, tiny_sweep
 

@@ -155,7 +155,7 @@ def report(path: Path, args: argparse.Namespace, *, sweep: Any = None, table: An
     from motiontree.sweep import cell_stats, cell_table, load_sweep, read_results
     from motiontree.sweep.plots import failure_modes, regime_map
     from motiontree.sweep.report import summary_lines
-    from motiontree.sweep.results import SPEC_FILE
+    from motiontree.sweep.store import SPEC_FILE
 
     table = table if table is not None else read_results(path)
     if sweep is None and (path / SPEC_FILE).is_file():

@@ -20,9 +20,10 @@ from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials, trial_key
 from motiontree.sweep.loader import load_sweep
 from motiontree.sweep.report import CellStats, cell_stats, cell_table
-from motiontree.sweep.results import SweepResultsError, code_version, read_results
+from motiontree.sweep.results import SweepResultsError, code_version
 from motiontree.sweep.runner import SweepRun, run_sweep
 from motiontree.sweep.spec import Factor, SweepSpec, SweepSpecError
+from motiontree.sweep.store import read_results
 
 __all__ = [
     "CellStats",

@@ -36,14 +36,9 @@ from motiontree.runtime.task import Task, load_task
 from motiontree.sweep.backends import LocalBackend
 from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials
-from motiontree.sweep.results import (
-    ResultStore,
-    read_results,
-    results_schema,
-    rows_table,
-    trial_row,
-)
+from motiontree.sweep.results import results_schema, rows_table, trial_row
 from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
+from motiontree.sweep.store import ResultStore, read_results
 
 Execute = Callable[[RunSpec], RunResult]
 
