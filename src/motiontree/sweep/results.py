@@ -157,7 +157,9 @@ def results_schema(sweep: SweepSpec, task: Task, trials: Sequence[Trial]) -> pa.
 @functools.cache
 def code_version() -> str:
     """The motiontree that runs here: its version, a hash of its source files (``.py``,
-    ``.yaml``, ...), and ``git describe`` where the source is a git checkout."""
+    ``.yaml``, ...), and ``git describe`` where the source is a git checkout. Computed once
+    per process — by a sweep before its local workers fork, by a Ray worker when it first
+    imports this module's code — so a source edited during a sweep does not relabel it."""
     import motiontree
 
     pkg = Path(motiontree.__file__).resolve().parent

@@ -36,7 +36,7 @@ from motiontree.runtime.task import Task, load_task
 from motiontree.sweep.backends import LocalBackend
 from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials
-from motiontree.sweep.results import results_schema, rows_table, trial_row
+from motiontree.sweep.results import code_version, results_schema, rows_table, trial_row
 from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
 from motiontree.sweep.store import ResultStore, read_results
 
@@ -179,6 +179,7 @@ def run_sweep(
     (:func:`~motiontree.runtime.run_task`; a picklable stand-in for tests);
     ``on_result(row)``: called in this process for every finished trial."""
     task = check_sweep(sweep, load_task(task_path(sweep.task)))
+    code_version()  # of the code loaded now: local workers (forked) inherit it
     trials = sweep_trials(sweep, task=task)
     check_setups(trials, task, sweep)
     schema = results_schema(sweep, task, trials)
