@@ -17,4 +17,5 @@ factors:
   params.misalignment_mm: {linspace: [0.0, 5.0, 11]}
   params.direction_deg: [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0]
 report:
+  table: {rows: variant, columns: params.misalignment_mm}     # pooled over the directions
   map: {x: params.misalignment_mm, y: params.direction_deg, panels: variant, polar: true}
