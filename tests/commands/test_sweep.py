@@ -56,3 +56,5 @@ def test_bad_input_is_exit_2_naming_file_line_field(
     good = tiny_sweep(tmp_path / "good")
     assert main(["sweep", str(good), "--backend", "local", "--address", "x:1"]) == 2
     assert "--address is for the ray backend" in capsys.readouterr().err
+    assert main(["sweep", str(good), "--workers", "0"]) == 2
+    assert "field workers: must be >= 1, got 0" in capsys.readouterr().err

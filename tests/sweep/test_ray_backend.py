@@ -7,6 +7,7 @@ replaced by Ray and its trial run again, so every trial is stored exactly once.
 from __future__ import annotations
 
 import functools
+import json
 import os
 import signal
 import threading
@@ -99,3 +100,14 @@ def test_the_command_runs_on_ray(
     assert (
         backend.ray_module().is_initialized()
     )  # the command used the running instance, and left it
+
+
+def test_table2_runs_on_ray(
+    backend: RayBackend, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["table2", "--trials", "1", "--time-limit-s", "0.3", "--backend", "ray"]
+    assert main([*args, "--out", str(tmp_path), "--no-progress", "--json"]) == 0
+    text = capsys.readouterr().out
+    assert "on ray with 2 workers" in text and "| C | 2-5 | 1 | 0 | 0 | 0–79 | timeout 1 |" in text
+    assert json.loads(text.strip().splitlines()[-1])["A"] == {"0-1": 0.0, "1-2": 0.0, "2-5": 0.0}
+    assert backend.ray_module().is_initialized()
