@@ -121,6 +121,14 @@ def _call(fn: Callable[[Any], Any], item: Any) -> Any:
     return fn(item)
 
 
+def _warm() -> int:
+    """Import what a trial needs (MuJoCo, the runtime, the sweep's rows) in a Ray worker;
+    returns its pid."""
+    import motiontree.sweep.runner  # noqa: F401
+
+    return os.getpid()
+
+
 class RayBackend:
     """Trials as Ray tasks, one CPU each (``cpus_per_trial``), retried by Ray when a worker
     dies (``max_retries``).
@@ -129,7 +137,8 @@ class RayBackend:
     without it a local instance is started on 127.0.0.1 with ``num_cpus`` CPUs (default: all)
     and shut down by :meth:`close`. A Ray already initialised in this process is used as it
     is and left running. ``runtime_env`` is passed to ``ray.init`` (a local instance gets
-    :func:`worker_env` by default).
+    :func:`worker_env` by default). ``warm``: :meth:`start` has every worker import what a
+    trial needs (one task per CPU), so the start-up is counted apart from the sweep.
     """
 
     name = "ray"
@@ -142,6 +151,7 @@ class RayBackend:
         cpus_per_trial: float = 1.0,
         max_retries: int = 3,
         runtime_env: dict[str, Any] | None = None,
+        warm: bool = True,
     ) -> None:
         if num_cpus is not None and (isinstance(num_cpus, bool) or num_cpus < 1):
             raise SweepBackendError(f"must be >= 1, got {num_cpus!r}", field="workers")
@@ -150,6 +160,7 @@ class RayBackend:
         self.cpus_per_trial = cpus_per_trial
         self.max_retries = max_retries
         self.runtime_env = runtime_env
+        self.warm = warm
         self.startup_s = 0.0
         self._started = False
 
@@ -170,8 +181,8 @@ class RayBackend:
         return ray
 
     def start(self) -> float:
-        """Connect to the cluster or start the local instance; returns the seconds it took
-        (also ``startup_s``)."""
+        """Connect to the cluster or start the local instance (and warm its workers);
+        returns the seconds it took (also ``startup_s``)."""
         ray = self.ray_module()
         if ray.is_initialized():
             return 0.0
@@ -191,6 +202,12 @@ class RayBackend:
         except (ConnectionError, RuntimeError, ValueError) as e:
             raise SweepBackendError(f"cannot start or reach Ray: {e}", field="address") from None
         self._started = True
+        if self.warm:
+            # one task per CPU, at once: every worker imports what a trial needs now, not
+            # in its first trial (a local pool's workers fork with it imported)
+            n = max(1, int(ray.cluster_resources().get("CPU", 1) // self.cpus_per_trial))
+            warm = ray.remote(_warm).options(num_cpus=self.cpus_per_trial)
+            ray.get([warm.remote() for _ in range(n)])
         self.startup_s = time.perf_counter() - t0
         if self.address is None:
             where = {n["NodeManagerAddress"] for n in ray.nodes()}
