@@ -138,6 +138,19 @@ class RunSpec:
     not a fault of the robot; the controller learns of it only through its sensors."""
 
 
+TIMING_KEYS = (
+    "wall_time_s",
+    "real_time_factor",
+    "raw_step_ratio",
+    "loop_steps_per_s",
+    "raw_steps_per_s",
+    "cpu_time_s",
+    "raw_step_ratio_cpu",
+    "compiled",
+)
+"""The keys of :attr:`RunResult.timing` of every run (a watched run adds the monitor's)."""
+
+
 @dataclass
 class RunResult:
     """What a run measured. Everything but ``timing`` is the same for the same spec on the
