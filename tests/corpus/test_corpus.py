@@ -118,6 +118,24 @@ def test_malformed_file_gives_a_typed_error_naming_the_file(path: Path) -> None:
     assert any(hasattr(error, a) for a in ("node_path", "node", "field"))
 
 
+WHOLE_FILE = ("declares no class",)
+"""Refusals about the whole file, where no line is the one at fault (an empty ontology)."""
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_a_refusal_names_a_line(path: Path) -> None:
+    # encoding errors at the line of the first byte that is not UTF-8, YAML reader errors
+    # (a control character) at the line of the character, syntax errors at their mark
+    load, expected = LOADERS[path.parent.name]
+    with time_limit(TIME_LIMIT_S), pytest.raises(expected) as info:
+        load(path)
+    if any(w in str(info.value) for w in WHOLE_FILE):
+        return
+    lines = [getattr(e, "line", 0) or 0 for e in _errors(info.value)]
+    n_lines = path.read_bytes().count(b"\n") + 1
+    assert any(1 <= ln <= n_lines for ln in lines), f"{path.name}: lines {lines}: {info.value}"
+
+
 def test_nothing_in_the_corpus_ran_code() -> None:
     # tag__python_object_apply would have created this file had it been constructed
     assert not Path("/tmp/pwned").exists()

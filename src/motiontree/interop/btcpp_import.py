@@ -24,7 +24,7 @@ from motiontree.interop.errors import InteropError
 from motiontree.interop.xml import MAX_XML_FILE_BYTES, Elem, parse_xml
 from motiontree.tree import Node, Registry, Tree, TreeDefinitionError
 from motiontree.tree.loader import paused_gc
-from motiontree.tree.yaml_marks import MAX_EXPANDED_NODES
+from motiontree.tree.yaml_marks import MAX_EXPANDED_NODES, decode_error_line
 
 
 def load_btcpp(
@@ -49,7 +49,9 @@ def load_btcpp(
         raise InteropError(f"cannot read XML file: {e.strerror}", file=str(p)) from None
     except UnicodeDecodeError as e:
         raise InteropError(
-            f"not UTF-8 text (byte {e.start}): BT.CPP XML files must be UTF-8", file=str(p)
+            f"not UTF-8 text (byte {e.start}): BT.CPP XML files must be UTF-8",
+            file=str(p),
+            line=decode_error_line(e),
         ) from None
     return load_btcpp_text(
         text, registry, file=str(p), world=world, max_bytes=max_bytes, max_nodes=max_nodes

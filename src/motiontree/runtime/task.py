@@ -37,8 +37,11 @@ from motiontree.tree.yaml_marks import (
     LocList,
     as_loc,
     bad_numbers,
+    decode_error_line,
     load_yaml,
     plain,
+    yaml_error_line,
+    yaml_error_reason,
 )
 
 MAX_TASK_FILE_BYTES = 1024 * 1024
@@ -510,7 +513,9 @@ def load_task(path: str | Path) -> Task:
     except OSError as e:
         raise TaskFileError(f"cannot read task file: {e.strerror}", file=str(p)) from None
     except UnicodeDecodeError as e:
-        raise TaskFileError(f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p)) from None
+        raise TaskFileError(
+            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p), line=decode_error_line(e)
+        ) from None
     return parse_task(text, file=p)
 
 
@@ -522,10 +527,8 @@ def parse_task(text: str, *, file: Path) -> Task:
     except DuplicateKeyError as e:
         raise TaskFileError(str(e), file=f, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
-        line = mark.line + 1 if mark is not None else 0
         raise TaskFileError(
-            f"YAML syntax: {getattr(e, 'problem', None) or e}", file=f, line=line
+            f"YAML syntax: {yaml_error_reason(e)}", file=f, line=yaml_error_line(e, text)
         ) from None
     bad = [TaskFileError(b.message(), file=f, line=b.line, field=w) for w, b in bad_numbers(doc)]
     if bad:  # NaN / inf / overlong numbers, named by their place in the file

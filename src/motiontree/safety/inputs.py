@@ -34,7 +34,14 @@ from motiontree.motion import (
     superpose,
 )
 from motiontree.tree.loader import key_line
-from motiontree.tree.yaml_marks import DuplicateKeyError, bad_numbers, load_yaml
+from motiontree.tree.yaml_marks import (
+    DuplicateKeyError,
+    bad_numbers,
+    decode_error_line,
+    load_yaml,
+    yaml_error_line,
+    yaml_error_reason,
+)
 
 MAX_MOTION_FILE_BYTES = 1024 * 1024
 
@@ -77,7 +84,11 @@ def _text(path: Path) -> str:
         ) from None
     except UnicodeDecodeError as e:
         raise MotionConfigError(
-            "<file>", "-", f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(path)
+            "<file>",
+            "-",
+            f"not UTF-8 text: {e.reason} at byte {e.start}",
+            file=str(path),
+            line=decode_error_line(e),
         ) from None
 
 
@@ -86,17 +97,19 @@ def load_motion_file(path: str | Path) -> MotionContribution:
     p = Path(path)
     file = str(p)
     try:
-        doc = load_yaml(_text(p), bad_numbers="keep")
+        text = _text(p)
+        doc = load_yaml(text, bad_numbers="keep")
     except DuplicateKeyError as e:  # well-formed YAML we refuse: not a syntax error
         raise MotionConfigError(
             "<file>", e.key, f"{e} (line {e.line})", file=file, line=e.line
         ) from None
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else 0
-        reason = getattr(e, "problem", None) or str(e)
         raise MotionConfigError(
-            "<file>", "-", f"YAML syntax: {reason}", file=file, line=line
+            "<file>",
+            "-",
+            f"YAML syntax: {yaml_error_reason(e)}",
+            file=file,
+            line=yaml_error_line(e, text),
         ) from None
     for where, bad in bad_numbers(doc):  # NaN / inf / overlong: the first, by its field
         source = doc.get("source") if isinstance(doc, dict) else None
@@ -106,7 +119,7 @@ def load_motion_file(path: str | Path) -> MotionContribution:
         raise MotionConfigError(src, field, bad.message(), file=file, node=node, line=bad.line)
     if not isinstance(doc, dict):
         raise MotionConfigError(
-            "<file>", "-", "expected a mapping with source and fields", file=file
+            "<file>", "-", "expected a mapping with source and fields", file=file, line=1
         )
     unknown = sorted(str(k) for k in doc if k not in ("source", "fields"))
     if unknown:
@@ -119,7 +132,13 @@ def load_motion_file(path: str | Path) -> MotionContribution:
         )
     source = doc.get("source")
     if not isinstance(source, str) or not source:
-        raise MotionConfigError("<file>", "source", "needs a non-empty string", file=file)
+        raise MotionConfigError(
+            "<file>",
+            "source",
+            "needs a non-empty string",
+            file=file,
+            line=key_line(doc, "source") if "source" in doc else 1,
+        )
     if "fields" not in doc:
         raise MotionConfigError(source, "fields", "missing", file=file, node=source, line=1)
     fields = doc["fields"]

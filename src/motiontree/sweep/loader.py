@@ -37,7 +37,15 @@ from motiontree.sweep.spec import (
     level_label,
     raise_errors,
 )
-from motiontree.tree.yaml_marks import DuplicateKeyError, LocDict, LocList, load_yaml
+from motiontree.tree.yaml_marks import (
+    DuplicateKeyError,
+    LocDict,
+    LocList,
+    decode_error_line,
+    load_yaml,
+    yaml_error_line,
+    yaml_error_reason,
+)
 
 MAX_SWEEP_FILE_BYTES = 1024 * 1024
 
@@ -69,7 +77,9 @@ def load_sweep(path: str | Path, *, check: bool = True) -> SweepSpec:
     except OSError as e:
         raise SweepSpecError(f"cannot read sweep spec: {e.strerror}", file=str(p)) from None
     except UnicodeDecodeError as e:
-        raise SweepSpecError(f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p)) from None
+        raise SweepSpecError(
+            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p), line=decode_error_line(e)
+        ) from None
     return parse_sweep(text, file=p, check=check)
 
 
@@ -81,10 +91,8 @@ def parse_sweep(text: str, *, file: Path, check: bool = True) -> SweepSpec:
     except DuplicateKeyError as e:
         raise SweepSpecError(str(e), file=f, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
-        line = mark.line + 1 if mark is not None else 0
         raise SweepSpecError(
-            f"YAML syntax: {getattr(e, 'problem', None) or e}", file=f, line=line
+            f"YAML syntax: {yaml_error_reason(e)}", file=f, line=yaml_error_line(e, text)
         ) from None
     if not isinstance(doc, dict):
         raise SweepSpecError("a sweep spec is a mapping (sweep:, task:, factors:, ...)", file=f)

@@ -45,9 +45,12 @@ from motiontree.tree.yaml_marks import (
     LocList,
     as_loc,
     bad_numbers,
+    decode_error_line,
     line_of,
     load_yaml,
     plain,
+    yaml_error_line,
+    yaml_error_reason,
 )
 
 MAX_TREE_FILE_BYTES = 16 * 1024 * 1024
@@ -114,7 +117,9 @@ def read_tree_file(p: Path) -> str:
         raise TreeDefinitionError(f"cannot read tree file: {e.strerror}", file=str(p)) from None
     except UnicodeDecodeError as e:  # UTF-16 / Latin-1 / binary files
         raise TreeDefinitionError(
-            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p)
+            f"not UTF-8 text: {e.reason} at byte {e.start}",
+            file=str(p),
+            line=decode_error_line(e),
         ) from None
 
 
@@ -131,10 +136,9 @@ def parse_tree_text(text: str, *, file: str = "<string>") -> Any:
     except DuplicateKeyError as e:
         raise TreeDefinitionError(str(e), file=file, line=e.line, field=e.key) from None
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
-        line = mark.line + 1 if mark is not None else 0
-        reason = getattr(e, "problem", None) or str(e)
-        raise TreeDefinitionError(f"YAML syntax: {reason}", file=file, line=line) from None
+        raise TreeDefinitionError(
+            f"YAML syntax: {yaml_error_reason(e)}", file=file, line=yaml_error_line(e, text)
+        ) from None
 
 
 def load_tree_text(

@@ -320,3 +320,29 @@ def plain(v: Any) -> Any:
     if isinstance(v, list):
         return [plain(x) for x in v]
     return v
+
+
+def yaml_error_line(e: yaml.YAMLError, text: str) -> int:
+    """The 1-based line a YAML error is about: its problem (or context) mark, else — a
+    reader error on a control character has only a character position — the line of that
+    position in ``text``; never past the file's last line; 0 only when the error says
+    nothing of where."""
+    mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
+    if mark is not None:  # at the end of a truncated file PyYAML's mark is one line past it
+        return min(int(mark.line) + 1, text.count("\n") + 1)
+    position = getattr(e, "position", None)  # yaml.reader.ReaderError
+    if isinstance(position, int):
+        return text.count("\n", 0, position) + 1
+    return 0
+
+
+def yaml_error_reason(e: yaml.YAMLError) -> str:
+    """What a YAML error says, without its mark (the caller gives file and line)."""
+    if isinstance(e, yaml.reader.ReaderError):
+        return f"unacceptable character #x{e.character:04x}: control characters are not allowed"
+    return str(getattr(e, "problem", None) or e)
+
+
+def decode_error_line(e: UnicodeDecodeError) -> int:
+    """The 1-based line of the first byte that is not UTF-8 (the lines before it decode)."""
+    return bytes(e.object).count(b"\n", 0, e.start) + 1
