@@ -246,3 +246,49 @@ def test_stopping_the_local_pool_ends_its_running_trials(tmp_path: Path) -> None
                      execute=_blocks_after_the_first, on_result=stop)  # fmt: skip
     assert done.interrupted and done.table.num_rows == 1 == len(first)
     assert time.perf_counter() - started < 30.0  # not the 60 s the running trials would take
+
+
+def test_the_table_holds_this_sweeps_trials_only(tmp_path: Path) -> None:
+    # Table II of two robots into one directory: the iiwa's run must not report the gantry's
+    # trials with its own (it pooled them to 40 a cell before)
+    out = tmp_path / "out"
+    gantry = load_sweep(tiny_sweep(tmp_path))
+    iiwa = gantry.replace(run={**gantry.run, "robot": "iiwa"})
+    kw: dict[str, Any] = {"out": out, "backend": LocalBackend(1), "progress": False}
+    first = run_sweep(gantry, execute=below_2mm, **kw)
+    second = run_sweep(iiwa, execute=below_2mm, **kw)
+    assert (first.table.num_rows, second.ran, second.skipped) == (8, 8, 0)
+    assert read_results(out).num_rows == 16  # both are kept
+    assert second.table.num_rows == 8
+    assert set(second.table.column("spec.robot").to_pylist()) == {"iiwa"}
+    again = run_sweep(gantry, execute=below_2mm, **kw)
+    assert (again.ran, again.skipped, again.table.num_rows) == (0, 8, 8)
+    assert set(again.table.column("spec.robot").to_pylist()) == {"gantry"}
+
+
+def test_trials_other_code_ran_are_not_taken_as_done_unless_asked(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import motiontree.sweep.results as results
+    import motiontree.sweep.runner as runner
+
+    out = tmp_path / "out"
+    sweep = load_sweep(tiny_sweep(tmp_path))
+    kw: dict[str, Any] = {"out": out, "backend": LocalBackend(1), "progress": False}
+    old = "0.1.0+src.000000000000 (git v0-dirty)"
+    monkeypatch.setattr(results, "code_version", lambda: old)
+    monkeypatch.setattr(runner, "code_version", lambda: old)
+    run_sweep(sweep, execute=below_2mm, **kw)
+    # the same source under another commit (git describe differs) is the same code
+    same = "0.1.0+src.000000000000 (git v1)"
+    monkeypatch.setattr(runner, "code_version", lambda: same)
+    assert run_sweep(sweep, execute=below_2mm, **kw).skipped == 8
+    new = "0.1.0+src.111111111111 (git v2)"
+    monkeypatch.setattr(runner, "code_version", lambda: new)
+    with pytest.raises(SweepResultsError, match=r"holds 8 of this sweep's trials run by other"):
+        run_sweep(sweep, execute=below_2mm, **kw)
+    assert read_results(out).num_rows == 8  # nothing lost, nothing mixed
+    reused = run_sweep(sweep, execute=below_2mm, reuse="any", **kw)
+    assert (reused.ran, reused.skipped, reused.table.num_rows) == (0, 8, 8)
+    with pytest.raises(ValueError, match="reuse"):
+        run_sweep(sweep, execute=below_2mm, reuse="some", **kw)

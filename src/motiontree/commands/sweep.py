@@ -46,6 +46,13 @@ def register(subparsers: Any) -> None:
     p.add_argument("--batch", type=int, default=100, help="rows per Parquet part (default 100)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument(
+        "--reuse",
+        choices=("same-code", "any"),
+        default="same-code",
+        help="stored trials other code ran: refuse them (same-code, default) or take them as "
+        "done (any)",
+    )
+    p.add_argument(
         "--plan", action="store_true", help="only say how many trials and cells, and how many "
         "are stored already"
     )  # fmt: skip
@@ -111,7 +118,12 @@ def run(args: argparse.Namespace) -> int:
         return plan(sweep, out)
     try:
         done = run_sweep(
-            sweep, out=out, backend=backend, progress=not args.no_progress, batch_size=args.batch
+            sweep,
+            out=out,
+            backend=backend,
+            progress=not args.no_progress,
+            batch_size=args.batch,
+            reuse=args.reuse,
         )
     finally:
         backend.close()  # a local Ray instance it started; nothing for the others

@@ -36,6 +36,13 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", default="out/table2", help="directory for table2.json / .md")
     p.add_argument("--json", action="store_true", help="print the rates as JSON last")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--reuse",
+        choices=("same-code", "any"),
+        default="same-code",
+        help="stored trials other code ran: refuse them (same-code, default) or take them as "
+        "done (any)",
+    )
     p.add_argument("--param", action="append", default=[], metavar="NAME=JSON", help="a tree param")
     p.add_argument(
         "--scene", action="append", default=[], metavar="NAME=JSON", help="a scene param"
@@ -63,6 +70,7 @@ def handler(args: argparse.Namespace) -> int:
             scene=parse_assignments(args.scene, "scene"),
             backend=backend,
             out=out / "results",
+            reuse=args.reuse,
         )
     except (TaskFileError, TreeDefinitionError, SimulationError, SweepResultsError) as e:
         print(f"motiontree table2: {e}", file=sys.stderr)

@@ -153,6 +153,17 @@ def results_schema(sweep: SweepSpec, task: Task, trials: Sequence[Trial]) -> pa.
 
 
 # ----------------------------------------------------------------------------- one row
+SOURCE_SUFFIXES = (".py", ".yaml", ".ttl", ".xml", ".c", ".h")
+"""What the source hash of :func:`code_version` covers (the compiled 1 kHz kernel's C too)."""
+
+
+def source_of(version: str) -> str:
+    """The part of a :func:`code_version` that says what ran — the package version and
+    the hash of its source files — without ``git describe``, which changes with every
+    commit (a docs-only one too) and with a dirty work tree."""
+    return version.split(" (git ", 1)[0]
+
+
 @functools.cache
 def code_version() -> str:
     """The motiontree that runs here: its version, a hash of its source files (``.py``,
@@ -164,7 +175,7 @@ def code_version() -> str:
     pkg = Path(motiontree.__file__).resolve().parent
     h = hashlib.sha256()
     for p in sorted(pkg.rglob("*")):
-        if p.suffix in (".py", ".yaml", ".ttl", ".xml") and "__pycache__" not in p.parts:
+        if p.suffix in SOURCE_SUFFIXES and "__pycache__" not in p.parts:
             h.update(p.relative_to(pkg).as_posix().encode())
             h.update(p.read_bytes())
     try:

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 import pyarrow as pa
+import pyarrow.compute as pc
 import yaml
 
 from motiontree.runtime.run import Run, RunResult, RunSpec, run_task, task_path
@@ -36,7 +37,14 @@ from motiontree.runtime.task import Task, load_task
 from motiontree.sweep.backends import LocalBackend
 from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials
-from motiontree.sweep.results import code_version, results_schema, rows_table, trial_row
+from motiontree.sweep.results import (
+    SweepResultsError,
+    code_version,
+    results_schema,
+    rows_table,
+    source_of,
+    trial_row,
+)
 from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
 from motiontree.sweep.store import ResultStore, read_results
 
@@ -170,6 +178,7 @@ def run_sweep(
     flush_s: float = 60.0,
     execute: Execute = run_task,
     on_result: Callable[[Mapping[str, Any]], None] | None = None,
+    reuse: str = "same-code",
 ) -> SweepRun:
     """Run the trials of ``sweep`` that ``out`` does not hold yet (module docstring).
 
@@ -177,7 +186,14 @@ def run_sweep(
     :class:`LocalBackend` (default, 2 workers) or :class:`RayBackend`, started here if it
     is not, closed here only if made here; ``execute``: what runs a RunSpec in the worker
     (:func:`~motiontree.runtime.run_task`; a picklable stand-in for tests);
-    ``on_result(row)``: called in this process for every finished trial."""
+    ``on_result(row)``: called in this process for every finished trial; ``reuse``: when
+    ``out`` holds trials of this sweep that other code ran (another source hash,
+    :func:`~motiontree.sweep.results.source_of`: a physics, tree or task change),
+    ``"same-code"`` (default) refuses to mix them with this code's — write to another
+    directory — and ``"any"`` takes them as done. ``table`` holds this sweep's trials only,
+    whatever else the directory holds (another robot's Table II, say)."""
+    if reuse not in ("same-code", "any"):
+        raise ValueError(f"reuse is 'same-code' or 'any', got {reuse!r}")
     task = check_sweep(sweep, load_task(task_path(sweep.task)))
     code_version()  # of the code loaded now: local workers (forked) inherit it
     trials = sweep_trials(sweep, task=task)
@@ -189,9 +205,10 @@ def run_sweep(
     if out is not None:
         text = yaml.safe_dump(sweep_document(sweep), sort_keys=False, allow_unicode=True)
         store = ResultStore(out, schema, spec_text=text)
-    sink = _Sink(store, schema, batch_size, flush_s)
+    keys = {t.key for t in trials}
+    sink = _Sink(store, schema, batch_size, flush_s, keys=keys)
     try:
-        stored = store.stored_keys() if store is not None else set()
+        stored = _stored(store, keys, reuse)
         todo = [t for t in trials if t.key not in stored]
         startup_s = backend.start() if todo else 0.0
         workers = backend.workers
@@ -224,6 +241,32 @@ def run_sweep(
     )
 
 
+def _stored(store: ResultStore | None, keys: set[str], reuse: str) -> set[str]:
+    """The trials of this sweep (``keys``) that ``store`` holds; refused when other code
+    ran some of them and ``reuse`` is not ``"any"`` (:func:`run_sweep`)."""
+    if store is None or not store.parts():
+        return set()
+    t = read_results(store.path, columns=["trial_key", "code_version"])
+    here = source_of(code_version())
+    done: set[str] = set()
+    other: dict[str, int] = {}
+    for key, version in zip(
+        t.column("trial_key").to_pylist(), t.column("code_version").to_pylist(), strict=True
+    ):
+        if key in keys:
+            done.add(key)
+            if source_of(str(version)) != here:
+                other[source_of(str(version))] = other.get(source_of(str(version)), 0) + 1
+    if other and reuse != "any":
+        versions = ", ".join(f"{n} by {v}" for v, n in sorted(other.items()))
+        raise SweepResultsError(
+            f"holds {sum(other.values())} of this sweep's trials run by other code ({versions}; "
+            f"this is {here}): write to another directory, or reuse them (--reuse any)",
+            path=str(store.path),
+        )
+    return done
+
+
 def _drain(
     results: Any, sink: _Sink, bar: Any, on_result: Callable[[Mapping[str, Any]], None] | None
 ) -> tuple[int, bool]:
@@ -250,9 +293,16 @@ class _Sink:
     seconds; or memory, without a store."""
 
     def __init__(
-        self, store: ResultStore | None, schema: pa.Schema, batch_size: int, flush_s: float
+        self,
+        store: ResultStore | None,
+        schema: pa.Schema,
+        batch_size: int,
+        flush_s: float,
+        *,
+        keys: set[str],
     ) -> None:
         self.store, self.schema = store, schema
+        self.keys = keys
         self.batch_size, self.flush_s = batch_size, flush_s
         self.buffer: list[dict[str, Any]] = []
         self.kept: list[dict[str, Any]] = []
@@ -271,9 +321,12 @@ class _Sink:
         self.buffer, self.last = [], time.perf_counter()
 
     def table(self) -> pa.Table:
-        """Every stored row (earlier runs' too), or the rows kept in memory."""
+        """This sweep's rows (stored by earlier runs too; not another sweep's that share
+        the directory), or the rows kept in memory."""
         if self.store is None:
             return rows_table(self.kept, self.schema).sort_by("index")
         if not self.store.parts():
             return self.schema.empty_table()
-        return read_results(self.store.path)
+        table = read_results(self.store.path)
+        mine = pc.is_in(table.column("trial_key"), value_set=pa.array(sorted(self.keys)))
+        return table.filter(mine)

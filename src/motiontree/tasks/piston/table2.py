@@ -163,10 +163,12 @@ def run_table2(
     scene: Mapping[str, Any] | None = None,
     backend: Any = None,
     out: str | Path | None = None,
+    reuse: str = "same-code",
 ) -> Table2:
     """Run the 3 x 3 grid (:func:`motiontree.sweep.run_sweep`): on ``backend`` (default:
     ``workers`` local processes), stored in ``out`` when given (a re-run reuses the trials
-    stored there), with a progress bar when ``progress``."""
+    stored there that this code ran; ``reuse="any"``: those of other code too), with a
+    progress bar when ``progress``."""
     if backend is None:
         if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
             raise RunSpecError(f"must be >= 1, got {workers}", field="workers")
@@ -179,7 +181,9 @@ def run_table2(
         tree_params=tree_params,
         scene=scene,
     )
-    done = run_sweep(sweep, out=out, backend=backend, progress=progress, execute=run_task)
+    done = run_sweep(
+        sweep, out=out, backend=backend, progress=progress, execute=run_task, reuse=reuse
+    )
     rows = done.table.to_pylist()
     counts: dict[str, dict[str, tuple[int, int]]] = {}
     for row in rows:
