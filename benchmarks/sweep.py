@@ -8,7 +8,9 @@ with 2 CPUs (its start-up timed apart) — printing each wall time and throughpu
 the same rows outside the wall-clock columns.
 
 ``--table2 ROBOT``: Table II (20 trials per cell, seed 0) through the sweep machinery and
-the cells measured before it (``motiontree table2`` at f5c9dec) side by side.
+the cells the README publishes side by side (measured with the piston scene's collider
+tolerance fix; the sweep reproduced the cells of f5c9dec's ``motiontree table2``, from before
+the sweep machinery, exactly until that physics change).
 
 ``--regime``: the 528-trial regime map (``tasks/piston/regime.yaml``, gantry) on 2 local
 workers into ``out/sweeps/regime``, its wall time, and the figures (``--figures``, default
@@ -36,11 +38,11 @@ from motiontree.tasks.piston.table2 import run_table2, table2_sweep
 ROOT = Path(__file__).resolve().parents[1]
 REGIME = ROOT / "src" / "motiontree" / "tasks" / "piston" / "regime.yaml"
 BEFORE = {
-    "gantry": {"A": (100, 60, 20), "B": (100, 95, 70), "C": (100, 95, 75)},
-    "iiwa": {"A": (100, 95, 10), "B": (100, 100, 70), "C": (100, 100, 75)},
+    "gantry": {"A": (100, 80, 25), "B": (100, 100, 80), "C": (100, 100, 80)},
+    "iiwa": {"A": (100, 85, 15), "B": (100, 100, 85), "C": (100, 100, 90)},
 }
 """Table II cells (%, bins 0-1 / 1-2 / 2-5 mm) of ``motiontree table2 --trials 20 --seed 0``
-before the sweep machinery."""
+as the README publishes them."""
 WALL_COLUMNS = ("host", "code_version")
 
 
