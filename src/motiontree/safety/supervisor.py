@@ -278,12 +278,6 @@ class Supervisor:
             return self._hold_floats(now)
         return out.position, out.quaternion, out.velocity, out.angular_velocity
 
-    def run(self, n_steps: int) -> None:
-        """``n_steps`` × (:meth:`step`, ``robot.step(1)``): for loops without a tree."""
-        for _ in range(n_steps):
-            self.step()
-            self.robot.step(1)
-
     # --- checks ------------------------------------------------------------------------------
     def _check(self, now: float, s: RobotState | StateFloats | None) -> None:
         # sensors first, so the trusted pose is this period's even when the e-stop or the
