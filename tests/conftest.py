@@ -7,11 +7,21 @@ BT.CPP — for the edit loop.
 Hypothesis: no per-example deadline and no ``too_slow`` health check, suite-wide. On the
 shared 2-core machine a loaded run made data generation look slow and failed tests that
 had found nothing (``test_trace.py``); what a property test checks is unchanged.
+
+SIGINT: a process started in the background of a non-interactive shell (``make test &``,
+some CI runners) inherits SIGINT *ignored*, and Python then installs no KeyboardInterrupt
+handler; the tests of what Ctrl-C does (the recorder's held signals, the runtime's e-stop
+on SIGINT) would see nothing. The suite runs with Python's own handler, as in a terminal.
 """
 
 from __future__ import annotations
 
+import signal
+
 from hypothesis import HealthCheck, settings
+
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 settings.register_profile("motiontree", deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("motiontree")
