@@ -17,7 +17,9 @@ on SIGINT) would see nothing. The suite runs with Python's own handler, as in a 
 from __future__ import annotations
 
 import signal
+from collections.abc import Iterator
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
@@ -25,3 +27,20 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
 
 settings.register_profile("motiontree", deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("motiontree")
+
+
+_WATCHED = (signal.SIGINT, signal.SIGTERM, signal.SIGUSR1)
+
+
+@pytest.fixture(autouse=True)
+def _signal_handlers_restored() -> Iterator[None]:
+    """Every test leaves the process's SIGINT / SIGTERM / SIGUSR1 handlers as it found
+    them: a leaked handler is inherited by every process the rest of the suite forks (a
+    stopped sweep's worker then ignored its SIGTERM)."""
+    before = {s: signal.getsignal(s) for s in _WATCHED}
+    yield
+    after = {s: signal.getsignal(s) for s in _WATCHED}
+    leaked = {s.name: after[s] for s in _WATCHED if after[s] is not before[s]}
+    for s in _WATCHED:
+        signal.signal(s, before[s])
+    assert not leaked, f"the test left signal handlers installed: {leaked}"

@@ -292,3 +292,25 @@ def test_trials_other_code_ran_are_not_taken_as_done_unless_asked(
     assert (reused.ran, reused.skipped, reused.table.num_rows) == (0, 8, 8)
     with pytest.raises(ValueError, match="reuse"):
         run_sweep(sweep, execute=below_2mm, reuse="some", **kw)
+
+
+def test_a_stopped_sweep_ends_its_trials_under_an_estop_handler(tmp_path: Path) -> None:
+    # a sweep started inside handle_signals (or a recorder's SIGTERM handling): the forked
+    # workers inherit the parent's SIGTERM handler, which would turn the SIGTERM that ends
+    # a running trial into nothing - the stop then waited the trial's full 60 s
+    sweep = load_sweep(tiny_sweep(tmp_path, trials_per_cell=1))
+    noted: list[int] = []
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: noted.append(signum))
+    try:
+        started = time.perf_counter()
+
+        def stop(row: Any) -> None:
+            raise KeyboardInterrupt
+
+        done = run_sweep(sweep, backend=LocalBackend(2), progress=False,
+                         execute=_blocks_after_the_first, on_result=stop)  # fmt: skip
+        assert done.interrupted and done.table.num_rows == 1
+        assert time.perf_counter() - started < 30.0
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    assert noted == []  # the workers' SIGTERM never reached this process

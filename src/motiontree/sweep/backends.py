@@ -39,8 +39,13 @@ class SweepBackendError(SweepSpecError):
 
 def _ignore_sigint() -> None:
     """Workers leave Ctrl-C to the sweep, which stops them (the terminal sends SIGINT to the
-    whole process group)."""
+    whole process group). A forked worker inherits its parent's Python signal handlers: an
+    e-stop handler (``handle_signals``) or a recorder's SIGTERM handling would make the
+    SIGTERM that ends a stopped sweep's running trial a no-op, so the worker gets the
+    default SIGTERM / SIGUSR1 back."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    for sig in (signal.SIGTERM, signal.SIGUSR1):
+        signal.signal(sig, signal.SIG_DFL)
 
 
 class LocalBackend:
@@ -91,6 +96,10 @@ class LocalBackend:
         self.close()
 
 
+TERMINATE_GRACE_S = 2.0
+"""How long a stopped sweep's worker has to end on SIGTERM before it is killed."""
+
+
 def _terminate(pool: ProcessPoolExecutor) -> None:
     """End the running trials of a stopped sweep (they are not stored; a re-run resumes):
     Python 3.14 has ``terminate_workers``, before it the pool's processes are ended one by
@@ -99,8 +108,13 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
     if stop is not None:
         stop()
         return
-    for p in list((getattr(pool, "_processes", None) or {}).values()):
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    for p in processes:
         p.terminate()
+    for p in processes:  # a worker that survives SIGTERM (a handler of its own) is killed
+        p.join(TERMINATE_GRACE_S)
+        if p.is_alive():
+            p.kill()
 
 
 def worker_env() -> dict[str, str]:
