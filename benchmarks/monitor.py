@@ -72,7 +72,16 @@ class Browser:
             for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--no-proxy-server",
                         "--disable-dev-shm-usage", "--window-size=1500,940"):  # fmt: skip
                 opts.add_argument(arg)
-            self.driver = webdriver.Chrome(service=Service(executable_path=driver), options=opts)
+            from selenium.common.exceptions import SessionNotCreatedException
+
+            try:
+                self.driver = webdriver.Chrome(
+                    service=Service(executable_path=driver), options=opts
+                )
+            except SessionNotCreatedException:  # Chromium slow to start on a loaded machine
+                self.driver = webdriver.Chrome(
+                    service=Service(executable_path=driver), options=opts
+                )
 
     @property
     def kind(self) -> str:

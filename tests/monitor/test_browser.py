@@ -58,7 +58,14 @@ def browser() -> Any:
     ):
         opts.add_argument(arg)
     # the system's chromedriver, named: selenium-manager never downloads anything
-    return webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+    from selenium.common.exceptions import SessionNotCreatedException
+
+    try:
+        return webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+    except SessionNotCreatedException:
+        # once, on the loaded 2-core machine: Chromium did not write its DevToolsActivePort
+        # within chromedriver's wait, and a start right after came up: one retry
+        return webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
 
 
 READ_PAGE = """
