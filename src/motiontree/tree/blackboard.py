@@ -24,13 +24,14 @@ class Blackboard:
         bb["force_threshold_n"]  # 10.0
     """
 
-    __slots__ = ("_checkers", "data", "types")
+    __slots__ = ("_checkers", "_unset", "data", "types")
 
     def __init__(self) -> None:
         # ``data`` is public for the tick path, which reads it without a method call.
         self.data: dict[str, Any] = {}
         self.types: dict[str, str] = {}
         self._checkers: dict[str, Checker] = {}
+        self._unset: set[str] = set()
 
     def declare(
         self, key: str, type_name: str = "any", value: Any = None, *, finite: bool = True
@@ -88,6 +89,23 @@ class Blackboard:
                 skill=skill, param=key, key=key, expected=self.types[key], value=value
             )
         self.data[key] = value
+        self._unset.discard(key)
+
+    def write(self, key: str, value: Any) -> None:
+        """Write a declared key *without* the type check: for a writer whose own typing
+        rules decided the value (a BehaviorTree.CPP script, motiontree.interop)."""
+        if key not in self._checkers:
+            raise BlackboardKeyError(f"blackboard key {key!r} was never declared")
+        self.data[key] = value
+        self._unset.discard(key)
+
+    def unset(self, key: str) -> None:
+        """Remove the value of ``key`` (BT.CPP's ``UnsetBlackboard``): it reads as None and
+        ``key in blackboard`` is False until something writes it again. The key stays
+        declared, so the nodes bound to it still tick."""
+        if key in self.data:
+            self.data[key] = None
+            self._unset.add(key)
 
     def __getitem__(self, key: str) -> Any:
         try:
@@ -99,7 +117,8 @@ class Blackboard:
         self.set(key, value)
 
     def __contains__(self, key: object) -> bool:
-        return key in self.data
+        # an unset key that a node pushed a value to since exists again
+        return key in self.data and not (key in self._unset and self.data[key] is None)
 
     def __iter__(self) -> Iterator[str]:
         return iter(self.data)

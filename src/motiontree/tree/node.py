@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Protocol
 
 from motiontree.tree.context import ConditionLike, NodeConditionContext, TickContext
 from motiontree.tree.errors import (
@@ -24,9 +24,28 @@ from motiontree.tree.errors import (
     TreeError,
 )
 from motiontree.tree.params import Checker, ParamSpec
-from motiontree.tree.status import FAILURE, IDLE, RUNNING, SUCCESS, Status
+from motiontree.tree.status import FAILURE, IDLE, RUNNING, SKIPPED, SUCCESS, Status
 
 Link = tuple[str, str, Checker]
+
+
+class TickHooks(Protocol):
+    """What runs around a node's tick besides its own conditions: BehaviorTree.CPP's
+    pre- and post-condition scripts (``_skipIf`` ... ``_post``; the implementation and its
+    rules are in :mod:`motiontree.interop.btcpp_hooks`, docs/interop.md "Scripts").
+
+    ``before`` runs first in every tick: None lets the node tick, a status replaces the
+    tick (``SKIPPED``: the node keeps its status; ``SUCCESS`` / ``FAILURE``: it finishes
+    without ticking its body). It may halt the node (``node.halt(ctx)``, BT.CPP's
+    ``_while`` turning false while running). ``after`` runs when the node finished
+    (SUCCESS or FAILURE, its own conditions and pushes done), ``halted`` after the node
+    was halted."""
+
+    def before(self, node: Node, ctx: TickContext) -> Status | None: ...
+
+    def after(self, node: Node, ctx: TickContext, status: Status) -> None: ...
+
+    def halted(self, node: Node, ctx: TickContext) -> None: ...
 
 
 def noop_hook(fn: Any) -> Any:
@@ -110,6 +129,7 @@ class Node:
         "children",
         "consts",
         "hold",
+        "hooks",
         "name",
         "parent",
         "path",
@@ -160,6 +180,8 @@ class Node:
         self._cond_ctx: NodeConditionContext | None = None
         self._calls_start = True  # False when _start is a noop_hook (set by bind)
         self._calls_end = True
+        self.hooks: TickHooks | None = None
+        """BT.CPP's pre/post scripts of this node (:class:`TickHooks`), None for none."""
 
     # ----------------------------------------------------------------- introspection
     @property
@@ -242,7 +264,7 @@ class Node:
         if cls.__dictoffset__:  # primitives have an instance dict; compound nodes do not
             plain = not (
                 self._links or self._templates or self._writes or self.pre or self.hold
-            ) and not (self.post or self._out)
+            ) and not (self.post or self._out or self.hooks)
             if plain:
                 self.__dict__["tick"] = self._tick_plain
             elif "tick" in self.__dict__:  # bound again after it changed
@@ -255,6 +277,11 @@ class Node:
         The measured hot path (benchmarks/tick.py, ``ratio_vs_btcpp``): every loop is
         guarded by the truth of what it loops over, and hooks that do nothing are not
         called (:func:`noop_hook`) — the same steps in the same order as §III-B."""
+        hooks = self.hooks
+        if hooks is not None:  # BT.CPP scripts: before anything else, as BT.CPP checks them
+            replaced = self._hook_before(hooks, ctx)
+            if replaced is not None:
+                return replaced
         links = self._links
         data = ctx.data
         values = self.values
@@ -276,7 +303,7 @@ class Node:
                         values[local] = v
                 if self.pre and not self._conditions_hold(self.pre):
                     # pre-condition failed at activation: FAILURE without ticking the body
-                    return self._set(ctx, old, FAILURE)
+                    return self._finished(ctx, old, FAILURE)
                 if self._calls_start:
                     self._start(ctx)
                 if ctx.listeners:
@@ -284,11 +311,13 @@ class Node:
             elif self.hold and not self._conditions_hold(self.hold):
                 # hold condition false while running: preempt the body (SkiROS2-style extension)
                 self._end(ctx, True)
-                return self._set(ctx, old, FAILURE)
+                return self._finished(ctx, old, FAILURE)
             status = self._body(ctx)
             if status.__class__ is not Status:
                 raise TypeError(f"the tick returned {status!r}, not a Status")
             if status is not RUNNING:
+                if status is SKIPPED:
+                    return self._skipped(ctx, old)
                 if links and not self.pushes:
                     for local, key, _ in links:
                         values[local] = data[key]
@@ -321,6 +350,8 @@ class Node:
         self.status = status
         if ctx.listeners and old is not status:
             ctx.emit("status", self, old, status)
+        if hooks is not None and status is not RUNNING:
+            self._hook_after(hooks, ctx, status)
         return status
 
     def _tick_plain(self, ctx: TickContext) -> Status:
@@ -337,6 +368,8 @@ class Node:
             status = self._body(ctx)
             if status.__class__ is not Status:
                 raise TypeError(f"the tick returned {status!r}, not a Status")
+            if status is SKIPPED:
+                return SKIPPED
             if status is not RUNNING and self._calls_end:
                 self._end(ctx, False)
         except TreeError:
@@ -353,6 +386,46 @@ class Node:
         if ctx.listeners and old is not new:
             ctx.emit("status", self, old, new)
         return new
+
+    def _finished(self, ctx: TickContext, old: Status, new: Status) -> Status:
+        """Finish the tick with ``new`` without the body's answer (a false pre or hold
+        condition): the status set, the BT.CPP post scripts run."""
+        self._set(ctx, old, new)
+        if self.hooks is not None:
+            self._hook_after(self.hooks, ctx, new)
+        return new
+
+    def _skipped(self, ctx: TickContext, old: Status) -> Status:
+        """The body answered SKIPPED (BT.CPP): nothing is checked, pushed or ended and the
+        node keeps its status (a compound node may say otherwise, :class:`Skill`)."""
+        return SKIPPED
+
+    def _hook_before(self, hooks: TickHooks, ctx: TickContext) -> Status | None:
+        old = self.status
+        try:
+            got = hooks.before(self, ctx)
+        except TreeError:
+            raise
+        except Exception as e:  # a script failed: say which node, keep the cause
+            raise SkillExecutionError(self.path, e) from e
+        if got is None or got is SKIPPED:
+            return got
+        return self._finished(ctx, old, got)  # _successIf / _failureIf: the body not ticked
+
+    def _hook_after(self, hooks: TickHooks, ctx: TickContext, status: Status) -> None:
+        try:
+            hooks.after(self, ctx, status)
+        except TreeError:
+            raise
+        except Exception as e:
+            raise SkillExecutionError(self.path, e) from e
+
+    def forget(self) -> None:
+        """BT.CPP's ``resetStatus`` of a finished node: its status becomes IDLE, no hook
+        runs. The BT.CPP control nodes call it where BT.CPP resets a child that finished
+        (a RUNNING node is halted instead, :meth:`halt`)."""
+        if self.status is not RUNNING:
+            self.status = IDLE
 
     def _conditions_hold(self, conds: tuple[ConditionLike, ...]) -> bool:
         cctx = self._cond_ctx
@@ -379,6 +452,13 @@ class Node:
             self.status = IDLE
             if ctx.listeners:
                 ctx.emit("preempt", self, old, IDLE)
+            if self.hooks is not None:  # BT.CPP's _onHalted, after the node halted
+                try:
+                    self.hooks.halted(self, ctx)
+                except TreeError:
+                    raise
+                except Exception as e:
+                    raise SkillExecutionError(self.path, e) from e
 
     def reset(self) -> None:
         """Forget the last status (IDLE) without running hooks; for a fresh execution."""

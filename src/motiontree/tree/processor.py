@@ -187,6 +187,10 @@ class Processor:
     """The rule, as its row of docs/semantics.md states it."""
     semantics_tests: ClassVar[tuple[str, ...]] = ()
     """The tests (``tests/tree/FILE::NAME``) that prove :attr:`semantics`."""
+    running_when_skipped: ClassVar[bool] = True
+    """Whether the node stays RUNNING when its tick answers SKIPPED (every child was
+    skipped by a BT.CPP script), as BT.CPP's control nodes and decorators do: they set
+    RUNNING before ticking a child. A few (Switch, RunOnce, Precondition) do not."""
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)

@@ -10,7 +10,7 @@ from collections import abc
 from typing import TYPE_CHECKING, ClassVar
 
 from motiontree.tree.processor import Btcpp, O, Processor, TickAnalysis, halt_running
-from motiontree.tree.status import FAILURE, RUNNING, SUCCESS, Status
+from motiontree.tree.status import FAILURE, RUNNING, SKIPPED, SUCCESS, Status
 
 if TYPE_CHECKING:
     from motiontree.tree.context import TickContext
@@ -20,19 +20,27 @@ if TYPE_CHECKING:
 class _Ordered(Processor):
     """Shared shape of Sequence and Selector: tick from the left while children answer
     ``_next`` (SUCCESS for a Sequence, FAILURE for a Selector); the first other answer is
-    returned and running children to its right are halted; ``_next`` when all answered it."""
+    returned and running children to its right are halted; ``_next`` when all answered it.
+    A child a BT.CPP script skipped (SKIPPED) is halted if it stayed RUNNING and passed
+    over; SKIPPED when every child was (BT.CPP's ReactiveSequence / ReactiveFallback)."""
 
     __slots__ = ()
     _next: ClassVar[Status]
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         nxt = self._next
+        skipped = 0
         for c in children:  # no enumerate on the hot path: the index only when it stops
             s = c.tick(ctx)
             if s is not nxt:
+                if s is SKIPPED:
+                    skipped += 1
+                    if c.status is RUNNING:  # a control whose children were all skipped
+                        c.halt(ctx)
+                    continue
                 halt_running(children, ctx, children.index(c) + 1)
                 return s
-        return nxt
+        return SKIPPED if skipped and skipped == len(children) else nxt
 
     def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
         return a.serial([a.fresh(c) for c in children], go_on=self._next)
@@ -47,13 +55,15 @@ class _OrderedStar(_Ordered):
     memory — children that answered ``_next`` in this activation are not re-run; the next tick
     resumes at the running child."""
 
-    __slots__ = ("index",)
+    __slots__ = ("index", "skipped")
 
     def __init__(self) -> None:
         self.index = 0
+        self.skipped = 0  # children a BT.CPP script skipped in this activation
 
     def reset(self) -> None:
         self.index = 0
+        self.skipped = 0
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         nxt = self._next
@@ -66,10 +76,20 @@ class _OrderedStar(_Ordered):
             elif s is RUNNING:
                 self.index = i
                 return RUNNING
+            elif s is SKIPPED:  # passed over; SKIPPED if every child was (BT.CPP)
+                i += 1
+                self.skipped += 1
             else:
                 self.index = 0
+                if self.skipped:  # BT.CPP resets its children: a skipped control stayed RUNNING
+                    halt_running(children, ctx, 0)
                 return s
         self.index = 0
+        if self.skipped:
+            every = self.skipped == n
+            self.skipped = 0
+            halt_running(children, ctx, 0)
+            return SKIPPED if every else nxt
         return nxt
 
     def continuing_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
@@ -187,6 +207,7 @@ class ParallelFf(Processor):
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         all_done = True
+        skipped = 0
         for c in children:  # no enumerate on the hot path: the index only on a failure
             s = c.tick(ctx)
             if s is RUNNING:
@@ -194,6 +215,13 @@ class ParallelFf(Processor):
             elif s is FAILURE:
                 halt_running(children, ctx, 0, skip=children.index(c))
                 return FAILURE
+            elif s is SKIPPED:  # a child a BT.CPP script skipped counts as done
+                skipped += 1
+        if skipped:
+            if all_done:
+                halt_running(children, ctx, 0)
+            if skipped == len(children):
+                return SKIPPED
         return SUCCESS if all_done else RUNNING
 
     def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
@@ -240,12 +268,16 @@ class ParallelFs(Processor):
     semantics_tests = ("test_processors.py::test_parallel_fs_first_finished_decides",)
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
+        skipped = 0
         for i, c in enumerate(children):
             s = c.tick(ctx)
             if s is not RUNNING:
+                if s is SKIPPED:  # BT.CPP: a skipped child decides nothing
+                    skipped += 1
+                    continue
                 halt_running(children, ctx, 0, skip=i)
                 return s
-        return RUNNING
+        return SKIPPED if skipped == len(children) else RUNNING
 
     def fresh_outcomes(self, a: TickAnalysis[O], children: abc.Sequence[Node]) -> list[O]:
         return a.parallel([a.fresh(c) for c in children], first_decides=True)
@@ -289,6 +321,7 @@ class ParallelFfStar(Processor):
 
     def tick(self, children: abc.Sequence[Node], ctx: TickContext) -> Status:
         done = self.done
+        skipped = 0
         for i, c in enumerate(children):
             if i in done:
                 continue
@@ -299,8 +332,14 @@ class ParallelFfStar(Processor):
                 return FAILURE
             if s is SUCCESS:
                 done.add(i)
-        if len(done) == len(children):
+            elif s is SKIPPED:
+                skipped += 1
+        # BT.CPP's Parallel of success_count -1 counts the children skipped in this tick
+        # as succeeded (every child skipped is SUCCESS too)
+        if len(done) + skipped >= len(children):
             done.clear()
+            if skipped:
+                halt_running(children, ctx, 0)
             return SUCCESS
         return RUNNING
 

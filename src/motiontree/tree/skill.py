@@ -9,7 +9,7 @@ from motiontree.tree.context import ConditionLike, TickContext
 from motiontree.tree.node import Node
 from motiontree.tree.params import ParamSpec
 from motiontree.tree.processor import Processor
-from motiontree.tree.status import FAILURE, RUNNING, Status
+from motiontree.tree.status import FAILURE, RUNNING, SKIPPED, Status
 
 
 class Skill(Node):
@@ -85,6 +85,14 @@ class Skill(Node):
             for c in self.children:
                 if c.status is RUNNING:
                     c.halt(ctx)
+
+    def _skipped(self, ctx: TickContext, old: Status) -> Status:
+        # BT.CPP's control nodes and decorators set RUNNING before ticking their children
+        # and keep it when they answer SKIPPED: the parent halts them later (its _onHalted
+        # runs then); Processor.running_when_skipped says which
+        if self.processor.running_when_skipped:
+            self._set(ctx, old, RUNNING)
+        return SKIPPED
 
 
 class Procedure(Node):
