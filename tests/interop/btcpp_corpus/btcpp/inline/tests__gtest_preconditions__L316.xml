@@ -1,0 +1,10 @@
+
+
+    <root BTCPP_format="4" >
+        <BehaviorTree ID="MainTree">
+            <Sequence>
+                <Script    code="A:=1" />
+                <CoroTest _skipIf="A==1" />
+            </Sequence>
+        </BehaviorTree>
+    </root>

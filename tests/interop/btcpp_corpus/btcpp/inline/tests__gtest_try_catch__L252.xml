@@ -1,0 +1,9 @@
+
+    <root BTCPP_format="4">
+       <BehaviorTree>
+          <TryCatch>
+            <FailThenSucceed/>
+            <TestA/>  <!-- catch -->
+          </TryCatch>
+       </BehaviorTree>
+    </root>
