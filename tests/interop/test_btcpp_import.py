@@ -77,7 +77,8 @@ def test_standard_nodes_map_onto_ours() -> None:
     assert proc["seq/Fallback"] == "SelectorStar"
     assert proc["seq/ReactiveSequence"] == "Sequence"
     assert proc["seq/ReactiveFallback"] == "Selector"
-    assert proc["seq/SequenceWithMemory"] == "SerialStar"
+    # BT.CPP's own SequenceWithMemory (resumes at the failed child): btcpp_controls
+    assert proc["seq/SequenceWithMemory"] == "SequenceWithMemory"
     assert proc["seq/Parallel"] == "ParallelFs"
     assert proc["seq/Parallel[1]"] == "ParallelFfStar"
     assert proc["seq/Fallback/Inverter"] == "Inverter"
@@ -107,8 +108,8 @@ def test_typed_errors_name_element_line_and_port() -> None:
     e = bad('<Mooove name="x"/>')
     assert (e.file, e.line, e.element, e.field) == ("t.xml", 2, "Mooove", "ID")
     assert "unknown node ID" in e.reason and "Motion" in e.reason
-    e = bad("<ForceFailure><Wait/></ForceFailure>")
-    assert "no motiontree equivalent" in e.reason and e.element == "ForceFailure"
+    e = bad("<ManualSelector><Wait/></ManualSelector>")
+    assert "interactive" in e.reason and e.element == "ManualSelector"
     e = bad('<Wait duration_s="2" speed="3"/>')
     assert e.field == "speed" and "unknown port" in e.reason and e.node_path == "Wait"
     e = bad('<Wait duration_s="soon"/>')
@@ -117,14 +118,14 @@ def test_typed_errors_name_element_line_and_port() -> None:
     assert "missing required port 'fields'" in e.reason
     e = bad('<Motion fields="k_1"/>')
     assert "json" in e.reason
-    e = bad('<Parallel success_count="2" failure_count="2"><Wait/><Wait/><Wait/></Parallel>')
-    assert "no motiontree processor" in e.reason and e.field == "success_count"
-    e = bad('<Wait _skipIf="x &gt; 1"/>')
-    assert "script" in e.reason and e.field == "_skipIf"
+    e = bad('<Parallel success_count="two" failure_count="2"><Wait/><Wait/><Wait/></Parallel>')
+    assert "must be an integer" in e.reason and e.field == "success_count"
+    e = bad('<Wait _skipIf="x &gt;"/>')
+    assert "script" in e.reason and e.field == "_skipIf" and e.line == 2
     e = bad("<Inverter><Wait/><Wait/></Inverter>")
     assert "exactly one child" in e.reason
-    e = bad('<SubTree ID="M" x="{y}"/>')
-    assert "port remapping" in e.reason
+    e = bad('<SubTree ID="Nope" x="{y}"/>')
+    assert "unknown SubTree ID 'Nope'" in e.reason
     e = bad('<SubTree ID="M"/>')
     assert "recursive" in e.reason
     e = bad('<Wait _mt_pre=\'json:[{"property": [nobody, F, ">", 1]}]\'/>')

@@ -74,10 +74,10 @@ def test_decorator_arguments() -> None:
 
 def test_mappings_that_tick_differently_warn_with_their_location() -> None:
     """Checked against the real BT.CPP (tests/interop/test_btcpp_runtime.py)."""
-    with pytest.warns(InteropWarning, match=r"^t\.xml:1: node SequenceWithMemory: <Seq"):
-        _load("<SequenceWithMemory><Wait/></SequenceWithMemory>")
-    with pytest.warns(InteropWarning, match="num_attempts > 1 is imported as Retry"):
+    with pytest.warns(InteropWarning, match="num_attempts > 1 is imported as Retry") as got:
         _load('<RetryUntilSuccessful num_attempts="2"><Wait/></RetryUntilSuccessful>')
+    # the warning points at the user's file and line (warnings.warn_explicit)
+    assert (got[0].filename, got[0].lineno) == ("t.xml", 1)
     with warnings.catch_warnings():
         warnings.simplefilter("error", InteropWarning)  # count 1: the same in both runtimes
         _load('<RetryUntilSuccessful num_attempts="1"><Wait/></RetryUntilSuccessful>')

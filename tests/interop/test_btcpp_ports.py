@@ -77,7 +77,7 @@ def test_conditions_and_their_params() -> None:
 def test_check_attrs() -> None:
     r = _reader()
     r.check_attrs(Elem("W", {"name": "a", "ID": "W", "_mt_type": "T", "d": "1"}, 1), "p", {"d"})
-    e = _raises(r.check_attrs, Elem("W", {"_while": "x"}, 1), "p", set())
-    assert "script attribute _while" in e.reason and e.field == "_while"
+    # BT.CPP's pre/post scripts are no ports: btcpp_hooks reads them
+    r.check_attrs(Elem("W", {"_while": "x", "_onSuccess": "y := 1"}, 1), "p", set())
     e = _raises(r.check_attrs, Elem("W", {"speed": "3"}, 1), "p", {"d"})
     assert e.reason == "<W> unknown port 'speed'; expected one of ['d']"

@@ -246,30 +246,24 @@ SWM = "SequenceWithMemory"
 
 def test_sequence_with_memory_resumes_after_a_failure_and_a_halt() -> None:
     """BT.CPP's SequenceWithMemory keeps its index after a failure and after a halt, and
-    returns RUNNING after a child that started and succeeded in one tick; our SerialStar
-    (the nearest processor, with a warning) restarts and goes on in the same tick."""
+    returns RUNNING after a child that started and succeeded in one tick: imported as
+    BT.CPP's own node (btcpp_controls), it ticks the same, without a warning."""
     fail = compare(
         f"<{SWM}><L0/><L1/></{SWM}>",
         {"L0": ["SUCCESS"], "L1": ["FAILURE", "SUCCESS"]},
         3,
-        warns=SWM,
     )
-    assert fail == {
-        "exactly_once": ["RUNNING L0", "FAILURE L1", "SUCCESS L1"],
-        "once": ["FAILURE L0 L1", "SUCCESS L1", "FAILURE L0 L1"],
-        "ours": ["FAILURE L0 L1", "SUCCESS L0 L1", "FAILURE L0 L1"],
-    }
+    assert fail["ours"] == fail["exactly_once"] == ["RUNNING L0", "FAILURE L1", "SUCCESS L1"]
     halted = compare(
         f"<ReactiveSequence><L0/><{SWM}><L1/><L2/></{SWM}></ReactiveSequence>",
         {"L0": ["SUCCESS", "SUCCESS", "FAILURE", "SUCCESS"], "L1": ["SUCCESS"], "L2": ["RUNNING"]},
         4,
-        warns=SWM,
     )
-    assert halted == {
-        "exactly_once": ["RUNNING L0 L1", "RUNNING L0 L2", "FAILURE L0 -L2", "RUNNING L0 L2"],
-        "once": ["RUNNING L0 L1 L0 L2", "FAILURE L0 -L2", "RUNNING L0 L2", "RUNNING L0 L2"],
-        "ours": ["RUNNING L0 L1 L2", "RUNNING L0 L2", "FAILURE L0 -L2", "RUNNING L0 L1 L2"],
-    }
+    assert (
+        halted["ours"]
+        == halted["exactly_once"]
+        == ["RUNNING L0 L1", "RUNNING L0 L2", "FAILURE L0 -L2", "RUNNING L0 L2"]
+    )
 
 
 def test_retry_and_repeat_restart_a_child_that_finished_after_running_in_the_same_tick() -> None:

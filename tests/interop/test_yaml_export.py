@@ -9,12 +9,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from motiontree.interop import load_btcpp_text, tree_to_yaml
+from motiontree.interop.btcpp_import import builtin_registry
 from motiontree.interop.equivalence import signature, tree_params_signature
 from motiontree.tree import (
     ForceSuccess,
     Node,
     ParamSpec,
     Procedure,
+    Registry,
     Skill,
     Tree,
     load_tree,
@@ -33,8 +35,9 @@ PARAMS = {
 }
 
 
-def again(tree: Tree) -> Tree:
-    return load_tree_text(tree_to_yaml(tree, registry=registry()), registry())
+def again(tree: Tree, reg: Registry | None = None) -> Tree:
+    reg = reg if reg is not None else registry()
+    return load_tree_text(tree_to_yaml(tree, registry=reg), reg)
 
 
 @pytest.mark.filterwarnings("ignore::motiontree.interop.InteropWarning")  # its XML has them
@@ -43,7 +46,9 @@ def test_insert_shaped_tree_and_imported_xml_round_trip() -> None:
     assert signature(again(tree)) == signature(tree)
     assert tree_params_signature(again(tree)) == tree_params_signature(tree)
     imported = load_btcpp_text(STANDARD, registry())
-    assert signature(again(imported)) == signature(imported)
+    # its SequenceWithMemory is BT.CPP's own: a YAML file naming it needs it registered
+    with_btcpp = builtin_registry(registry())
+    assert signature(again(imported, with_btcpp)) == signature(imported)
 
 
 def test_piston_tree_round_trips() -> None:

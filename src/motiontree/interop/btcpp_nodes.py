@@ -9,9 +9,11 @@ from abc import ABC, abstractmethod
 from typing import Any
 
 from motiontree.interop.btcpp_ports import PortReader
+from motiontree.interop.btcpp_runtime import Scoped, pointer
+from motiontree.interop.btcpp_scope import ROOT, Scope
 from motiontree.interop.values import decode, is_remap
 from motiontree.interop.xml import Elem
-from motiontree.tree import Node, ParamSpec, Primitive, Procedure, Skill
+from motiontree.tree import Node, ParamSpec, Primitive, Procedure, Registry, Skill
 from motiontree.tree.processor import Processor
 
 _SPECS: dict[type, dict[str, ParamSpec]] = {}
@@ -28,6 +30,13 @@ def _specs(cls: type[Primitive]) -> dict[str, ParamSpec]:
 
 class NodeMapper(PortReader, ABC):
     """The importer's part that builds compound, parallel, decorator and leaf nodes."""
+
+    def __init__(self, file: str, registry: Registry) -> None:
+        super().__init__(file, registry)
+        self.scope: Scope = ROOT
+        """The BT.CPP blackboard scope of the element being mapped (its SubTree's)."""
+        self.entries: set[str] = set()
+        """Blackboard keys BT.CPP nodes, scripts and remaps name: declared "any"."""
 
     @abstractmethod
     def node(self, el: Elem, prefix: str, keys: set[str], stack: tuple[str, ...]) -> Node:
@@ -113,12 +122,16 @@ class NodeMapper(PortReader, ABC):
                 fixed[0] if fixed else "",
             )
         ports = chosen.btcpp.ports
+        optional = {a.name for a in chosen.arguments if not a.required}
+        raw = issubclass(chosen, Scoped)  # BT.CPP's own: ports read as BT.CPP reads them
         args: dict[str, Any] = {}
         for arg, port in ports.items():
             text = el.attrs.get(port)
             if text is None:
+                if arg in optional:
+                    continue
                 raise self.err(el, f"{tag} needs {port}", path, port)
-            if is_remap(text):
+            if is_remap(text) and not raw:
                 raise self.err(el, f"{port} from the blackboard is not supported", path, port)
             try:
                 args[arg] = chosen.port_value(arg, text)
@@ -141,13 +154,15 @@ class NodeMapper(PortReader, ABC):
         self.check_attrs(el, path, set(specs))
         values: dict[str, Any] = {}
         remap: dict[str, str] = {}
+        raw = getattr(cls, "btcpp_raw", False)  # BT.CPP's own leaves: ports as written
         for port, text in el.attrs.items():
             if port not in specs:
                 continue
-            if text == "{=}":
-                continue  # the entry of the port's own name: our default binding
-            if is_remap(text):
-                key = text[1:-1]
+            if raw:
+                values[port] = text
+                continue
+            if is_remap(text) or text.strip(" ") == "{=}":
+                key = self.scope.key(pointer(text, port) or port)
                 if key != port:
                     remap[port] = key
                 continue

@@ -34,7 +34,14 @@ class PortReader:
         """Warn (:class:`InteropWarning`) that ``el`` was mapped onto a processor that
         ticks differently from BT.CPP's node; the message locates it like an error."""
         where = f"{self.file}:{el.line}: " + (f"node {path}: " if path else "")
-        warnings.warn(f"{where}<{el.tag}> {reason}", InteropWarning, stacklevel=2)
+        # filename / lineno of the user's XML element: the warning points at their file
+        warnings.warn_explicit(
+            f"{where}<{el.tag}> {reason}",
+            InteropWarning,
+            filename=self.file,
+            lineno=el.line,
+            module="motiontree.interop",
+        )
 
     def json_attr(self, el: Elem, name: str, path: str) -> Any:
         text = el.attrs[name]
@@ -99,13 +106,7 @@ class PortReader:
     def check_attrs(self, el: Elem, path: str, allowed: set[str]) -> None:
         for a in el.attrs:
             if a in SCRIPT_ATTRS:
-                raise self.err(
-                    el,
-                    f"BT.CPP script attribute {a} is not supported (motiontree "
-                    "conditions are world conditions, see docs/interop.md)",
-                    path,
-                    a,
-                )
+                continue  # BT.CPP's pre/post scripts: btcpp_hooks
             if a not in allowed and a not in IGNORED and a not in MT_ATTRS:
                 raise self.err(
                     el, f"unknown port {a!r}; expected one of {sorted(allowed)}", path, a

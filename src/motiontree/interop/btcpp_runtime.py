@@ -55,6 +55,15 @@ class Scoped:
     def ports_text(self) -> dict[str, str]:
         raise NotImplementedError
 
+    def keys_named(self) -> set[str]:
+        """The blackboard keys its ``{key}`` ports name (declared when imported)."""
+        out = set()
+        for port, text in self.ports_text().items():
+            name = pointer(text, port)
+            if name is not None:
+                out.add(self.key(name))
+        return out
+
     def key(self, name: str) -> str:
         return self._scope_state()[0].key(name)
 

@@ -214,6 +214,11 @@ class Processor:
     def reset(self) -> None:
         """Forget memory; called when the owning skill is activated."""
 
+    def halted(self, children: abc.Sequence[Node], ctx: TickContext) -> None:
+        """The owning skill was halted: halt its RUNNING children (a BT.CPP node also
+        resets its memory and its children's statuses here)."""
+        halt_running(children, ctx, 0)
+
     def check_children(self, n: int) -> None:
         """Raise ``ValueError`` when ``n`` children do not fit this processor."""
         if n < 1:

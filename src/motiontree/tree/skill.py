@@ -82,9 +82,7 @@ class Skill(Node):
 
     def _end(self, ctx: TickContext, preempted: bool) -> None:
         if preempted:
-            for c in self.children:
-                if c.status is RUNNING:
-                    c.halt(ctx)
+            self.processor.halted(self.children, ctx)
 
     def _skipped(self, ctx: TickContext, old: Status) -> Status:
         # BT.CPP's control nodes and decorators set RUNNING before ticking their children
