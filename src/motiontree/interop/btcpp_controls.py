@@ -92,6 +92,10 @@ class BtcppProcessor(Scoped, Processor):
     def args(self) -> dict[str, object]:
         return dict(self.texts)
 
+    def btcpp_attrs(self) -> dict[str, str]:
+        """The ports as they were written (defaults not written stay unwritten)."""
+        return dict(self.texts)
+
     def ports_text(self) -> dict[str, str]:
         return self.texts
 

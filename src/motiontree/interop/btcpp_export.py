@@ -18,6 +18,7 @@ import json
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
+from motiontree.interop.btcpp_hooks import hooks_texts
 from motiontree.interop.btcpp_ids import BTCPP_BUILTINS, PROCEDURE
 from motiontree.interop.values import encode
 from motiontree.tree import BUILTIN_PROCESSORS, Node, ParamSpec, Registry, Tree
@@ -62,6 +63,11 @@ class _Exporter:
         }
         self.customs[PROCEDURE] = None
         self.lines: list[str] = []
+        origin = tree.origin.get("btcpp", {})
+        #: node path -> (BehaviorTree ID, SubTree attributes) of the SubTrees it was read from
+        self.subtrees: dict[str, tuple[str, dict[str, str]]] = origin.get("subtrees", {})
+        self.port_texts: dict[str, dict[str, str]] = origin.get("ports", {})
+        self.bodies: dict[str, list[str]] = {}
 
     def leaf_id(self, node: Node) -> str:
         return self.names.get(type(node), type(node).__name__)
@@ -73,9 +79,18 @@ class _Exporter:
             conds = getattr(node, f)
             if conds:
                 out[f"_mt_{f}"] = _json([c.to_spec() for c in conds])
-        if node.kind == "primitive":
+        out.update(hooks_texts(node))
+        if node.kind == "primitive" and getattr(type(node), "btcpp_raw", False):
+            # BT.CPP's own leaves: their ports as written, those not written left out
+            out.update({k: v for k, v in node.consts.items() if isinstance(v, str)})
+        elif node.kind == "primitive":
+            texts = self.port_texts.get(node.path, {})
             for name, spec in node.specs.items():
-                if name in node.consts:
+                if name in texts:
+                    out[name] = texts[name]
+                elif name in node.consts:
+                    if node.consts[name] is None and not spec.required:
+                        continue
                     out[name] = encode(node.consts[name], spec)
                 else:
                     out[name] = "{" + node.blackboard_key(name) + "}"
@@ -101,8 +116,22 @@ class _Exporter:
                 out["_mt_type"] = node.skill_type
         return " ".join(f"{k}={quoteattr(v)}" for k, v in out.items())
 
-    def node(self, node: Node, indent: int) -> None:
+    def node(self, node: Node, indent: int, body: bool = False) -> None:
         pad = "  " * indent
+        sub = self.subtrees.get(node.path)
+        if sub is not None and not body:  # read from a SubTree: written as one again
+            tid, attrs = sub
+            self.lines.append(
+                f"{pad}<SubTree {' '.join(f'{k}={quoteattr(v)}' for k, v in attrs.items())}/>"
+            )
+            if tid not in self.bodies:
+                self.bodies[tid] = []
+                outer, self.lines = self.lines, self.bodies[tid]
+                try:
+                    self.node(node, 2, body=True)
+                finally:
+                    self.lines = outer
+            return
         proc = getattr(node, "processor", None)
         if node.kind == "primitive":
             tag = self.leaf_id(node)
@@ -127,6 +156,8 @@ class _Exporter:
         for tag, proc in self.customs.items():
             out.extend(_custom_model(tag, proc))
         for tag, node in sorted(self.leaves.items()):
+            if tag in BTCPP_BUILTINS:
+                continue  # BT.CPP's own leaves: every runtime has them
             cls = type(node)
             kind = "Condition" if getattr(cls, "btcpp_kind", "Action") == "Condition" else "Action"
             out.append(f"    <{kind} ID={quoteattr(tag)}>")
@@ -196,10 +227,20 @@ def export_btcpp(tree: Tree, *, registry: Registry | None = None) -> str:
             f" _mt_params={quoteattr(_json({n: spec_json(s) for n, s in tree.params.items()}))}"
         )
     ex.node(tree.root, 2)
-    tree_id = _tree_id(tree.root.name, set(ex.leaves), set(ex.customs))
+    main = tree.origin.get("btcpp", {}).get("main")
+    tree_id = main or _tree_id(tree.root.name, set(ex.leaves), set(ex.customs))
+    taken = set(ex.leaves) | BTCPP_BUILTINS | set(ex.customs)
+    for tid in (tree_id, *ex.bodies):
+        if tid in taken:  # BT.CPP: "must not use the name of a registered Node"
+            raise ValueError(f"BehaviorTree ID {tid!r} is the ID of a node: BT.CPP refuses it")
     head = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<root BTCPP_format="4" main_tree_to_execute={quoteattr(tree_id)}>',
         f"  <BehaviorTree ID={quoteattr(tree_id)}{params}>",
     ]
-    return "\n".join([*head, *ex.lines, "  </BehaviorTree>", *ex.model(), "</root>", ""])
+    subs = [
+        line
+        for tid, lines in ex.bodies.items()
+        for line in (f"  <BehaviorTree ID={quoteattr(tid)}>", *lines, "  </BehaviorTree>")
+    ]
+    return "\n".join([*head, *ex.lines, "  </BehaviorTree>", *subs, *ex.model(), "</root>", ""])

@@ -156,6 +156,8 @@ class _Importer(NodeMapper):
         self.tree_files: dict[str, str] = {}
         self.included: set[Path] = set()
         self.enums: dict[str, int] = {}
+        self.marks: list[tuple[Node, str, dict[str, str]]] = []
+        """(root node, BehaviorTree ID, the SubTree element's attributes) per instance."""
         self.initial: dict[str, str] = {}
         """Keys a SubTree port gives a literal text."""
 
@@ -192,6 +194,11 @@ class _Importer(NodeMapper):
                 node_path=e.node_path,
                 field=e.field,
             ) from None
+        out.origin["btcpp"] = {
+            "main": main,
+            "subtrees": {n.path: (tid, attrs) for n, tid, attrs in self.marks},
+            "ports": {n.path: texts for n, texts in self.port_texts},
+        }
         board = out.blackboard
         for key in sorted(self.entries):  # the entries BT.CPP nodes and scripts name
             if key not in board.types:
@@ -434,6 +441,7 @@ class _Importer(NodeMapper):
             node = self.node(body.children[0], prefix, keys, (*stack, tid))
         finally:
             self.scope, self.file = outer, outer_file
+        self.marks.append((node, tid, dict(el.attrs)))
         if hooks is not None:  # checked before the root's own, its post scripts run after
             inner_hooks = node.hooks
             if isinstance(inner_hooks, BtcppHooks):

@@ -37,6 +37,8 @@ class NodeMapper(PortReader, ABC):
         """The BT.CPP blackboard scope of the element being mapped (its SubTree's)."""
         self.entries: set[str] = set()
         """Blackboard keys BT.CPP nodes, scripts and remaps name: declared "any"."""
+        self.port_texts: list[tuple[Node, dict[str, str]]] = []
+        """A leaf's ``{key}`` ports as written, where a SubTree scope resolved them."""
 
     @abstractmethod
     def node(self, el: Elem, prefix: str, keys: set[str], stack: tuple[str, ...]) -> Node:
@@ -181,11 +183,18 @@ class NodeMapper(PortReader, ABC):
         self.validate(cls, specs, values, remap, el, path)
         conds = self.conditions(el, path, keys | set(specs))
         try:
-            return cls(
+            node = cls(
                 name, params=values, remap=remap, skill_type=el.attrs.get("_mt_type"), **conds
             )
         except Exception as e:
             raise self.err(el, f"{tag}: {e}", path) from None
+        if self.scope.parent is not None:
+            written = {
+                p: t for p, t in el.attrs.items() if p in specs and pointer(t, p) is not None
+            }
+            if written:
+                self.port_texts.append((node, written))
+        return node
 
     def validate(
         self,

@@ -56,6 +56,9 @@ class Tree:
         self.locations: dict[str, dict[str, int]] = {}
         """Where the loader read each node (``{path: {"<node>": line, "params.fields.k_3":
         line, ...}}``; ``"<tree>"``: the tree-level declarations); empty for code-built trees."""
+        self.origin: dict[str, Any] = {}
+        """What a loader of another format kept to write the tree back as it was read
+        (``"btcpp"``: BT.CPP's tree IDs and SubTrees, :mod:`motiontree.interop`)."""
         self.blackboard = blackboard if blackboard is not None else Blackboard()
         self.context = TickContext(self.blackboard, world)
         self.params = dict(params or {})
