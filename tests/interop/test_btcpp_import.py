@@ -83,7 +83,8 @@ def test_standard_nodes_map_onto_ours() -> None:
     assert proc["seq/Parallel[1]"] == "ParallelFfStar"
     assert proc["seq/Fallback/Inverter"] == "Inverter"
     retry = tree.node("seq/ReactiveSequence/RetryUntilSuccessful").processor  # type: ignore[attr-defined]
-    assert retry.attempts == 3
+    assert type(retry).__name__ == "RetryUntilSuccessful"  # BT.CPP's own, btcpp_decorators
+    assert retry.args() == {"num_attempts": "3"}
     timeout = tree.node("seq/ReactiveFallback/Timeout").processor  # type: ignore[attr-defined]
     assert timeout.timeout_s == 0.25
     b = tree.node("seq/Fallback/b")

@@ -64,18 +64,23 @@ def test_decorator_arguments() -> None:
     root = _load('<Timeout msec="1500"><Wait/></Timeout>')
     assert isinstance(root.processor, Timeout) and root.processor.timeout_s == 1.5  # type: ignore[attr-defined]
     with pytest.warns(InteropWarning, match="num_cycles > 1"):
-        root = _load('<Repeat num_cycles="4"><Wait/></Repeat>')
+        root = _load('<Repeat num_cycles="4" _mt_processor="Repeat"><Wait/></Repeat>')
     assert isinstance(root.processor, Repeat)  # type: ignore[attr-defined]
-    with pytest.raises(InteropError, match="Repeat needs num_cycles"):
+    with pytest.raises(InteropError, match="needs num_cycles"):
         _load("<Repeat><Wait/></Repeat>")
-    with pytest.raises(InteropError, match="bad num_attempts 'many'"):
+    with pytest.raises(InteropError, match="num_attempts with value 'many' can not be conv"):
         _load('<RetryUntilSuccessful num_attempts="many"><Wait/></RetryUntilSuccessful>')
+    with pytest.raises(InteropError, match="_mt_processor 'Nope' is none of"):
+        _load('<Repeat num_cycles="4" _mt_processor="Nope"><Wait/></Repeat>')
 
 
 def test_mappings_that_tick_differently_warn_with_their_location() -> None:
     """Checked against the real BT.CPP (tests/interop/test_btcpp_runtime.py)."""
     with pytest.warns(InteropWarning, match="num_attempts > 1 is imported as Retry") as got:
-        _load('<RetryUntilSuccessful num_attempts="2"><Wait/></RetryUntilSuccessful>')
+        _load(
+            '<RetryUntilSuccessful num_attempts="2" _mt_processor="Retry"><Wait/>'
+            "</RetryUntilSuccessful>"
+        )
     # the warning points at the user's file and line (warnings.warn_explicit)
     assert (got[0].filename, got[0].lineno) == ("t.xml", 1)
     with warnings.catch_warnings():

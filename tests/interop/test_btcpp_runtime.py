@@ -158,15 +158,20 @@ def import_ours(
     return tree, log, reg
 
 
-def compare(body: str, scripts: Scripts, ticks: int, *, warns: str = "") -> dict[str, list[str]]:
-    """The short traces of ``body`` in BT.CPP (``exactly_once``, ``once``) and in ours."""
+def compare(
+    body: str, scripts: Scripts, ticks: int, *, warns: str = "", once: bool = True
+) -> dict[str, list[str]]:
+    """The short traces of ``body`` in BT.CPP (``exactly_once``, ``once``: not with
+    ``once=False``, for a tree that asks to be woken up forever) and in ours."""
     xml = doc(body)
     tree, log, _ = import_ours(xml, scripts, warns=warns)
-    return {
+    out = {
         "exactly_once": short(run_btcpp(xml, scripts, ticks)),
-        "once": short(run_btcpp(xml, scripts, ticks, once=True)),
         "ours": short(run_ours(tree, log, ticks)),
     }
+    if once:
+        out["once"] = short(run_btcpp(xml, scripts, ticks, once=True))
+    return out
 
 
 # ---------------------------------------------------------------------- generated trees
@@ -267,42 +272,67 @@ def test_sequence_with_memory_resumes_after_a_failure_and_a_halt() -> None:
 
 
 def test_retry_and_repeat_restart_a_child_that_finished_after_running_in_the_same_tick() -> None:
-    """A child that started and finished in one tick is restarted on the next tick in both
-    (BT.CPP returns RUNNING and asks to be woken up); a child that was RUNNING before it
-    failed (Retry) or succeeded (Repeat) is restarted by BT.CPP in the same tick, by ours on
-    the next one. Importing a count > 1 warns."""
-    retry = "<RetryUntilSuccessful num_attempts='3'><L0/></RetryUntilSuccessful>"
-    repeat = "<Repeat num_cycles='3'><L0/></Repeat>"
-    sync_r = compare(retry, {"L0": ["FAILURE"]}, 3, warns="num_attempts > 1")
-    assert sync_r["exactly_once"] == sync_r["ours"] == ["RUNNING L0", "RUNNING L0", "FAILURE L0"]
-    sync_p = compare(repeat, {"L0": ["SUCCESS"]}, 3, warns="num_cycles > 1")
-    assert sync_p["exactly_once"] == sync_p["ours"] == ["RUNNING L0", "RUNNING L0", "SUCCESS L0"]
-    async_r = compare(retry, {"L0": ["RUNNING", "FAILURE"]}, 4, warns="num_attempts > 1")
-    assert (
-        async_r["exactly_once"]
-        == async_r["once"]
-        == ["RUNNING L0", "RUNNING L0 L0", "RUNNING L0 L0", "FAILURE L0"]
+    """A child that started and finished in one tick is restarted on the next tick (BT.CPP
+    returns RUNNING and asks to be woken up); a child that was RUNNING before it failed
+    (Retry) or succeeded (Repeat) is restarted by BT.CPP in the same tick. A BT.CPP file's
+    RetryUntilSuccessful / Repeat is imported as BT.CPP's own node and ticks the same; our
+    eBT Retry / Repeat (exported with ``_mt_processor``) restart on the next tick, with a
+    warning."""
+    retry = "<RetryUntilSuccessful num_attempts='3'{}><L0/></RetryUntilSuccessful>"
+    repeat = "<Repeat num_cycles='3'{}><L0/></Repeat>"
+    for body, script in (
+        (retry, ["FAILURE"]),
+        (repeat, ["SUCCESS"]),
+        (retry, ["RUNNING", "FAILURE"]),
+        (repeat, ["RUNNING", "SUCCESS"]),
+    ):
+        got = compare(body.format(""), {"L0": script}, 4)
+        assert got["ours"] == got["exactly_once"]
+    sync_r = compare(retry.format(""), {"L0": ["FAILURE"]}, 3)
+    assert sync_r["ours"] == ["RUNNING L0", "RUNNING L0", "FAILURE L0"]
+    async_r = compare(retry.format(""), {"L0": ["RUNNING", "FAILURE"]}, 4)
+    assert async_r["ours"] == ["RUNNING L0", "RUNNING L0 L0", "RUNNING L0 L0", "FAILURE L0"]
+    ebt_r = compare(
+        retry.format(" _mt_processor='Retry'"),
+        {"L0": ["RUNNING", "FAILURE"]},
+        4,
+        warns="num_attempts > 1",
     )
-    assert async_r["ours"] == ["RUNNING L0"] * 4
-    async_p = compare(repeat, {"L0": ["RUNNING", "SUCCESS"]}, 4, warns="num_cycles > 1")
-    assert (
-        async_p["exactly_once"]
-        == async_p["once"]
-        == ["RUNNING L0", "RUNNING L0 L0", "RUNNING L0 L0", "SUCCESS L0"]
+    assert ebt_r["ours"] == ["RUNNING L0"] * 4 != ebt_r["exactly_once"]
+    ebt_p = compare(
+        repeat.format(" _mt_processor='Repeat'"),
+        {"L0": ["RUNNING", "SUCCESS"]},
+        4,
+        warns="num_cycles > 1",
     )
-    assert async_p["ours"] == ["RUNNING L0", "RUNNING L0", "RUNNING L0", "RUNNING L0"]
+    assert ebt_p["ours"] == ["RUNNING L0"] * 4 != ebt_p["exactly_once"]
+
+
+def test_retry_and_repeat_forever() -> None:
+    """``num_attempts="-1"`` / ``num_cycles="-1"``: no limit, as BT.CPP."""
+    for body, script in (
+        ("<RetryUntilSuccessful num_attempts='-1'><L0/></RetryUntilSuccessful>", ["FAILURE"]),
+        ("<Repeat num_cycles='-1'><L0/></Repeat>", ["RUNNING", "SUCCESS"]),
+        (
+            "<RetryUntilSuccessful num_attempts='-1'><L0/></RetryUntilSuccessful>",
+            ["RUNNING", "FAILURE", "SUCCESS"],
+        ),
+    ):
+        got = compare(body, {"L0": script}, 7, once=False)
+        assert got["ours"] == got["exactly_once"]
+        assert not any(t.startswith("FAILURE") for t in got["ours"])  # never gives up
 
 
 def test_tick_once_reticks_the_whole_tree_while_a_node_asks_to_be_woken_up() -> None:
     """BT.CPP's ``tick_once`` ticks the root again at once when a node returned RUNNING only
     to be woken up: a retry over a synchronous child runs out in one call, re-ticking the
-    reactive parent's earlier children each time; ours takes one attempt per tick."""
+    reactive parent's earlier children each time; a motiontree tick is one pass, BT.CPP's
+    ``tick_exactly_once``."""
     got = compare(
         "<ReactiveSequence><L0/><RetryUntilSuccessful num_attempts='3'><L1/>"
         "</RetryUntilSuccessful></ReactiveSequence>",
         {"L0": ["SUCCESS"], "L1": ["FAILURE", "FAILURE", "SUCCESS"]},
         2,
-        warns="num_attempts > 1",
     )
     assert got == {
         "exactly_once": ["RUNNING L0 L1", "RUNNING L0 L1"],

@@ -198,27 +198,36 @@ class _Loop(_BtDecorator):
         self.reset()
         super().halted(children, ctx)
 
-    def _items(self, ctx: TickContext) -> list[Any]:
+    def _pop(self, ctx: TickContext) -> tuple[bool, Any]:
+        """The next item, if any. A literal queue is copied at each activation; an entry
+        is the queue itself (a text in it is read as one, as BT.CPP converts it), popped
+        in place, so the next activation goes on where this one stopped."""
         text = self.texts.get("queue", "")
         name = pointer(text, "queue")
         if name is None:
-            return [parse_string(t, self.item) for t in text.split(";") if t != ""]
+            if self.queue is None:
+                self.queue = [parse_string(t, self.item) for t in text.split(";") if t != ""]
+            return (True, self.queue.pop(0)) if self.queue else (False, None)
         key = self.key(name)
-        got = ctx.blackboard.data.get(key) if key in ctx.blackboard else None
+        board = ctx.blackboard
+        got = board.data.get(key) if key in board else None
+        if got is None:
+            raise BtScriptError("Any::cast failed because it is empty")
         if isinstance(got, str):
-            return [parse_string(t, self.item) for t in got.split(";") if t != ""]
-        if isinstance(got, list):
-            return got
-        return []
+            got = [parse_string(t, self.item) for t in got.split(";") if t != ""]
+        if not isinstance(got, list):
+            raise BtScriptError(f"the entry [{name}] holds no queue")
+        if not got:
+            board.write(key, got)
+            return False, None
+        board.write(key, got[1:])
+        return True, got[0]
 
     def tick(self, children: Seq[Node], ctx: TickContext) -> Status:
-        if self.queue is None:
-            self.queue = self._items(ctx)
         popped = False
         value: Any = None
-        if not self.child_running and self.queue:
-            value = self.queue.pop(0)
-            popped = True
+        if not self.child_running:
+            popped, value = self._pop(ctx)
         if not popped and not self.child_running:
             return Status(self.read(ctx, "if_empty"))
         if popped:
@@ -289,12 +298,6 @@ class _Again(_BtDecorator):
         self.count = 0
         super().halted(children, ctx)
 
-    @classmethod
-    def btcpp_accepts(cls, attrs: Mapping[str, str], n_children: int) -> bool:
-        # the eBT Retry / Repeat say a literal count >= 1; this one the rest
-        text = attrs.get(cls.port, "")
-        return pointer(text, cls.port) is not None or text.strip() == "-1"
-
     def tick(self, children: Seq[Node], ctx: TickContext) -> Status:
         child = children[0]
         n = self.read(ctx, self.port)
@@ -318,8 +321,8 @@ class _Again(_BtDecorator):
 
 
 class RetryUntilSuccessful(_Again):
-    """BT.CPP's RetryUntilSuccessful for ``num_attempts="-1"`` (forever) or a count on the
-    blackboard (see the base class)."""
+    """BT.CPP's RetryUntilSuccessful, ``num_attempts="-1"`` (forever) and a count on the
+    blackboard included (see the base class)."""
 
     __slots__ = ()
     name = "RetryUntilSuccessful"
@@ -332,7 +335,8 @@ class RetryUntilSuccessful(_Again):
 
 
 class RepeatBtcpp(_Again):
-    """BT.CPP's Repeat for ``num_cycles="-1"`` (forever) or a count on the blackboard."""
+    """BT.CPP's Repeat, ``num_cycles="-1"`` (forever) and a count on the blackboard
+    included (see :class:`_Again`)."""
 
     __slots__ = ()
     name = "RepeatBtcpp"

@@ -142,6 +142,8 @@ class _Exporter:
             tag, extra = PROCEDURE, dict[str, str]()
         elif isinstance(proc, Processor):
             tag, extra = type(proc).btcpp.id, proc.btcpp_attrs()
+            if tag in type(proc).btcpp.differs:  # ticks unlike BT.CPP's node: say which it is
+                extra["_mt_processor"] = proc.name
             if type(proc).btcpp.custom:
                 self.customs.setdefault(tag, type(proc))
         else:

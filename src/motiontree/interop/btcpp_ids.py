@@ -72,7 +72,16 @@ SCRIPT_ATTRS = (
     "_onHalted",
     "_post",
 )
-MT_ATTRS = ("_mt_pre", "_mt_post", "_mt_hold", "_mt_params", "_mt_values", "_mt_remap", "_mt_type")
+MT_ATTRS = (
+    "_mt_pre",
+    "_mt_post",
+    "_mt_hold",
+    "_mt_params",
+    "_mt_values",
+    "_mt_remap",
+    "_mt_type",
+    "_mt_processor",
+)
 IGNORED = ("name", "ID", "_description", "_uid", "_fullpath")
 
 

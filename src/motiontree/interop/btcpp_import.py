@@ -156,6 +156,8 @@ class _Importer(NodeMapper):
         self.tree_files: dict[str, str] = {}
         self.included: set[Path] = set()
         self.enums: dict[str, int] = {}
+        self.subtree_defaults: dict[str, dict[str, str]] = {}
+        """BehaviorTree ID -> port -> default text, from the models' <SubTree> entries."""
         self.marks: list[tuple[Node, str, dict[str, str]]] = []
         """(root node, BehaviorTree ID, the SubTree element's attributes) per instance."""
         self.initial: dict[str, str] = {}
@@ -278,11 +280,25 @@ class _Importer(NodeMapper):
                 self.tree_files[tid] = file
             elif el.tag == "include":
                 self.include(el, file)
-            elif el.tag != "TreeNodesModel":
+            elif el.tag == "TreeNodesModel":
+                self.subtree_models(el)
+            else:
                 raise self.err(el, "unexpected element under <root>")
         if not self.trees:
             raise self.err(root, "no <BehaviorTree> in the document")
         return root.attrs.get("main_tree_to_execute") or None
+
+    def subtree_models(self, model: Elem) -> None:
+        """A model's ``<SubTree ID>`` entries: the defaults of their ports, which BT.CPP
+        gives a SubTree instance that does not write them."""
+        for decl in model.children:
+            if decl.tag != "SubTree" or not decl.attrs.get("ID"):
+                continue
+            defaults = self.subtree_defaults.setdefault(decl.attrs["ID"], {})
+            for port in decl.children:
+                name, default = port.attrs.get("name"), port.attrs.get("default")
+                if port.tag.endswith("_port") and name and default is not None:
+                    defaults[name] = default
 
     def include(self, el: Elem, file: str) -> None:
         """``<include path="...">``: relative to the including file, inside the root."""
@@ -418,7 +434,8 @@ class _Importer(NodeMapper):
             raise self.err(el, f"_autoremap must be true or false, got {auto_text!r}", prefix)
         remaps: dict[str, str] = {}
         constants: dict[str, str] = {}
-        for port, text in el.attrs.items():
+        written = {**self.subtree_defaults.get(tid, {}), **el.attrs}
+        for port, text in written.items():
             if port in ("ID", "name", "_autoremap") or port in SCRIPT_ATTRS:
                 continue
             if port.startswith("_"):
@@ -441,7 +458,7 @@ class _Importer(NodeMapper):
             node = self.node(body.children[0], prefix, keys, (*stack, tid))
         finally:
             self.scope, self.file = outer, outer_file
-        self.marks.append((node, tid, dict(el.attrs)))
+        self.marks.append((node, tid, written))
         if hooks is not None:  # checked before the root's own, its post scripts run after
             inner_hooks = node.hooks
             if isinstance(inner_hooks, BtcppHooks):

@@ -104,7 +104,20 @@ class NodeMapper(PortReader, ABC):
         return Skill(name, proc, children=kids, **parts)
 
     def processor(self, el: Elem, tag: str, path: str, classes: list[type[Processor]]) -> Processor:
-        """The processor of element ``el`` (see :meth:`control`)."""
+        """The processor of element ``el`` (see :meth:`control`): BT.CPP's own node where
+        motiontree has one that ticks like it, else the nearest eBT processor (with a
+        warning); ``_mt_processor`` (our export writes it) names the processor."""
+        wanted = el.attrs.get("_mt_processor")
+        if wanted is not None:
+            named = [c for c in classes if c.name == wanted]
+            if not named:
+                raise self.err(
+                    el,
+                    f"_mt_processor {wanted!r} is none of {[c.name for c in classes]}",
+                    path,
+                    "_mt_processor",
+                )
+            classes = named
         fixed = list(dict.fromkeys(a for cls in classes for a in cls.btcpp.fixed))
         self.check_attrs(el, path, {*fixed, *(p for c in classes for p in c.btcpp.ports.values())})
         n = len(el.children)
@@ -125,7 +138,8 @@ class NodeMapper(PortReader, ABC):
             )
         ports = chosen.btcpp.ports
         optional = {a.name for a in chosen.arguments if not a.required}
-        raw = issubclass(chosen, Scoped)  # BT.CPP's own: ports read as BT.CPP reads them
+        # BT.CPP's own nodes and stubs: ports kept as written, read as BT.CPP reads them
+        raw = issubclass(chosen, Scoped) or getattr(chosen, "btcpp_raw", False)
         args: dict[str, Any] = {}
         for arg, port in ports.items():
             text = el.attrs.get(port)
@@ -143,7 +157,7 @@ class NodeMapper(PortReader, ABC):
             proc = chosen(**args)
         except (TypeError, ValueError) as e:
             where = ",".join(ports.values())
-            texts = ", ".join(repr(el.attrs[p]) for p in ports.values())
+            texts = ", ".join(repr(el.attrs.get(p, "(not written)")) for p in ports.values())
             raise self.err(el, f"bad {where} {texts}: {e}", path, where) from None
         note = proc.btcpp_difference(tag)
         if note:

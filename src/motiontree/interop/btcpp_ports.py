@@ -107,6 +107,8 @@ class PortReader:
         for a in el.attrs:
             if a in SCRIPT_ATTRS:
                 continue  # BT.CPP's pre/post scripts: btcpp_hooks
+            if a.startswith("_") and not a.startswith("_mt_"):
+                continue  # BT.CPP ignores attributes beginning with _ (reserved, never ports)
             if a not in allowed and a not in IGNORED and a not in MT_ATTRS:
                 raise self.err(
                     el, f"unknown port {a!r}; expected one of {sorted(allowed)}", path, a

@@ -43,15 +43,31 @@ class StubLeaf(Primitive):
         return type(self).answer
 
 
-class StubDecorator(Processor):
+class _Stub(Processor):
+    """Its ports: the texts as written, exported back as they are."""
+
+    __slots__ = ("texts",)
+    btcpp_raw = True  # its ports are texts, {key} included
+
+    def __init__(self, **texts: Any) -> None:
+        self.texts = {k: str(v) for k, v in texts.items() if v is not None}
+
+    def configure(self, **arguments: Any) -> None:
+        pass
+
+    def args(self) -> dict[str, object]:
+        return dict(self.texts)
+
+    def btcpp_attrs(self) -> dict[str, str]:
+        return dict(self.texts)
+
+
+class StubDecorator(_Stub):
     """A stand-in for a user's BT.CPP decorator: its child's status, as BT.CPP's
     ``SimpleDecoratorNode`` with a callback returning it."""
 
     __slots__ = ()
     is_decorator = True
-
-    def configure(self, **arguments: Any) -> None:
-        pass
 
     def check_children(self, n: int) -> None:
         if n != 1:
@@ -64,14 +80,11 @@ class StubDecorator(Processor):
         return s
 
 
-class StubControl(Processor):
+class StubControl(_Stub):
     """A stand-in for a user's BT.CPP control node: ticks like a reactive sequence (it has
     to do something; the real node decides what)."""
 
     __slots__ = ()
-
-    def configure(self, **arguments: Any) -> None:
-        pass
 
     def tick(self, children: Seq[Node], ctx: TickContext) -> Status:
         for i, c in enumerate(children):
