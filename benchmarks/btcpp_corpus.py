@@ -148,7 +148,13 @@ def strip_ports(text: str, custom: set[str]) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-def btcpp_run(path: Path, stubs: dict[str, tuple[str, list[str]]], log: _Log, ticks: int) -> Trace:
+def btcpp_run(
+    path: Path,
+    stubs: dict[str, tuple[str, list[str]]],
+    log: _Log,
+    ticks: int,
+    name: str | None = None,
+) -> Trace:
     """Load ``path`` in BT.CPP with the stubs and tick it; raises what BT.CPP raises."""
     import behaviortreepy as bt
 
@@ -169,7 +175,11 @@ def btcpp_run(path: Path, stubs: dict[str, tuple[str, list[str]]], log: _Log, ti
                 return a if isinstance(a, bt.NodeStatus) else b
 
             factory.register_simple_decorator(nid, deco)
-    tree = factory.create_tree_from_file(str(path))
+    if name is None:
+        tree = factory.create_tree_from_file(str(path))
+    else:  # as BT.CPP's own tests do: register the file's trees, create one by name
+        factory.register_behavior_tree_from_text(path.read_text())
+        tree = factory.create_tree(name)
     out: Trace = []
     for _ in range(ticks):
         log.events.clear()
@@ -202,11 +212,16 @@ class BtcppWorker:
         return self.proc
 
     def run(
-        self, path: Path, stubs: dict[str, tuple[str, list[str]]], cases: list[Any], ticks: int
+        self,
+        path: Path,
+        stubs: dict[str, tuple[str, list[str]]],
+        cases: list[Any],
+        ticks: int,
+        tree: str | None = None,
     ) -> list[Trace]:
         proc = self._start()
         assert proc.stdin is not None and proc.stdout is not None
-        req = {"path": str(path), "stubs": stubs, "cases": cases, "ticks": ticks}
+        req = {"path": str(path), "stubs": stubs, "cases": cases, "ticks": ticks, "tree": tree}
         try:
             proc.stdin.write(json.dumps(req) + "\n")
             proc.stdin.flush()
@@ -237,7 +252,7 @@ def worker() -> int:
         req = json.loads(line)
         try:
             traces = [
-                btcpp_run(Path(req["path"]), req["stubs"], _Log(sc), req["ticks"])
+                btcpp_run(Path(req["path"]), req["stubs"], _Log(sc), req["ticks"], req["tree"])
                 for sc in req["cases"]
             ]
             out: dict[str, Any] = {"traces": traces}
@@ -277,9 +292,21 @@ class Result:
     imports: bool = False
     ticks_identical: bool = False
     export_identical: bool = False
+    tree: str = ""
+    """The tree created by name (a file of several trees and no main_tree_to_execute)."""
     btcpp_error: str = ""
     our_error: str = ""
     diff: list[str] = field(default_factory=list)
+
+
+def chosen_tree(root: Elem) -> str | None:
+    """For a document of several trees that names no main one, the tree BT.CPP's own tests
+    create by name: ``MainTree`` when there is one, else the first (None: BT.CPP's rules
+    choose)."""
+    ids = [el.attrs.get("ID", "") for el in root.children if el.tag == "BehaviorTree"]
+    if root.attrs.get("main_tree_to_execute") or len(ids) < 2:
+        return None
+    return "MainTree" if "MainTree" in ids else ids[0]
 
 
 def _mirror(root: Path, out: Path, custom: set[str]) -> None:
@@ -302,10 +329,12 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
         docs = []
         res.our_error = str(e)
     stubs = {k: v for k, v in stubs_of(docs).items() if k not in _btcpp_known()}
+    name = chosen_tree(docs[0]) if docs else None
+    res.tree = name or ""
     cases = scenarios([k for k, v in stubs.items() if v[0] == "leaf"])
     theirs: list[Trace] = []
     try:
-        theirs = bt.run(mirror / rel, stubs, cases, ticks)
+        theirs = bt.run(mirror / rel, stubs, cases, ticks, name)
         res.btcpp_loads = True
     except Exception as e:
         res.btcpp_error = (str(e) or type(e).__name__).splitlines()[0][:200]
@@ -321,7 +350,7 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
                 for d in docs[1:]:
                     reg = stub_registry(d, reg, leaf=base)
                 assert reg is not None
-                tree = load_btcpp(path, reg, include_root=CORPUS)
+                tree = load_btcpp(path, reg, include_root=CORPUS, tree=name)
             try:
                 exports.append(export_btcpp(tree, registry=reg))
             except Exception as e:
