@@ -185,8 +185,8 @@ def btcpp_run(
         log.events.clear()
         try:
             status = tree.tick_exactly_once().name
-        except Exception:  # a node threw: the run ends here in both
-            out.append("ERROR " + " ".join(log.events))
+        except Exception as e:  # a node threw: the run ends here in both
+            out.append(" ".join(["ERROR", *log.events]) + "|" + " ".join(str(e).split())[:300])
             break
         out.append(" ".join([status, *log.events]))
     return out
@@ -269,8 +269,8 @@ def ours_run(tree: Any, log: _Log, ticks: int) -> Trace:
         log.events.clear()
         try:
             status = tree.tick(0.0 * k).name  # the clock stands still: no timer fires
-        except Exception:
-            out.append("ERROR " + " ".join(log.events))
+        except Exception as e:
+            out.append(" ".join(["ERROR", *log.events]) + "|" + " ".join(str(e).split())[:300])
             break
         out.append(" ".join([status, *log.events]))
     return out
@@ -292,11 +292,29 @@ class Result:
     imports: bool = False
     ticks_identical: bool = False
     export_identical: bool = False
+    artifact: bool = False
+    """The tick difference is the harness's (:func:`_no_port_entry`)."""
     tree: str = ""
     """The tree created by name (a file of several trees and no main_tree_to_execute)."""
     btcpp_error: str = ""
     our_error: str = ""
     diff: list[str] = field(default_factory=list)
+
+
+def _plain(traces: list[Trace]) -> list[Trace]:
+    """The traces without the error messages (the runtimes word them differently)."""
+    return [[step.split("|", 1)[0] for step in t] for t in traces]
+
+
+def _no_port_entry(theirs: list[Trace], ours: list[Trace]) -> bool:
+    """A difference of the harness, not of motiontree: BT.CPP stopped at a script's ``=``
+    to an entry that does not exist there, because the real node's typed port would have
+    created it and a behaviortreepy stub has no ports (ours kept the port)."""
+    for t, o in zip(theirs, ours, strict=True):
+        if _plain([t]) != _plain([o]):
+            last = t[len(o) - 1 if len(t) > len(o) else len(t) - 1]
+            return "doesn't exist, yet" in last and not any("|" in step for step in o)
+    return False
 
 
 def chosen_tree(root: Elem) -> str | None:
@@ -361,7 +379,8 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
     except Exception as e:
         res.our_error = (str(e) or type(e).__name__).splitlines()[0][:300]
     if res.btcpp_loads and res.imports:
-        res.ticks_identical = theirs == ours
+        res.ticks_identical = _plain(theirs) == _plain(ours)
+        res.artifact = not res.ticks_identical and _no_port_entry(theirs, ours)
         if not res.ticks_identical:
             for t, o in zip(theirs, ours, strict=True):
                 if t != o:
@@ -383,7 +402,7 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
                     )
                     same = False
                     break
-            if again != t:
+            if _plain([again]) != _plain([t]):
                 res.diff += [f"export {again}", f"btcpp  {t}"]
                 same = False
                 break
@@ -428,6 +447,7 @@ def summary(results: list[Result]) -> dict[str, int]:
         "btcpp_loads": len(loads),
         "imports": len(both),
         "ticks_identical": sum(r.ticks_identical for r in both),
+        "ticks_artifact": sum(r.artifact for r in both),
         "export_identical": sum(r.export_identical for r in both),
         "btcpp_refuses": len(refused),
         "refused_both": sum(not r.imports for r in refused),
@@ -467,7 +487,8 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"files {s['files']}; BT.CPP loads {s['btcpp_loads']}; motiontree imports "
         f"{s['imports']} ({pct(s['imports'], s['btcpp_loads'])}); ticks identical "
-        f"{s['ticks_identical']} ({pct(s['ticks_identical'], s['imports'])}); export -> BT.CPP "
+        f"{s['ticks_identical']} ({pct(s['ticks_identical'], s['imports'])}; of the others "
+        f"{s['ticks_artifact']} the stubs' missing ports); export -> BT.CPP "
         f"identical {s['export_identical']} ({pct(s['export_identical'], s['imports'])}); "
         f"BT.CPP refuses {s['btcpp_refuses']}, refused here too {s['refused_both']}; "
         f"{time.perf_counter() - t0:.1f} s"
