@@ -237,26 +237,23 @@ class _Compiler:
 
     # ------------------------------------------------------------ BT.CPP's grammar rules
     def check_groups(self, t: Any) -> None:
-        """An operand of a comparison (every expression is one) uses one operator group:
-        BT.CPP's ``dsl::groups<math_sum, bit_or, string_concat>``."""
+        """The operators of one expression outside parentheses (``&&`` ``||`` and
+        comparisons included, up to ``?:`` and assignments) come from one group: BT.CPP's
+        ``dsl::groups<math_sum, bit_or, string_concat>`` (``1 + 1 == 2 && 'a' .. 'b'``
+        is refused there)."""
         if not isinstance(t, Tree):
             return
-        if t.data in ("assign", "ternary", "binary", "chain") and not _is_operand_op(t):
+        if t.data in ("assign", "ternary", "paren"):
             for c in t.children:
                 self.check_groups(c)
             return
-        if t.data == "paren":
-            self.check_groups(t.children[0])
-            return
-        groups: set[str] = set()
-        for op in _operand_ops(t):
-            groups.add(_GROUP[op])
+        groups = {_GROUP[op] for op in _region_ops(t)}
         if len(groups) > 1:
             raise ScriptSyntaxError(
                 "mixing math, bitwise and string operators needs parentheses "
                 f"({', '.join(sorted(groups))})"
             )
-        for inner in _parens(t):
+        for inner in _region_bounds(t):
             self.check_groups(inner)
 
     # ------------------------------------------------------------ compile
@@ -373,31 +370,36 @@ class _Compiler:
         return lambda env: _assign(env, name, key, op, rhs)
 
 
-def _is_operand_op(t: Tree) -> bool:
-    return t.data == "binary" and str(t.children[1]) in _GROUP
+_BOUNDS = ("paren", "ternary", "assign")
 
 
-def _operand_ops(t: Any) -> list[str]:
-    """The operators of an operand outside parentheses."""
-    if not isinstance(t, Tree) or t.data == "paren":
+def _region_ops(t: Any) -> list[str]:
+    """The group operators of an expression outside parentheses, ``?:`` and assignments."""
+    if not isinstance(t, Tree) or t.data in _BOUNDS:
         return []
-    if t.data == "binary" and str(t.children[1]) in _GROUP:
-        return [str(t.children[1]), *_operand_ops(t.children[0]), *_operand_ops(t.children[2])]
+    if t.data == "binary":
+        op = str(t.children[1])
+        own = [op] if op in _GROUP else []
+        return [*own, *_region_ops(t.children[0]), *_region_ops(t.children[2])]
+    if t.data == "chain":
+        return [op for c in t.children[0::2] for op in _region_ops(c)]
     if t.data == "prefix":
-        return [str(t.children[0]), *_operand_ops(t.children[1])]
+        return [str(t.children[0]), *_region_ops(t.children[1])]
     return []
 
 
-def _parens(t: Any) -> list[Any]:
-    """The parenthesised expressions directly inside an operand."""
+def _region_bounds(t: Any) -> list[Any]:
+    """The parenthesised, conditional and assigning expressions directly inside one."""
     if not isinstance(t, Tree):
         return []
-    if t.data == "paren":
+    if t.data in _BOUNDS:
         return [t]
     if t.data == "binary":
-        return [*_parens(t.children[0]), *_parens(t.children[2])]
+        return [*_region_bounds(t.children[0]), *_region_bounds(t.children[2])]
+    if t.data == "chain":
+        return [b for c in t.children[0::2] for b in _region_bounds(c)]
     if t.data == "prefix":
-        return _parens(t.children[1])
+        return _region_bounds(t.children[1])
     return []
 
 
@@ -443,8 +445,10 @@ def _plain(v: Any) -> bool:
 
 def _divide(a: float, b: float) -> float:
     if b == 0.0:  # IEEE division, as C++ does it
-        if a == 0.0 or math.isnan(a):
-            return math.nan
+        if math.isnan(a):
+            return a
+        if a == 0.0:
+            return -math.nan  # x86's default NaN has the sign bit set: "-nan"
         return math.copysign(math.inf, a) * math.copysign(1.0, b)
     return a / b
 

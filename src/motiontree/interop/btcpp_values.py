@@ -128,8 +128,8 @@ def to_int(v: Any) -> int:
 
 
 def to_bool(v: Any) -> bool:
-    """``Any::cast<bool>``: an int only when 0 or 1, a double when it is not 0, never a
-    string."""
+    """``Any::cast<bool>``: an int only when 0 or 1, a double when it is not negative
+    (true when not 0), never a string."""
     v = _check(v)
     if isinstance(v, bool):
         return v
@@ -138,6 +138,8 @@ def to_bool(v: Any) -> bool:
             raise BtScriptError("Implicit casting to bool is not allowed")
         return v == 1
     if isinstance(v, float):
+        if v < 0.0:  # BT.CPP converts to bool as to an unsigned type
+            raise BtScriptError("Value is negative and can't be converted to unsigned")
         return v != 0.0
     raise BtScriptError(
         f"[Any::convert]: no known safe conversion between [{type_name(v)}] and [bool]"
