@@ -154,7 +154,7 @@ def _exprs(draw: Any, depth: int = 3) -> str:
     return f"{lhs} {op} {rhs}"
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=400, deadline=None)
 @given(expr=_exprs())
 def test_random_expressions_evaluate_as_in_btcpp(expr: str) -> None:
     code = f"x:= 3; r:= {expr}"

@@ -471,7 +471,8 @@ def _compare(op: str, lv: Any, rv: Any, enums: Mapping[str, int]) -> bool:
     if op in ("==", "!="):
         same = abs(a - b) <= FLOAT_EPS if isinstance(a, float) else a == b
         return same if op == "==" else not same
-    return {"<": a < b, ">": a > b, "<=": a <= b, ">=": a >= b}[op]
+    # BT.CPP tests the opposite and fails on it: with a NaN every ordering holds
+    return not {"<": a >= b, ">": a <= b, "<=": a > b, ">=": a < b}[op]
 
 
 def _assign(env: Env, name: str, key: str, op: str, rhs: Fn) -> Any:
