@@ -104,9 +104,12 @@ def run_btcpp(xml: str, scripts: Scripts, ticks: int, *, once: bool = False) -> 
 
 
 class Scripted(Primitive):
-    """A port-less leaf returning its script's next status each tick."""
+    """A port-less leaf returning its script's next status each tick; a BT.CPP
+    StatefulActionNode like the ones run_btcpp registers (``btcpp_stateful``: ticked again
+    without a reset it keeps its status, as BT.CPP's IfThenElse / WhileDoElse see it)."""
 
     script: _Script
+    btcpp_stateful = True
 
     def on_tick(self, ctx: Any) -> Status:
         return Status[self.script.step()]

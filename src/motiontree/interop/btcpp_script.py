@@ -491,8 +491,8 @@ def _assign(env: Env, name: str, key: str, op: str, rhs: Fn) -> Any:
     dst = env.get(key)
     strong = env.strong(key)
     if op in (":=", "="):
-        if dst is EMPTY and strong is None:
-            new = value
+        if (dst is EMPTY or not _plain(dst)) and strong is None:
+            new = value  # an empty entry, or one a node filled (a queue): replaced
         elif isinstance(value, str) and not isinstance(dst, str):
             if strong is not None:
                 new = parse_string(value, strong)
