@@ -25,6 +25,7 @@ import argparse
 import json
 import os
 import random
+import re
 import subprocess
 import sys
 import tempfile
@@ -45,19 +46,22 @@ from motiontree.tree import Status, TickContext
 
 CORPUS = Path(__file__).resolve().parents[1] / "tests/interop/btcpp_corpus"
 STATUSES = ("SUCCESS", "FAILURE", "RUNNING")
+WALL_CLOCK = ("Sleep", "Delay", "Timeout")
 SCENARIOS = 3
 TICKS = 8
 #: a fixed sample for `make test` (tests/interop/test_btcpp_corpus.py): a few files of each
 #: kind, fast
 SAMPLE = (
     "btcpp/inline/examples__t09_scripting__L12.xml",
-    "btcpp/inline/examples__t06_subtree_port_remapping__L23.xml",
+    "btcpp/inline/examples__t05_crossdoor__L13.xml",
     "btcpp/inline/tests__gtest_preconditions__L178.xml",
-    "btcpp/inline/tests__gtest_try_catch__L324.xml",
     "btcpp/inline/tests__gtest_postconditions__L45.xml",
-    "btcpp/inline/tests__gtest_reactive__L403.xml",
-    "nav2/navigate_to_pose_w_replanning_and_recovery.xml",
+    "btcpp/inline/tests__gtest_skipping__L19.xml",
+    "btcpp/inline/tests__gtest_subtree__L562.xml",
+    "btcpp/inline/tests__gtest_loop__L40.xml",
     "btcpp/tests/trees/parent_include_child.xml",
+    "nav2/odometry_calibration.xml",
+    "nav2/navigate_to_pose_w_bounds_check.xml",
 )
 
 Event = tuple[str, str]
@@ -292,8 +296,13 @@ class Result:
     imports: bool = False
     ticks_identical: bool = False
     export_identical: bool = False
-    artifact: bool = False
-    """The tick difference is the harness's (:func:`_no_port_entry`)."""
+    artifact: str = ""
+    """Why the ticks differ, where motiontree is not the cause: ``ports`` (the stubs have
+    none in behaviortreepy, :func:`_no_port_entry`), ``clock`` (a node of BT.CPP's counts
+    wall time: ``Sleep``, ``Delay``, ``Timeout``; BT.CPP's Sleep also races its own timer
+    thread after a halt)."""
+    controls: set[str] = field(default_factory=set)
+    """The user's control nodes the file uses (stubbed)."""
     tree: str = ""
     """The tree created by name (a file of several trees and no main_tree_to_execute)."""
     btcpp_error: str = ""
@@ -347,6 +356,7 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
         docs = []
         res.our_error = str(e)
     stubs = {k: v for k, v in stubs_of(docs).items() if k not in _btcpp_known()}
+    res.controls = {k for k, v in stubs.items() if v[0] == "control"}
     name = chosen_tree(docs[0]) if docs else None
     res.tree = name or ""
     cases = scenarios([k for k, v in stubs.items() if v[0] == "leaf"])
@@ -380,7 +390,11 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
         res.our_error = (str(e) or type(e).__name__).splitlines()[0][:300]
     if res.btcpp_loads and res.imports:
         res.ticks_identical = _plain(theirs) == _plain(ours)
-        res.artifact = not res.ticks_identical and _no_port_entry(theirs, ours)
+        if not res.ticks_identical:
+            if _no_port_entry(theirs, ours):
+                res.artifact = "ports"
+            elif any(f"<{t}" in path.read_text(encoding="utf-8") for t in WALL_CLOCK):
+                res.artifact = "clock"
         if not res.ticks_identical:
             for t, o in zip(theirs, ours, strict=True):
                 if t != o:
@@ -438,19 +452,43 @@ def run(files: list[str], ticks: int = TICKS) -> list[Result]:
         bt.close()
 
 
+#: nodes BT.CPP 4.x has that this behaviortreepy does not (TryCatch is 4.10's)
+NEWER = ("TryCatch", "SequenceStar")
+
+
+def refusal_kind(r: Result, controls: set[str]) -> str:
+    """Why BT.CPP refused: ``newer`` (a node of a later BT.CPP than behaviortreepy's),
+    ``control`` (a user's control node: behaviortreepy registers no stub control), or
+    ``btcpp`` (BT.CPP's own reason)."""
+    m = re.search(r"Node not recognized: (\w+)", r.btcpp_error)
+    if m and m.group(1) in NEWER:
+        return "newer"
+    if m and m.group(1) in controls:
+        return "control"
+    return "btcpp"
+
+
 def summary(results: list[Result]) -> dict[str, int]:
     loads = [r for r in results if r.btcpp_loads]
     refused = [r for r in results if not r.btcpp_loads]
+    kinds = [refusal_kind(r, r.controls) for r in refused]
     both = [r for r in loads if r.imports]
     return {
         "files": len(results),
         "btcpp_loads": len(loads),
         "imports": len(both),
         "ticks_identical": sum(r.ticks_identical for r in both),
-        "ticks_artifact": sum(r.artifact for r in both),
+        "ticks_ports": sum(r.artifact == "ports" for r in both),
+        "ticks_clock": sum(r.artifact == "clock" for r in both),
         "export_identical": sum(r.export_identical for r in both),
         "btcpp_refuses": len(refused),
         "refused_both": sum(not r.imports for r in refused),
+        "refused_newer": kinds.count("newer"),
+        "refused_control": kinds.count("control"),
+        "refused_btcpp": kinds.count("btcpp"),
+        "refused_btcpp_both": sum(
+            not r.imports for r, k in zip(refused, kinds, strict=True) if k == "btcpp"
+        ),
     }
 
 
@@ -488,9 +526,13 @@ def main(argv: list[str] | None = None) -> int:
         f"files {s['files']}; BT.CPP loads {s['btcpp_loads']}; motiontree imports "
         f"{s['imports']} ({pct(s['imports'], s['btcpp_loads'])}); ticks identical "
         f"{s['ticks_identical']} ({pct(s['ticks_identical'], s['imports'])}; of the others "
-        f"{s['ticks_artifact']} the stubs' missing ports); export -> BT.CPP "
+        f"{s['ticks_ports']} the stubs' missing ports, {s['ticks_clock']} wall-clock nodes); "
+        "export -> BT.CPP "
         f"identical {s['export_identical']} ({pct(s['export_identical'], s['imports'])}); "
-        f"BT.CPP refuses {s['btcpp_refuses']}, refused here too {s['refused_both']}; "
+        f"BT.CPP refuses {s['btcpp_refuses']} ({s['refused_newer']} a node newer than "
+        f"behaviortreepy's BT.CPP, {s['refused_control']} a user's control node behaviortreepy "
+        f"cannot stub, {s['refused_btcpp']} for its own reasons: refused here too "
+        f"{s['refused_btcpp_both']}); refused here too in all {s['refused_both']}; "
         f"{time.perf_counter() - t0:.1f} s"
     )
     return 0

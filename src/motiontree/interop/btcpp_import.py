@@ -292,8 +292,10 @@ class _Importer(NodeMapper):
         """A model's ``<SubTree ID>`` entries: the defaults of their ports, which BT.CPP
         gives a SubTree instance that does not write them."""
         for decl in model.children:
-            if decl.tag != "SubTree" or not decl.attrs.get("ID"):
+            if decl.tag != "SubTree":
                 continue
+            if not decl.attrs.get("ID"):  # BT.CPP fails on it (a null string)
+                raise self.err(decl, "a <SubTree> of the model needs an ID", field="ID")
             defaults = self.subtree_defaults.setdefault(decl.attrs["ID"], {})
             for port in decl.children:
                 name, default = port.attrs.get("name"), port.attrs.get("default")
@@ -385,6 +387,13 @@ class _Importer(NodeMapper):
                 "ID",
             )
         classes = self.processors.get(tag)
+        if (
+            tag == "ReactiveSequence"
+            and sum(_element_id(c) == "AsyncSequence" for c in el.children) > 1
+        ):
+            raise self.err(
+                el, "A ReactiveSequence cannot have more than one async child (BT.CPP)", path
+            )
         if classes:
             node: Node = self.control(el, tag, name, path, keys, stack, classes)
         elif tag in self.registry:
@@ -468,6 +477,10 @@ class _Importer(NodeMapper):
             else:
                 node.hooks = hooks
         return node
+
+
+def _element_id(el: Elem) -> str:
+    return el.attrs.get("ID", "") if el.tag in EXPLICIT else el.tag
 
 
 def _bt_first(ids: dict[str, list[type[Processor]]]) -> dict[str, list[type[Processor]]]:
