@@ -64,3 +64,35 @@ def test_an_unwritable_output_is_exit_2(tmp_path: Path, capsys: pytest.CaptureFi
     assert "x.xml" in capsys.readouterr().err
     assert main(["btcpp", "import", str(xml), "-o", str(missing / "x.yaml"), *LIB]) == 2
     assert "x.yaml" in capsys.readouterr().err
+
+
+TWO_TREES = """<root BTCPP_format="4">
+  <BehaviorTree ID="MainTree"><Sequence><Approach speed="{v}"/><SubTree ID="Sub"/></Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub"><Retreat/></BehaviorTree>
+  <TreeNodesModel><Action ID="Retreat"><input_port name="distance"/></Action></TreeNodesModel>
+</root>
+"""
+
+
+def test_stubs_list_the_missing_nodes_and_import_with_them(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    xml = tmp_path / "two.xml"
+    xml.write_text(TWO_TREES)
+    assert main(["btcpp", "stubs", str(xml), "--tree", "MainTree"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[:2] == ["leaf      Approach  ports: speed", "leaf      Retreat  ports: distance"]
+    assert out[2].endswith("imports with 2 stubs (3 nodes)")
+    # without --tree: two trees, no main_tree_to_execute, as BT.CPP refuses it
+    assert main(["btcpp", "import", "--stubs", str(xml)]) == 2
+    assert "--tree ID" in capsys.readouterr().err
+    assert main(["btcpp", "import", "--stubs", "--tree", "Sub", str(xml)]) == 0
+    assert capsys.readouterr().out.splitlines() == ["Retreat  [primitive]"]
+    model = tmp_path / "model.xml"
+    model.write_text(
+        '<root BTCPP_format="4"><TreeNodesModel><Decorator ID="Guard">'
+        '<input_port name="level"/></Decorator></TreeNodesModel></root>'
+    )
+    assert main(["btcpp", "stubs", str(model)]) == 0
+    assert capsys.readouterr().out.splitlines() == ["decorator Guard  ports: level"]

@@ -1,9 +1,12 @@
-"""``motiontree btcpp export|import``: BehaviorTree.CPP v4 XML (Groot2 opens the export).
+"""``motiontree btcpp export|import|stubs``: BehaviorTree.CPP v4 XML (Groot2 opens the export).
 
 ``export TREE_FILE [-o out.xml]`` writes the tree as BT.CPP v4 XML with a TreeNodesModel.
 ``import FILE.xml`` validates an XML file against the primitive library and prints the
 tree it maps onto (node paths, processors); ``-o out.yaml`` converts it to a motiontree tree
-file, ``-o out.xml`` writes it back out normalised.
+file, ``-o out.xml`` writes it back out; ``--tree ID`` imports that BehaviorTree of a
+document of several; ``--stubs`` stands in for the nodes the library lacks.
+``stubs FILE.xml|MODEL.xml`` lists the stubs a file needs (from its TreeNodesModel and the
+ports it uses) and, for a file with trees, imports it with them.
 Exit status: 0 done, 2 invalid input (with file, line, element and port).
 """
 
@@ -29,7 +32,7 @@ def register(subparsers: Any) -> None:
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    sub = p.add_subparsers(dest="btcpp_command", metavar="export|import", required=True)
+    sub = p.add_subparsers(dest="btcpp_command", metavar="export|import|stubs", required=True)
     ex = sub.add_parser("export", help="write a tree as BT.CPP v4 XML")
     ex.add_argument("tree_file", help="tree file (YAML)")
     ex.add_argument("-o", "--output", metavar="OUT.xml", help="output file (default: stdout)")
@@ -43,8 +46,19 @@ def register(subparsers: Any) -> None:
         metavar="OUT.xml",
         help="write the imported tree back as normalised BT.CPP XML",
     )
+    im.add_argument("--tree", metavar="ID", help="the BehaviorTree to import (several in the file)")
+    im.add_argument(
+        "--stubs",
+        action="store_true",
+        help="stub the nodes neither the library nor BT.CPP provides (btcpp stubs lists them)",
+    )
     add_loading_options(im)
     im.set_defaults(func=run_import)
+    st = sub.add_parser("stubs", help="the stub nodes a BT.CPP file needs, and the file with them")
+    st.add_argument("xml_file", help="BehaviorTree.CPP v4 XML file, or a TreeNodesModel file")
+    st.add_argument("--tree", metavar="ID", help="the BehaviorTree to import (several in the file)")
+    add_loading_options(st)
+    st.set_defaults(func=run_stubs)
 
 
 def _registry(libraries: list[str] | None, tree: Tree) -> Registry | None:
@@ -81,6 +95,40 @@ def run_export(args: argparse.Namespace) -> int:
     return _write(text, args.output, "export")
 
 
+def _load_xml(args: argparse.Namespace, stubs: bool = False) -> Tree:
+    """The XML file of ``args`` with ``--tree`` and (``--stubs``) stubs."""
+    from motiontree.commands.check import world_of
+    from motiontree.interop.btcpp_import import load_btcpp
+    from motiontree.interop.btcpp_stubs import stub_registry
+
+    if not (stubs or args.stubs) and not args.tree:
+        return load_any(str(args.xml_file), args.library, args.world)
+    base = merge([registry_from(s) for s in args.library]) if args.library else Registry()
+    reg = stub_registry(Path(args.xml_file), base) if stubs or args.stubs else base
+    return load_btcpp(args.xml_file, reg, world=world_of(args.world), tree=args.tree)
+
+
+def run_stubs(args: argparse.Namespace) -> int:
+    from motiontree.interop.btcpp_import import read_xml
+    from motiontree.interop.btcpp_stubs import stub_specs
+
+    path = Path(args.xml_file)
+    try:
+        base = merge([registry_from(s) for s in args.library]) if args.library else None
+        specs = stub_specs(path, base)
+        has_trees = "<BehaviorTree" in read_xml(path)
+        tree = _load_xml(args, stubs=True) if has_trees else None
+    except (TreeDefinitionError, LibraryError, ValueError) as e:
+        print(f"motiontree btcpp stubs: {e}", file=sys.stderr)
+        return 2
+    for nid, (kind, ports) in sorted(specs.items()):
+        print(f"{kind:9} {nid}" + (f"  ports: {', '.join(ports)}" if ports else ""))
+    if tree is not None:
+        n = sum(1 for _ in tree.nodes())
+        print(f"{path}: imports with {len(specs)} stubs ({n} nodes)")
+    return 0
+
+
 def run_import(args: argparse.Namespace) -> int:
     path = str(args.xml_file)
     if not path.endswith(".xml"):
@@ -88,7 +136,7 @@ def run_import(args: argparse.Namespace) -> int:
         return 2
     out = args.output or ""
     try:
-        tree = load_any(path, args.library, args.world)
+        tree = _load_xml(args)
         reg = _registry(args.library, tree)
         if out.endswith((".yaml", ".yml")):
             text = tree_to_yaml(tree, registry=reg)

@@ -157,6 +157,53 @@ def used_ids(root: Elem) -> dict[str, tuple[str, list[str]]]:
     return out
 
 
+def _documents(path: Path) -> list[Elem]:
+    """The document at ``path`` and those it includes (inside its folder)."""
+    root_dir = path.resolve().parent
+    out, todo, seen = [], [path.resolve()], set()
+    while todo:
+        p = todo.pop()
+        if p in seen or not p.is_relative_to(root_dir) or not p.is_file():
+            continue
+        seen.add(p)
+        from motiontree.interop.btcpp_import import lenient, read_xml
+
+        doc = parse_xml(lenient(read_xml(p)), str(p))
+        out.append(doc)
+        todo.extend(
+            (p.parent / el.attrs["path"]).resolve()
+            for el in doc.children
+            if el.tag == "include" and el.attrs.get("path")
+        )
+    return out
+
+
+def stub_specs(
+    source: str | Path | Elem, registry: Registry | None = None, *, file: str = "<string>"
+) -> dict[str, tuple[str, list[str]]]:
+    """ID -> (kind, ports) of the stubs :func:`stub_registry` makes for ``source``."""
+    if isinstance(source, Path):
+        docs = _documents(source)
+    else:
+        docs = [source if isinstance(source, Elem) else parse_xml(source, file)]
+    base = Registry().merged(registry) if registry is not None else Registry()
+    from motiontree.interop.btcpp_import import builtin_registry
+
+    full = builtin_registry(base)
+    known = set(processor_ids(full)) | set(full.names()) | {PROCEDURE} | set(BTCPP_BUILTINS)
+    out: dict[str, tuple[str, list[str]]] = {}
+    for root in docs:
+        used, model = used_ids(root), _model(root)
+        for nid in {**used, **model}:
+            if nid in known:
+                continue
+            kind = model[nid][0] if nid in model else used[nid][0]
+            ports = [*model.get(nid, ("", []))[1], *used.get(nid, ("", []))[1]]
+            old = out.get(nid, (kind, []))
+            out[nid] = (kind, list(dict.fromkeys([*old[1], *ports])))
+    return out
+
+
 def stub_registry(
     source: str | Path | Elem,
     registry: Registry | None = None,
@@ -165,27 +212,15 @@ def stub_registry(
     file: str = "<string>",
 ) -> Registry:
     """A registry holding ``registry``'s entries (none by default) and a stub for every node
-    ID the document uses that neither it nor BT.CPP's built-ins provide. ``source`` is
-    XML text, a path, or a parsed document; ``leaf`` the base class of the leaf stubs (a
-    test gives one that answers scripted statuses). A model's declaration of a node wins
-    over its use (a declared Control with one child stays a control)."""
-    if isinstance(source, Path):
-        file = str(source)
-        source = source.read_text(encoding="utf-8")
-    root = source if isinstance(source, Elem) else parse_xml(source, file)
+    ID the document uses or its ``<TreeNodesModel>`` declares that neither it nor
+    BT.CPP's built-ins provide (a built-in motiontree lacks is left to the importer, which
+    names it). ``source`` is XML text, a path (its includes are read too) or a parsed
+    document; ``leaf`` the base class of the leaf stubs (a test gives one answering
+    scripted statuses). A model's declaration of a node wins over its use (a declared
+    Control with one child stays a control)."""
     out = Registry().merged(registry) if registry is not None else Registry()
-    from motiontree.interop.btcpp_import import builtin_registry
-
-    known = set(processor_ids(builtin_registry(out))) | set(builtin_registry(out).names())
-    used = used_ids(root)
-    model = _model(root)
-    for nid, (kind, ports) in {**used, **{k: v for k, v in model.items() if k in used}}.items():
-        if nid in known or nid in out or nid == PROCEDURE:
-            continue
-        if nid in BTCPP_BUILTINS:
-            continue  # a built-in motiontree lacks: the importer names it
-        all_ports = list(dict.fromkeys([*ports, *used.get(nid, ("", []))[1]]))
-        specs = tuple(ParamSpec(p, "str", description="stub port") for p in all_ports)
+    for nid, (kind, ports) in stub_specs(source, registry, file=file).items():
+        specs = tuple(ParamSpec(p, "str", description="stub port") for p in ports)
         if kind == "leaf":
             cls: type = type(nid, (leaf,), {"params": specs, "__module__": __name__})
             out.register(cls, name=nid)
@@ -199,7 +234,7 @@ def stub_registry(
                     "__module__": __name__,
                     "name": nid,
                     "arguments": specs,
-                    "btcpp": Btcpp(nid, ports={p: p for p in all_ports}, custom=f"stub {nid}"),
+                    "btcpp": Btcpp(nid, ports={p: p for p in ports}, custom=f"stub {nid}"),
                 },
             )
             out.register(cls)
