@@ -123,7 +123,7 @@ def test_the_export_writes_the_trees_back_and_refuses_a_tree_id_naming_a_node() 
         <AlwaysSuccess/>
       </Sequence></BehaviorTree>
       <BehaviorTree ID="S"><Sleep msec="{p}"/></BehaviorTree>
-    </root>""".replace('<Retry_ num_attempts="-1"/>', "<AlwaysSuccess/>")
+    </root>"""
     xml = export_btcpp(load(text, Registry()))
     assert 'main_tree_to_execute="M"' in xml and '<BehaviorTree ID="S">' in xml
     assert '<SubTree ID="S" p="{a}" _skipIf="a == 3"/>' in xml
