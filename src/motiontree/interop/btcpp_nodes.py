@@ -166,6 +166,14 @@ class NodeMapper(PortReader, ABC):
 
     def leaf(self, el: Elem, tag: str, name: str, path: str, keys: set[str]) -> Node:
         cls = self.registry.get(tag)
+        if el.children:  # never dropped silently: a control node is a Processor
+            raise self.err(
+                el,
+                f"{tag} is a primitive (a leaf) and is given {len(el.children)} children; a "
+                "control node or decorator of your own is a registered Processor subclass",
+                path,
+                "children",
+            )
         specs = _specs(cls)
         self.check_attrs(el, path, set(specs))
         values: dict[str, Any] = {}
