@@ -5,7 +5,7 @@ them and declared in the TreeNodesModel; a primitive given children is refused, 
 from __future__ import annotations
 
 from collections.abc import Sequence as Seq
-from typing import Any
+from typing import Any, ClassVar
 
 import pytest
 
@@ -50,28 +50,28 @@ class RecoveryNode(Processor):
 
 
 class Gate(Processor):
-    """A decorator of one child: FAILURE without ticking it unless ``open``."""
+    """A decorator of one child: FAILURE without ticking it unless ``enabled``."""
 
-    __slots__ = ("open",)
+    __slots__ = ("enabled",)
     name = "Gate"
     is_decorator = True
-    arguments = (ParamSpec("open", "bool", default=True),)
+    arguments = (ParamSpec("enabled", "bool", default=True),)
 
-    def __init__(self, open: bool = True) -> None:  # noqa: A002 - the port's name
-        self.open = open
+    def __init__(self, enabled: bool = True) -> None:
+        self.enabled = enabled
 
     def args(self) -> dict[str, object]:
-        return {"open": self.open}
+        return {"enabled": self.enabled}
 
     def tick(self, children: Seq[Node], ctx: TickContext) -> Status:
-        return children[0].tick(ctx) if self.open else F
+        return children[0].tick(ctx) if self.enabled else F
 
 
 class Step(Primitive):
     """Answers the next of ``answers`` (a text of S and F letters, the last repeats)."""
 
     params = (ParamSpec("answers", "str", default="S"),)
-    ticks: list[str] = []
+    ticks: ClassVar[list[str]] = []
 
     def on_start(self, ctx: TickContext) -> None:
         self.i = getattr(self, "i", 0)
@@ -94,7 +94,7 @@ def _registry() -> Registry:
 
 XML = """<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">
   <RecoveryNode retries="2">
-    <Gate open="true"><Step name="work" answers="FFS"/></Gate>
+    <Gate enabled="true"><Step name="work" answers="FFS"/></Gate>
     <Step name="fix"/>
   </RecoveryNode>
 </BehaviorTree></root>"""
