@@ -34,7 +34,7 @@ demo: $(STAMP)
 	$(BIN)/motiontree demo --out out/demo
 
 bench: $(STAMP)
-	for b in tick mg sim check piston faults monitor; do \
+	for b in tick mg sim check piston faults monitor btcpp_corpus; do \
 	  test ! -f benchmarks/$$b.py || $(BIN)/python benchmarks/$$b.py || exit 1; \
 	done
 

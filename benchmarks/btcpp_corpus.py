@@ -535,6 +535,11 @@ def main(argv: list[str] | None = None) -> int:
         f"{s['refused_btcpp_both']}); refused here too in all {s['refused_both']}; "
         f"{time.perf_counter() - t0:.1f} s"
     )
+    print(  # the benchmarks' last line: name=value
+        f"imports_pct={pct(s['imports'], s['btcpp_loads']).split()[0]} "
+        f"ticks_identical_pct={pct(s['ticks_identical'], s['imports']).split()[0]} "
+        f"export_identical_pct={pct(s['export_identical'], s['imports']).split()[0]}"
+    )
     return 0
 
 
