@@ -119,7 +119,7 @@ class Precondition(_BtDecorator):
             for k, v in self.texts.items()
         }
 
-    def compile(self) -> None:
+    def prepare(self) -> None:
         text = self.texts["if"]
         self._if = self.script(text) if pointer(text) is None else None
 

@@ -316,16 +316,28 @@ class _Importer(NodeMapper):
         base = Path(file).parent if file != "<string>" else self.include_root
         target = (base / rel).resolve()
         if Path(rel).is_absolute() or not target.is_relative_to(self.include_root):
-            raise self.err(
-                el,
+            raise InteropError(
                 f"include {rel!r} is outside {self.include_root} (include_root allows more)",
+                file=file,
+                line=el.line,
+                element="include",
                 field="path",
             )
         if target in self.included:
             return  # BT.CPP reads a file once; its trees are already here
         self.included.add(target)
         sub = str(target)
-        self.index(parse_xml(lenient(read_xml(target, self.max_bytes)), sub), sub)
+        try:
+            text = read_xml(target, self.max_bytes)
+        except InteropError as e:  # named at the <include> of the file that includes it
+            raise InteropError(
+                f"include {rel!r}: {e.reason}",
+                file=file,
+                line=el.line,
+                element="include",
+                field="path",
+            ) from None
+        self.index(parse_xml(lenient(text), sub), sub)
 
     def check_expansion(self, main: str) -> None:
         """Refuse a main tree whose SubTrees expand to more than ``max_nodes`` nodes: the

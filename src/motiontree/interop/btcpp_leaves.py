@@ -37,7 +37,7 @@ class BtcppLeaf(Scoped, Primitive):
         for port, text in params.items():
             if text is not None and not isinstance(text, str):
                 raise ValueError(f"{type(self).__name__} port {port} must be text, got {text!r}")
-        self.compile()
+        self.prepare()
 
     def ports_text(self) -> dict[str, str]:
         return {k: v for k, v in self.consts.items() if isinstance(v, str)}
@@ -66,7 +66,7 @@ class _Scripted(BtcppLeaf):
     port_types: ClassVar[PortTypes] = {"code": ("string", None)}
     _script: btcpp_script.Script | None = None
 
-    def compile(self) -> None:
+    def prepare(self) -> None:
         code = self.consts.get("code")
         if isinstance(code, str) and pointer(code) is None:
             self._script = self.script(code)  # ScriptSyntaxError: refused when loaded

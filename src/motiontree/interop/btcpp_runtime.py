@@ -46,9 +46,9 @@ class Scoped:
 
     def btcpp_scope(self, scope: Scope, enums: Mapping[str, int]) -> None:
         self._bt = (scope, dict(enums))
-        self.compile()
+        self.prepare()
 
-    def compile(self) -> None:
+    def prepare(self) -> None:
         """Parse what can be parsed before the first tick (scripts): a
         :class:`~motiontree.interop.btcpp_script.ScriptSyntaxError` refuses the node."""
 
