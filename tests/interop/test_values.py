@@ -22,6 +22,10 @@ from motiontree.tree import ParamSpec
         ("mapping", {"k_3": 0.0}, 'json:{"k_3":0.0}'),
         ("list", [1, 2], "json:[1,2]"),
         ("any", "3", 'json:"3"'),
+        ("any", "hole", "hole"),
+        ("any", "{k}", 'json:"{k}"'),
+        ("any", "json:x", 'json:"json:x"'),
+        ("any", "", 'json:""'),
     ],
 )
 def test_encode_decode(type_: str, value: object, text: str) -> None:

@@ -20,11 +20,12 @@ def is_remap(text: str) -> bool:
 
 
 def encode(value: Any, spec: ParamSpec | None = None) -> str:
-    """A literal param value as a port string (vectors ``a;b;c`` only for vector params,
-    strings of ``any`` params as JSON so they do not read back as numbers)."""
+    """A literal param value as a port string (vectors ``a;b;c`` only for vector params;
+    a string of an ``any`` param plain, as BT.CPP expects it, unless it would read back as
+    something else — a number, ``json:...``, ``{key}`` — then as JSON)."""
     kind = spec.type if spec is not None else "any"
     if isinstance(value, str) and kind == "any":
-        return "json:" + json.dumps(value)
+        return value if _plain_text(value) else "json:" + json.dumps(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int | float | str) and not (
@@ -133,6 +134,19 @@ def _scalar(text: str, spec: ParamSpec) -> Any:
             except ValueError:
                 pass
     return text
+
+
+def _plain_text(text: str) -> bool:
+    """Whether ``text`` written plainly reads back as this string for an ``any`` param."""
+    if text.startswith("json:") or is_remap(text) or text.strip() != text or not text:
+        return False
+    for conv in (_int, _float):
+        try:
+            conv(text)
+        except ValueError:
+            continue
+        return False
+    return True
 
 
 def _int(text: str) -> int:
