@@ -153,3 +153,16 @@ def test_stubs_come_from_the_model_and_the_ports_used() -> None:
     assert tree.tick(0.0).name == "SUCCESS"
     with pytest.raises(InteropError, match="unknown node ID 'Move'"):
         load(text, Registry())
+
+
+def test_scripting_enums_are_the_applications() -> None:
+    text = (
+        '<root BTCPP_format="4"><BehaviorTree ID="M"><Sequence><Script code="c := BLUE"/>'
+        '<ScriptCondition code="c == BLUE &amp;&amp; c != RED"/>'
+        '<Switch2 variable="{c}" case_1="RED" case_2="BLUE"><AlwaysFailure/><AlwaysSuccess/>'
+        "<AlwaysFailure/></Switch2></Sequence></BehaviorTree></root>"
+    )
+    tree = load(text, Registry(), enums={"RED": 1, "BLUE": 2})
+    assert tree.tick(0.0).name == "SUCCESS" and tree.blackboard["c"] == 2.0
+    with pytest.raises(ValueError, match="identifier"):
+        load(text, Registry(), enums={"a b": 1})

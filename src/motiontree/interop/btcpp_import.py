@@ -10,6 +10,7 @@ port, a value that does not fit, an unsupported construct (scripts, SubTree port
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -58,6 +59,7 @@ def load_btcpp(
     world: Any = None,
     tree: str | None = None,
     include_root: str | Path | None = None,
+    enums: Mapping[str, int] | None = None,
     max_bytes: int = MAX_XML_FILE_BYTES,
     max_nodes: int = MAX_EXPANDED_NODES,
 ) -> Tree:
@@ -73,6 +75,7 @@ def load_btcpp(
         world=world,
         tree=tree,
         include_root=include_root if include_root is not None else p.parent,
+        enums=enums,
         max_bytes=max_bytes,
         max_nodes=max_nodes,
     )
@@ -119,6 +122,7 @@ def load_btcpp_text(
     world: Any = None,
     tree: str | None = None,
     include_root: str | Path | None = None,
+    enums: Mapping[str, int] | None = None,
     max_bytes: int = MAX_XML_FILE_BYTES,
     max_nodes: int = MAX_EXPANDED_NODES,
 ) -> Tree:
@@ -127,12 +131,16 @@ def load_btcpp_text(
     Refused: a text of more than ``max_bytes`` (UTF-8), and a tree whose SubTrees expand
     to more than ``max_nodes`` nodes (a few KB of SubTrees referencing SubTrees 10 times
     each reach billions) — counted before any node is built. ``include_root``: the folder
-    ``<include>`` paths must stay in (None: includes are refused)."""
+    ``<include>`` paths must stay in (None: includes are refused). ``enums``: the
+    scripting enums of the application (BT.CPP's ``registerScriptingEnum``), name ->
+    integer value; a name that is not an identifier, or a value that is not an int, is a
+    ``ValueError``."""
     if len(text) > max_bytes:
         raise InteropError(f"XML text is more than {max_bytes} bytes (max_bytes)", file=file)
     root_dir = Path(include_root).resolve() if include_root is not None else None
     with paused_gc():
         imp = _Importer(file, registry, max_nodes, root_dir, max_bytes)
+        imp.enums.update(_checked_enums(enums or {}))
         return imp.run(parse_xml(lenient(text), file), world, tree)
 
 
@@ -489,6 +497,17 @@ class _Importer(NodeMapper):
             else:
                 node.hooks = hooks
         return node
+
+
+def _checked_enums(enums: Mapping[str, int]) -> dict[str, int]:
+    out = {}
+    for name, value in enums.items():
+        if not (isinstance(name, str) and name.isidentifier()):
+            raise ValueError(f"an enum name is an identifier, got {name!r}")
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"enum {name}: the value is an int, got {value!r}")
+        out[name] = value
+    return out
 
 
 def _element_id(el: Elem) -> str:
