@@ -166,3 +166,12 @@ def test_scripting_enums_are_the_applications() -> None:
     assert tree.tick(0.0).name == "SUCCESS" and tree.blackboard["c"] == 2.0
     with pytest.raises(ValueError, match="identifier"):
         load(text, Registry(), enums={"a b": 1})
+
+
+def test_a_wrong_number_of_children_is_refused_when_imported_naming_the_node() -> None:
+    """BT.CPP creates such a tree and throws at its first tick; refused here at once."""
+    for tag in ("IfThenElse", "WhileDoElse"):
+        text = f'<root BTCPP_format="4"><BehaviorTree>\n<{tag}><AlwaysSuccess/></{tag}>'
+        with pytest.raises(InteropError, match="either 2 or 3 children") as e:
+            load(text + "</BehaviorTree></root>", Registry(), file="f.xml")
+        assert (e.value.file, e.value.line, e.value.field) == ("f.xml", 2, "children")

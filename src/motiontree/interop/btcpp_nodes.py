@@ -101,7 +101,10 @@ class NodeMapper(PortReader, ABC):
         proc = self.processor(el, tag, path, classes)
         parts = self.compound_parts(el, path, keys)
         kids = self.children(el, path, parts.pop("keys"), stack, exactly_one=proc.is_decorator)
-        return Skill(name, proc, children=kids, **parts)
+        try:
+            return Skill(name, proc, children=kids, **parts)
+        except ValueError as e:  # the processor's check of its children (IfThenElse: 2 or 3)
+            raise self.err(el, str(e), path, "children") from None
 
     def processor(self, el: Elem, tag: str, path: str, classes: list[type[Processor]]) -> Processor:
         """The processor of element ``el`` (see :meth:`control`): BT.CPP's own node where
