@@ -6,6 +6,7 @@ register them."""
 
 from __future__ import annotations
 
+import contextlib
 from typing import Any
 
 import pytest
@@ -172,3 +173,25 @@ def test_scripts_are_bounded_and_never_reach_python() -> None:
             parse_script(text)
     keys = parse_script("__class__ := 1").keys  # an entry named like a dunder, no more
     assert keys == frozenset({"__class__"})
+
+
+_CHARS = st.sampled_from([*"ab1 .+-*/=:<>!&|^~?;()'\"@_x0e", "&&", "||", ":=", ".."])
+
+
+@settings(max_examples=500, deadline=None)
+@given(text=st.lists(_CHARS, max_size=30).map("".join))
+def test_fuzzed_scripts_raise_only_typed_errors(text: str) -> None:
+    """Any text parses into a script or raises ScriptSyntaxError; a script that runs fails
+    only with BtScriptError (BT.CPP's RuntimeError), never another exception."""
+    from motiontree.interop.btcpp_script import ScriptEnv
+    from motiontree.interop.btcpp_values import BtScriptError
+    from motiontree.tree import Blackboard
+
+    try:
+        script = parse_script(text)
+    except ScriptSyntaxError:
+        return
+    board = Blackboard()
+    board.declare("x", "any", 3)
+    with contextlib.suppress(BtScriptError):  # the one error a running script may raise
+        script.run(ScriptEnv(board, {"e": 1}))
