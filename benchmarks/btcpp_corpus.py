@@ -133,11 +133,20 @@ def _btcpp_known() -> set[str]:
     return set(BTCPP_BUILTINS) | {"TryCatch", "AsyncSequence", "AsyncFallback", "SequenceStar"}
 
 
-def strip_ports(text: str, custom: set[str]) -> str:
+def strip_ports(text: str, custom: set[str], controls: frozenset[str] = frozenset()) -> str:
     """The document with the attributes of the user's nodes removed but ``name`` and the
-    scripts (BT.CPP's stubs have no ports)."""
+    scripts (BT.CPP's stubs have no ports), and the user's control nodes (``controls``)
+    written as ``ReactiveSequence``, which motiontree's stub control ticks like
+    (behaviortreepy registers no control node of Python's)."""
     root = SafeET.fromstring(lenient(text))
     for el in root.iter():
+        cid = el.get("ID", "") if el.tag == "Control" else el.tag
+        if cid in controls and el.tag != "SubTree" and len(el) > 0:
+            el.tag = "ReactiveSequence"
+            for a in list(el.attrib):
+                if a != "name" and not a.startswith("_"):
+                    del el.attrib[a]
+            continue
         nid = (
             el.get("ID", "")
             if el.tag in ("Action", "Condition", "Control", "Decorator")
@@ -336,12 +345,12 @@ def chosen_tree(root: Elem) -> str | None:
     return "MainTree" if "MainTree" in ids else ids[0]
 
 
-def _mirror(root: Path, out: Path, custom: set[str]) -> None:
+def _mirror(root: Path, out: Path, custom: set[str], controls: frozenset[str]) -> None:
     for p in root.rglob("*.xml"):
         target = out / p.relative_to(root)
         target.parent.mkdir(parents=True, exist_ok=True)
         try:
-            target.write_text(strip_ports(p.read_text(encoding="utf-8"), custom))
+            target.write_text(strip_ports(p.read_text(encoding="utf-8"), custom, controls))
         except SafeET.ParseError:
             target.write_text(p.read_text(encoding="utf-8"))
 
@@ -407,7 +416,7 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
                 break
             with tempfile.TemporaryDirectory() as d:
                 p = Path(d) / "export.xml"
-                p.write_text(strip_ports(text, set(stubs)))
+                p.write_text(strip_ports(text, set(stubs), frozenset(res.controls)))
                 try:
                     (again,) = bt.run(p, stubs, [sc], ticks)
                 except Exception as e:
@@ -436,17 +445,21 @@ def corpus_files() -> list[str]:
 def run(files: list[str], ticks: int = TICKS) -> list[Result]:
     every = corpus_files()
     custom: set[str] = set()
+    found: set[str] = set()
     for rel in every:
         try:
-            custom |= set(stubs_of(documents(CORPUS / rel)))
+            got = stubs_of(documents(CORPUS / rel))
         except Exception:  # noqa: S112 - a file we cannot parse has no stubs to strip
             continue
+        custom |= set(got)
+        found |= {k for k, (kind, _) in got.items() if kind == "control"}
     custom -= _btcpp_known()
+    controls = frozenset(found - _btcpp_known())
     bt = BtcppWorker()
     try:
         with tempfile.TemporaryDirectory() as d:
             mirror = Path(d)
-            _mirror(CORPUS, mirror, custom)
+            _mirror(CORPUS, mirror, custom, controls)
             return [run_file(rel, mirror, bt, ticks) for rel in files]
     finally:
         bt.close()
@@ -476,6 +489,7 @@ def summary(results: list[Result]) -> dict[str, int]:
     return {
         "files": len(results),
         "btcpp_loads": len(loads),
+        "loads_with_controls": sum(bool(r.controls) for r in loads),
         "imports": len(both),
         "ticks_identical": sum(r.ticks_identical for r in both),
         "ticks_ports": sum(r.artifact == "ports" for r in both),
@@ -523,7 +537,8 @@ def main(argv: list[str] | None = None) -> int:
     s = summary(results)
     pct = lambda a, b: f"{100 * a / b:.1f} %" if b else "-"  # noqa: E731
     print(
-        f"files {s['files']}; BT.CPP loads {s['btcpp_loads']}; motiontree imports "
+        f"files {s['files']}; BT.CPP loads {s['btcpp_loads']} ({s['loads_with_controls']} with a "
+        "user's control node as a ReactiveSequence); motiontree imports "
         f"{s['imports']} ({pct(s['imports'], s['btcpp_loads'])}); ticks identical "
         f"{s['ticks_identical']} ({pct(s['ticks_identical'], s['imports'])}; of the others "
         f"{s['ticks_ports']} the stubs' missing ports, {s['ticks_clock']} wall-clock nodes); "

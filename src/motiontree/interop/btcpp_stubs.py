@@ -17,8 +17,9 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from motiontree.interop.btcpp_ids import BTCPP_BUILTINS, EXPLICIT, PROCEDURE, processor_ids
 from motiontree.interop.xml import Elem, parse_xml
 from motiontree.tree import ParamSpec, Primitive, Registry, Status
-from motiontree.tree.processor import Btcpp, Processor, halt_running
-from motiontree.tree.status import FAILURE, RUNNING, SKIPPED, SUCCESS
+from motiontree.tree.processor import Btcpp, Processor
+from motiontree.tree.processors import Sequence
+from motiontree.tree.status import RUNNING, SKIPPED
 
 if TYPE_CHECKING:
     from motiontree.tree import Node, TickContext
@@ -81,19 +82,16 @@ class StubDecorator(_Stub):
 
 
 class StubControl(_Stub):
-    """A stand-in for a user's BT.CPP control node: ticks like a reactive sequence (it has
-    to do something; the real node decides what)."""
+    """A stand-in for a user's BT.CPP control node: ticks like BT.CPP's ReactiveSequence
+    (motiontree's Sequence; it has to do something, the real node decides what)."""
 
     __slots__ = ()
 
     def tick(self, children: Seq[Node], ctx: TickContext) -> Status:
-        for i, c in enumerate(children):
-            s = c.tick(ctx)
-            if s is SKIPPED or s is SUCCESS:
-                continue
-            halt_running(children, ctx, i + 1)
-            return s if s in (RUNNING, FAILURE) else FAILURE
-        return SUCCESS
+        return _REACTIVE.tick(children, ctx)
+
+
+_REACTIVE = Sequence()  # no state of its own: one serves every stub
 
 
 def _element_id(el: Elem) -> str:
