@@ -141,6 +141,10 @@ CASES = {
         '<ScriptCondition code="a == 6"/></Sequence></BehaviorTree><BehaviorTree ID="Sub">'
         "<Sequence><Script code=\"p := p + 5; r := lit .. 'x'\"/><L0/></Sequence>"
     ),
+    "SubTreeLiteralQueue": (  # a SubTree's literal port is a string-typed entry: no queue
+        '<Sequence><L1/><SubTree ID="Sub" queue="1;2"/></Sequence></BehaviorTree>'
+        '<BehaviorTree ID="Sub"><LoopInt queue="{queue}" value="{x}"><L0/></LoopInt>'
+    ),
     "SubTreeAutoremap": (
         '<Sequence><Script code="a:=1"/><SubTree ID="Sub" _autoremap="true"/>'
         '<ScriptCondition code="a == 2"/><L1/></Sequence></BehaviorTree><BehaviorTree ID="Sub">'

@@ -214,6 +214,10 @@ class _Loop(_BtDecorator):
         if got is None:
             raise BtScriptError("Any::cast failed because it is empty")
         if isinstance(got, str):
+            if board.types.get(key) == "str":  # a typed string entry is no queue (BT.CPP)
+                raise BtScriptError(
+                    "[Any::convert]: no known safe conversion between [std::string] and a queue"
+                )
             got = [parse_string(t, self.item) for t in got.split(";") if t != ""]
         if not isinstance(got, list):
             raise BtScriptError(f"the entry [{name}] holds no queue")

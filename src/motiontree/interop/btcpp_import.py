@@ -212,7 +212,9 @@ class _Importer(NodeMapper):
         board = out.blackboard
         for key in sorted(self.entries):  # the entries BT.CPP nodes and scripts name
             if key not in board.types:
-                board.declare(key, "any", self.initial.get(key))
+                # a SubTree's literal port is a string-typed entry in BT.CPP
+                kind = "str" if key in self.initial else "any"
+                board.declare(key, kind, self.initial.get(key))
             elif key in self.initial:
                 board.write(key, self.initial[key])
         return out
