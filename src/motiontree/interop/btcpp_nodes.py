@@ -9,9 +9,11 @@ from abc import ABC, abstractmethod
 from typing import Any
 
 from motiontree.interop.btcpp_ports import PortReader
+from motiontree.interop.btcpp_runtime import Scoped, pointer
+from motiontree.interop.btcpp_scope import ROOT, Scope
 from motiontree.interop.values import decode, is_remap
 from motiontree.interop.xml import Elem
-from motiontree.tree import Node, ParamSpec, Primitive, Procedure, Skill
+from motiontree.tree import Node, ParamSpec, Primitive, Procedure, Registry, Skill
 from motiontree.tree.processor import Processor
 
 _SPECS: dict[type, dict[str, ParamSpec]] = {}
@@ -28,6 +30,15 @@ def _specs(cls: type[Primitive]) -> dict[str, ParamSpec]:
 
 class NodeMapper(PortReader, ABC):
     """The importer's part that builds compound, parallel, decorator and leaf nodes."""
+
+    def __init__(self, file: str, registry: Registry) -> None:
+        super().__init__(file, registry)
+        self.scope: Scope = ROOT
+        """The BT.CPP blackboard scope of the element being mapped (its SubTree's)."""
+        self.entries: set[str] = set()
+        """Blackboard keys BT.CPP nodes, scripts and remaps name: declared "any"."""
+        self.port_texts: list[tuple[Node, dict[str, str]]] = []
+        """A leaf's ``{key}`` ports as written, where a SubTree scope resolved them."""
 
     @abstractmethod
     def node(self, el: Elem, prefix: str, keys: set[str], stack: tuple[str, ...]) -> Node:
@@ -90,10 +101,26 @@ class NodeMapper(PortReader, ABC):
         proc = self.processor(el, tag, path, classes)
         parts = self.compound_parts(el, path, keys)
         kids = self.children(el, path, parts.pop("keys"), stack, exactly_one=proc.is_decorator)
-        return Skill(name, proc, children=kids, **parts)
+        try:
+            return Skill(name, proc, children=kids, **parts)
+        except ValueError as e:  # the processor's check of its children (IfThenElse: 2 or 3)
+            raise self.err(el, str(e), path, "children") from None
 
     def processor(self, el: Elem, tag: str, path: str, classes: list[type[Processor]]) -> Processor:
-        """The processor of element ``el`` (see :meth:`control`)."""
+        """The processor of element ``el`` (see :meth:`control`): BT.CPP's own node where
+        motiontree has one that ticks like it, else the nearest eBT processor (with a
+        warning); ``_mt_processor`` (our export writes it) names the processor."""
+        wanted = el.attrs.get("_mt_processor")
+        if wanted is not None:
+            named = [c for c in classes if c.name == wanted]
+            if not named:
+                raise self.err(
+                    el,
+                    f"_mt_processor {wanted!r} is none of {[c.name for c in classes]}",
+                    path,
+                    "_mt_processor",
+                )
+            classes = named
         fixed = list(dict.fromkeys(a for cls in classes for a in cls.btcpp.fixed))
         self.check_attrs(el, path, {*fixed, *(p for c in classes for p in c.btcpp.ports.values())})
         n = len(el.children)
@@ -113,12 +140,17 @@ class NodeMapper(PortReader, ABC):
                 fixed[0] if fixed else "",
             )
         ports = chosen.btcpp.ports
+        optional = {a.name for a in chosen.arguments if not a.required}
+        # BT.CPP's own nodes and stubs: ports kept as written, read as BT.CPP reads them
+        raw = issubclass(chosen, Scoped) or getattr(chosen, "btcpp_raw", False)
         args: dict[str, Any] = {}
         for arg, port in ports.items():
             text = el.attrs.get(port)
             if text is None:
+                if arg in optional:
+                    continue
                 raise self.err(el, f"{tag} needs {port}", path, port)
-            if is_remap(text):
+            if is_remap(text) and not raw:
                 raise self.err(el, f"{port} from the blackboard is not supported", path, port)
             try:
                 args[arg] = chosen.port_value(arg, text)
@@ -128,7 +160,7 @@ class NodeMapper(PortReader, ABC):
             proc = chosen(**args)
         except (TypeError, ValueError) as e:
             where = ",".join(ports.values())
-            texts = ", ".join(repr(el.attrs[p]) for p in ports.values())
+            texts = ", ".join(repr(el.attrs.get(p, "(not written)")) for p in ports.values())
             raise self.err(el, f"bad {where} {texts}: {e}", path, where) from None
         note = proc.btcpp_difference(tag)
         if note:
@@ -137,17 +169,27 @@ class NodeMapper(PortReader, ABC):
 
     def leaf(self, el: Elem, tag: str, name: str, path: str, keys: set[str]) -> Node:
         cls = self.registry.get(tag)
+        if el.children:  # never dropped silently: a control node is a Processor
+            raise self.err(
+                el,
+                f"{tag} is a primitive (a leaf) and is given {len(el.children)} children; a "
+                "control node or decorator of your own is a registered Processor subclass",
+                path,
+                "children",
+            )
         specs = _specs(cls)
         self.check_attrs(el, path, set(specs))
         values: dict[str, Any] = {}
         remap: dict[str, str] = {}
+        raw = getattr(cls, "btcpp_raw", False)  # BT.CPP's own leaves: ports as written
         for port, text in el.attrs.items():
             if port not in specs:
                 continue
-            if text == "{=}":
-                continue  # the entry of the port's own name: our default binding
-            if is_remap(text):
-                key = text[1:-1]
+            if raw:
+                values[port] = text
+                continue
+            if is_remap(text) or text.strip(" ") == "{=}":
+                key = self.scope.key(pointer(text, port) or port)
                 if key != port:
                     remap[port] = key
                 continue
@@ -166,11 +208,18 @@ class NodeMapper(PortReader, ABC):
         self.validate(cls, specs, values, remap, el, path)
         conds = self.conditions(el, path, keys | set(specs))
         try:
-            return cls(
+            node = cls(
                 name, params=values, remap=remap, skill_type=el.attrs.get("_mt_type"), **conds
             )
         except Exception as e:
             raise self.err(el, f"{tag}: {e}", path) from None
+        if self.scope.parent is not None:
+            written = {
+                p: t for p, t in el.attrs.items() if p in specs and pointer(t, p) is not None
+            }
+            if written:
+                self.port_texts.append((node, written))
+        return node
 
     def validate(
         self,
