@@ -169,3 +169,41 @@ def test_a_zero_base_v_max_is_invalid_at_its_declaration(
     err = capsys.readouterr().err
     line = _line(text, "default: {v_max: 0,")
     assert f"{path}:{line}: node <tree>: field params.base.default.v_max: must be > 0" in err
+
+
+def _two_trees(tmp_path: Path) -> str:
+    """A BT.CPP file of two BehaviorTrees and no main_tree_to_execute: Insert (safe) and
+    Unsafe (Push with k_3 = 20000 N/m beside its -80 N: under-damped)."""
+    import re
+
+    from motiontree.interop import export_btcpp
+    from motiontree.tree import load_tree_text
+    from tests.analysis.prims import registry
+
+    xml = export_btcpp(load_tree_text(INSERT_YAML, registry()), registry=registry())
+    (block,) = re.findall(r"  <BehaviorTree .*?</BehaviorTree>\n", xml, flags=re.S)
+    unsafe = block.replace('ID="Insert"', 'ID="Unsafe"').replace(
+        '"k_3":0.0,"c_F3":-80.0', '"k_3":20000.0,"c_F3":-80.0'
+    )
+    xml = xml.replace(block, block + unsafe).replace(' main_tree_to_execute="Insert"', "")
+    return write(tmp_path, xml, "two.xml")
+
+
+def test_tree_option_picks_the_behaviortree_of_a_btcpp_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = _two_trees(tmp_path)
+    assert main(["check", path, "--tree", "Insert", *LIB]) == 0
+    assert "0 unsafe" in capsys.readouterr().out
+    assert main(["check", path, "--tree", "Unsafe", *LIB]) == 1
+    capsys.readouterr()
+    # several trees and no main_tree_to_execute: refused, as BT.CPP refuses it
+    assert main(["check", path, *LIB]) == 2
+    assert "main_tree_to_execute" in capsys.readouterr().err
+    assert main(["check", path, "--tree", "Nope", *LIB]) == 2
+    assert "Nope" in capsys.readouterr().err
+    assert main(["check", write(tmp_path, INSERT_YAML), "--tree", "Insert", *LIB]) == 2
+    assert "BT.CPP XML" in capsys.readouterr().err
+    out = tmp_path / "unsafe.dot"
+    assert main(["render", path, "--tree", "Unsafe", "-o", str(out), *LIB]) == 0
+    assert "Push" in out.read_text()

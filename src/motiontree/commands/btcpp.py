@@ -36,7 +36,7 @@ def register(subparsers: Any) -> None:
     ex = sub.add_parser("export", help="write a tree as BT.CPP v4 XML")
     ex.add_argument("tree_file", help="tree file (YAML)")
     ex.add_argument("-o", "--output", metavar="OUT.xml", help="output file (default: stdout)")
-    add_loading_options(ex)
+    add_loading_options(ex, tree=True)
     ex.set_defaults(func=run_export)
     im = sub.add_parser("import", help="validate BT.CPP v4 XML and show the mapped tree")
     im.add_argument("xml_file", help="BehaviorTree.CPP v4 XML file")
@@ -87,7 +87,7 @@ def _write(text: str, output: str | None, command: str) -> int:
 
 def run_export(args: argparse.Namespace) -> int:
     try:
-        tree = load_any(args.tree_file, args.library, args.world)
+        tree = load_any(args.tree_file, args.library, args.world, tree=args.tree)
         text = export_btcpp(tree, registry=_registry(args.library, tree))
     except (TreeDefinitionError, LibraryError, ValueError) as e:
         print(f"motiontree btcpp export: {e}", file=sys.stderr)

@@ -11,6 +11,7 @@ Exit status: 0 every combination is safe (warnings allowed), 1 some combination 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import sys
@@ -27,8 +28,9 @@ from motiontree.tree import TreeDefinitionError
 EXIT_SAFE, EXIT_UNSAFE, EXIT_INVALID = 0, 1, 2
 
 
-def add_loading_options(p: argparse.ArgumentParser) -> None:
-    """``--library`` and ``--world``, shared by check / render / btcpp."""
+def add_loading_options(p: argparse.ArgumentParser, *, tree: bool = False) -> None:
+    """``--library`` and ``--world``, shared by check / render / btcpp; ``--tree ID`` (the
+    BehaviorTree of a BT.CPP file with several) where ``tree``."""
     p.add_argument(
         "--library",
         action="append",
@@ -43,6 +45,14 @@ def add_loading_options(p: argparse.ArgumentParser) -> None:
         help="world model to validate conditions against: a task's (a shipped task's name "
         "or a task file) or a Turtle scene (default: none)",
     )
+    if tree:
+        p.add_argument(
+            "--tree",
+            metavar="ID",
+            default=None,
+            help="(BT.CPP XML) the BehaviorTree to load, where the file has several "
+            "(default: its main_tree_to_execute, or its only tree)",
+        )
 
 
 def register(subparsers: Any) -> None:
@@ -73,7 +83,7 @@ def register(subparsers: Any) -> None:
         help=f"rotational inertia I of the platform (default: the task's, else "
         f"{Platform().inertia_kgm2})",
     )
-    add_loading_options(p)
+    add_loading_options(p, tree=True)
     p.set_defaults(func=run)
 
 
@@ -120,10 +130,17 @@ def world_of(spec: str | None) -> Any:
 
 
 def load_any(
-    path: str, libraries: list[str] | None, world_spec: str | None, variant: str | None = None
+    path: str,
+    libraries: list[str] | None,
+    world_spec: str | None,
+    variant: str | None = None,
+    *,
+    tree: str | None = None,
 ) -> Any:
     """Load a task's tree, YAML with the loader, or ``.xml`` through the BehaviorTree.CPP
-    importer."""
+    importer (``tree``: which of its BehaviorTrees; only for XML)."""
+    if tree is not None and not path.endswith(".xml"):
+        raise LibraryError("--tree: picks a BehaviorTree of a BT.CPP XML file")
     if is_task(path):
         from motiontree.runtime.run import tree_of
 
@@ -134,7 +151,8 @@ def load_any(
     if path.endswith(".xml"):
         from motiontree.interop.btcpp_import import load_btcpp
 
-        return load_with_libraries(path, libraries, world=world, loader=load_btcpp)
+        loader = functools.partial(load_btcpp, tree=tree) if tree is not None else load_btcpp
+        return load_with_libraries(path, libraries, world=world, loader=loader)
     return load_with_libraries(path, libraries, world=world)
 
 
@@ -165,7 +183,7 @@ def _plain(v: Any) -> Any:
 def run(args: argparse.Namespace) -> int:
     try:
         platform = platform_of(args)
-        tree = load_any(args.tree_file, args.library, args.world, args.variant)
+        tree = load_any(args.tree_file, args.library, args.world, args.variant, tree=args.tree)
         report = check_tree(tree, platform=platform)
     except (
         TreeDefinitionError,

@@ -39,7 +39,7 @@ def register(subparsers: Any) -> None:
         metavar="SECONDS",
         help="simulation time of the recording to show (with --recording)",
     )
-    add_loading_options(p)
+    add_loading_options(p, tree=True)
     p.set_defaults(func=run)
 
 
@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         print("motiontree render: --recording and --at go together", file=sys.stderr)
         return 2
     try:
-        tree = load_any(args.tree_file, args.library, args.world)
+        tree = load_any(args.tree_file, args.library, args.world, tree=args.tree)
         statuses = None
         title = None
         if args.recording is not None:
