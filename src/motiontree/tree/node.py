@@ -368,10 +368,11 @@ class Node:
             status = self._body(ctx)
             if status.__class__ is not Status:
                 raise TypeError(f"the tick returned {status!r}, not a Status")
-            if status is SKIPPED:
-                return SKIPPED
-            if status is not RUNNING and self._calls_end:
-                self._end(ctx, False)
+            if status is not RUNNING:  # RUNNING (most leaves of a big tree) tests once
+                if status is SKIPPED:
+                    return SKIPPED
+                if self._calls_end:
+                    self._end(ctx, False)
         except TreeError:
             raise
         except Exception as e:  # a user hook failed: say which node, keep the cause
