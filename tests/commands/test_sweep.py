@@ -58,3 +58,20 @@ def test_bad_input_is_exit_2_naming_file_line_field(
     assert "--address is for the ray backend" in capsys.readouterr().err
     assert main(["sweep", str(good), "--workers", "0"]) == 2
     assert "field workers: must be >= 1, got 0" in capsys.readouterr().err
+
+
+def test_trials_of_other_code_are_refused_unless_reused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import motiontree.sweep.runner as runner
+
+    spec, out = tiny_sweep(tmp_path), tmp_path / "out"
+    args = ["sweep", str(spec), "--workers", "1", "--out", str(out), "--no-progress"]
+    assert main([*args, "--no-plots"]) == 0
+    capsys.readouterr()
+    monkeypatch.setattr(runner, "code_version", lambda: "0.1.0+src.ffffffffffff (git v9)")
+    assert main([*args, "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert "holds 8 of this sweep's trials run by other code" in err and "--reuse any" in err
+    assert main([*args, "--no-plots", "--reuse", "any"]) == 0
+    assert "ran 0 trial(s), 8 stored before" in capsys.readouterr().out

@@ -45,6 +45,18 @@ def register(subparsers: Any) -> None:
     p.add_argument("--trials-per-cell", type=int, default=None, help="override the spec's")
     p.add_argument("--batch", type=int, default=100, help="rows per Parquet part (default 100)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_reuse_argument(p)
+    p.add_argument(
+        "--plan", action="store_true", help="only say how many trials and cells, and how many "
+        "are stored already"
+    )  # fmt: skip
+    add_report_arguments(p)
+    p.set_defaults(func=handler)
+
+
+def add_reuse_argument(p: argparse.ArgumentParser) -> None:
+    """``--reuse``: every command that stores a sweep's trials (docs/sweeps.md, "Other
+    code's trials are not taken as done")."""
     p.add_argument(
         "--reuse",
         choices=("same-code", "any"),
@@ -52,12 +64,6 @@ def register(subparsers: Any) -> None:
         help="stored trials other code ran: refuse them (same-code, default) or take them as "
         "done (any)",
     )
-    p.add_argument(
-        "--plan", action="store_true", help="only say how many trials and cells, and how many "
-        "are stored already"
-    )  # fmt: skip
-    add_report_arguments(p)
-    p.set_defaults(func=handler)
 
 
 def add_backend_arguments(p: argparse.ArgumentParser) -> None:

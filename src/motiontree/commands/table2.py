@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from motiontree.commands.run import parse_assignments
+from motiontree.commands.sweep import add_reuse_argument
 from motiontree.runtime.task import TaskFileError
 from motiontree.sim.errors import SimulationError
 from motiontree.tree import TreeDefinitionError
@@ -36,13 +37,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", default="out/table2", help="directory for table2.json / .md")
     p.add_argument("--json", action="store_true", help="print the rates as JSON last")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument(
-        "--reuse",
-        choices=("same-code", "any"),
-        default="same-code",
-        help="stored trials other code ran: refuse them (same-code, default) or take them as "
-        "done (any)",
-    )
+    add_reuse_argument(p)
     p.add_argument("--param", action="append", default=[], metavar="NAME=JSON", help="a tree param")
     p.add_argument(
         "--scene", action="append", default=[], metavar="NAME=JSON", help="a scene param"
