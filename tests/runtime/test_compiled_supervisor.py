@@ -33,7 +33,7 @@ from tests.runtime.compiled_helpers import (
     supervisor_snapshot,
 )
 
-pytestmark = needs_compiled
+pytestmark = [needs_compiled]
 floats = st.floats
 
 
@@ -106,6 +106,7 @@ def apply(event: str | None, sup: Supervisor, cfg: MotionConfig, alive: list[boo
     # "stall": the heartbeats stop (the script's business)
 
 
+@pytest.mark.slow  # 100 hypothesis examples, each run on both paths: ~8 s
 @settings(
     max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True
 )

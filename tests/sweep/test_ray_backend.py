@@ -21,7 +21,10 @@ from motiontree.sweep import LocalBackend, RayBackend, load_sweep, run_sweep, sw
 from motiontree.sweep.backends import worker_env
 from tests.sweep.fakes import ROOT, killed_on_its_first_attempt, tiny_sweep
 
-pytestmark = pytest.mark.xdist_group("ray")  # one Ray instance, in one test process
+pytestmark = [
+    pytest.mark.xdist_group("ray"),
+    pytest.mark.slow,
+]  # one Ray instance, in one test process; a Ray start is slow
 
 
 @pytest.fixture(scope="module")
