@@ -63,13 +63,19 @@ def test_bad_input_is_exit_2_naming_file_line_field(
 def test_trials_of_other_code_are_refused_unless_reused(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    import motiontree.sweep.results as results
     import motiontree.sweep.runner as runner
 
     spec, out = tiny_sweep(tmp_path), tmp_path / "out"
     args = ["sweep", str(spec), "--workers", "1", "--out", str(out), "--no-progress"]
     assert main([*args, "--no-plots"]) == 0
     capsys.readouterr()
-    monkeypatch.setattr(runner, "code_version", lambda: "0.1.0+src.ffffffffffff (git v9)")
+    other = "0.1.0+src.ffffffffffff (git v9)"
+    monkeypatch.setattr(runner, "code_version", lambda: other)
+    monkeypatch.setattr(results, "code_version", lambda: other)
+    assert main([*args, "--plan"]) == 0
+    assert "8 stored in" in (plan := capsys.readouterr().out)
+    assert "8 of the stored were run by other code (--reuse any takes them)" in plan
     assert main([*args, "--no-plots"]) == 2
     err = capsys.readouterr().err
     assert "holds 8 of this sweep's trials run by other code" in err and "--reuse any" in err

@@ -158,13 +158,23 @@ def plan(sweep: Any, out: Path) -> int:
     task = check_sweep(sweep)
     trials = sweep_trials(sweep, task=task)
     cells = len({t.cell for t in trials})
-    stored: set[str] = set()
+    from motiontree.sweep.results import code_version, source_of
+
+    versions: dict[str, str] = {}  # trial key -> the source that ran it
     if any(out.glob("part-*.parquet")):
-        stored = set(read_results(out, columns=["trial_key"]).column("trial_key").to_pylist())
-    done = sum(t.key in stored for t in trials)
+        t = read_results(out, columns=["trial_key", "code_version"])
+        keys, ran_by = t.column("trial_key").to_pylist(), t.column("code_version").to_pylist()
+        versions = {k: source_of(str(v)) for k, v in zip(keys, ran_by, strict=True)}
+    mine = [versions[t.key] for t in trials if t.key in versions]
+    other = sum(v != source_of(code_version()) for v in mine)
     print(
         f"sweep {sweep.name}: {len(trials)} trials in {cells} cells of {sweep.trials_per_cell}; "
-        f"{done} stored in {out}, {len(trials) - done} to run"
+        f"{len(mine)} stored in {out}, {len(trials) - len(mine)} to run"
+        + (
+            f"; {other} of the stored were run by other code (--reuse any takes them)"
+            if other
+            else ""
+        )
     )
     return 0
 
