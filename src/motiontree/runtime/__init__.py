@@ -16,7 +16,8 @@ from motiontree.runtime.run import (
     task_path,
     tree_of,
 )
-from motiontree.runtime.task import Task, TaskFileError, load_task
+from motiontree.runtime.task import TaskFileError, load_task
+from motiontree.runtime.task_model import Task
 
 __all__ = [
     "HOLD_AFTER_STOP_S",

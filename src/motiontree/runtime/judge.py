@@ -20,7 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from motiontree.runtime.task import REF, JudgeDecl, MetricDecl, TaskFileError, resolve
+from motiontree.runtime.task import REF, TaskFileError, resolve
+from motiontree.runtime.task_model import JudgeDecl, MetricDecl
 from motiontree.sim.scene import TOOL_PREFIX, SimScene
 from motiontree.sim.truth import TruthProbe
 from motiontree.world import WorldModel, WorldObject

@@ -42,14 +42,8 @@ from motiontree.motion import MotionConfig, MotionContribution, Platform, superp
 from motiontree.robot.interface import Reference, Robot, RobotState
 from motiontree.runtime.judge import Judge
 from motiontree.runtime.signals import WrenchSignals, signal_keys
-from motiontree.runtime.task import (
-    ParamDecl,
-    Task,
-    TaskFileError,
-    import_factory,
-    load_task,
-    resolve,
-)
+from motiontree.runtime.task import TaskFileError, import_factory, load_task, resolve
+from motiontree.runtime.task_model import ParamDecl, Task
 from motiontree.runtime.world import ControllerWorld
 from motiontree.safety import (
     FAULTS,

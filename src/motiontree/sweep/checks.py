@@ -11,7 +11,8 @@ import math
 from typing import Any
 
 from motiontree.runtime.run import task_path
-from motiontree.runtime.task import ParamDecl, Task, TaskFileError, load_task
+from motiontree.runtime.task import TaskFileError, load_task
+from motiontree.runtime.task_model import ParamDecl, Task
 from motiontree.safety import check_fault
 from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec, SweepSpecError, raise_errors
 

@@ -39,7 +39,8 @@ import numpy as np
 from scipy.stats import qmc
 
 from motiontree.runtime.run import RunSpec, task_path
-from motiontree.runtime.task import Task, load_task
+from motiontree.runtime.task import load_task
+from motiontree.runtime.task_model import Task
 from motiontree.sweep.spec import MAPPING_FIELDS, SCALAR_FIELDS, Factor, SweepSpec, SweepSpecError
 
 SEED_BOUND = 2**31 - 1

@@ -35,7 +35,7 @@ import pyarrow as pa
 from motiontree._errors import TransportableError
 from motiontree.runtime.run import TIMING_KEYS as RUN_TIMING_KEYS
 from motiontree.runtime.run import RunResult, RunSpec
-from motiontree.runtime.task import Task
+from motiontree.runtime.task_model import Task
 from motiontree.sweep.design import Trial
 from motiontree.sweep.spec import MAPPING_FIELDS, SweepSpec
 

@@ -33,7 +33,8 @@ import pyarrow.compute as pc
 import yaml
 
 from motiontree.runtime.run import Run, RunResult, RunSpec, run_task, task_path
-from motiontree.runtime.task import Task, load_task
+from motiontree.runtime.task import load_task
+from motiontree.runtime.task_model import Task
 from motiontree.sweep.backends import LocalBackend
 from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.design import Trial, sweep_trials
