@@ -113,8 +113,9 @@ def _line(m: Any, key: str | None = None) -> int:
     return int(getattr(m, "line", 0) or 0)
 
 
-class _Reader:
-    """Typed reads of a parsed task document; every problem is collected with its line."""
+class FieldReader:
+    """Typed reads of a parsed YAML document (a task file, a sweep spec): every problem is
+    collected as a :class:`TaskFileError` with its line and field, all reported at once."""
 
     def __init__(self, file: str) -> None:
         self.file = file
@@ -295,7 +296,7 @@ def parse_task(text: str, *, file: Path) -> Task:
         raise bad[0] if len(bad) == 1 else TaskFileError.many(bad)
     if not isinstance(doc, dict):
         raise TaskFileError("a task file is a mapping (task:, tree:, scene:, ...)", file=f, line=1)
-    r = _Reader(f)
+    r = FieldReader(f)
     r.keys(doc, TOP_KEYS, "")
     task = _build(doc, r, file)  # type: ignore[arg-type]  # a LocDict from load_yaml
     if r.errors:
@@ -305,7 +306,7 @@ def parse_task(text: str, *, file: Path) -> Task:
     return task
 
 
-def _build(doc: LocDict, r: _Reader, file: Path) -> Task | None:
+def _build(doc: LocDict, r: FieldReader, file: Path) -> Task | None:
     name = r.text(doc, "task", "", None)
     if name is None:
         r.err("missing (the task's name)", _line(doc), "task")
@@ -355,7 +356,7 @@ def _build(doc: LocDict, r: _Reader, file: Path) -> Task | None:
     )
 
 
-def _params(doc: LocDict, r: _Reader) -> dict[str, ParamDecl]:
+def _params(doc: LocDict, r: FieldReader) -> dict[str, ParamDecl]:
     sec = r.section(doc, "params", "params")
     out: dict[str, ParamDecl] = {}
     for name, d in sec.items():
@@ -386,7 +387,7 @@ def _params(doc: LocDict, r: _Reader) -> dict[str, ParamDecl]:
     return out
 
 
-def _tree(doc: LocDict, r: _Reader, file: Path) -> TreeDecl:
+def _tree(doc: LocDict, r: FieldReader, file: Path) -> TreeDecl:
     sec = r.section(doc, "tree", "tree", required=True)
     r.keys(
         sec, ("file", "params", "library", "variants", "default_variant", "variant_option"), "tree"
@@ -449,7 +450,7 @@ def _tree(doc: LocDict, r: _Reader, file: Path) -> TreeDecl:
     )
 
 
-def _source(m: Any, r: _Reader, fld: str, file: Path) -> Source:
+def _source(m: Any, r: FieldReader, fld: str, file: Path) -> Source:
     if not isinstance(m, dict):
         r.err("expected {mjcf: FILE} or {factory: MODULE:FUNCTION}", _line(m), fld)
         return Source()
@@ -472,7 +473,7 @@ def _source(m: Any, r: _Reader, fld: str, file: Path) -> Source:
 
 
 def _scene(
-    doc: LocDict, r: _Reader, file: Path
+    doc: LocDict, r: FieldReader, file: Path
 ) -> tuple[Source, ToolDecl, dict[str, Any], str | None]:
     sec = r.section(doc, "scene", "scene", required=True)
     r.keys(sec, ("environment", "tool", "params", "dimensions"), "scene")
@@ -530,7 +531,7 @@ def _scene(
     return env, tool, plain(params), dims
 
 
-def _robots(doc: LocDict, r: _Reader, file: Path) -> tuple[dict[str, RobotDecl], str]:
+def _robots(doc: LocDict, r: FieldReader, file: Path) -> tuple[dict[str, RobotDecl], str]:
     sec = r.section(doc, "robots", "robots")
     out: dict[str, RobotDecl] = {}
     default = None
@@ -616,7 +617,9 @@ def _robots(doc: LocDict, r: _Reader, file: Path) -> tuple[dict[str, RobotDecl],
     return out, default
 
 
-def _world(doc: LocDict, r: _Reader) -> tuple[tuple[tuple[str, str], ...], tuple[ObjectDecl, ...]]:
+def _world(
+    doc: LocDict, r: FieldReader
+) -> tuple[tuple[tuple[str, str], ...], tuple[ObjectDecl, ...]]:
     sec = r.section(doc, "world", "world", required=True)
     r.keys(sec, ("classes", "objects"), "world")
     classes = sec.get("classes") or {}
@@ -709,7 +712,7 @@ def _world(doc: LocDict, r: _Reader) -> tuple[tuple[tuple[str, str], ...], tuple
     return tuple(onto), tuple(out)
 
 
-def _placement(doc: LocDict, r: _Reader) -> tuple[PlacementDecl, ...]:
+def _placement(doc: LocDict, r: FieldReader) -> tuple[PlacementDecl, ...]:
     sec = doc.get("placement") or []
     if not isinstance(sec, list):
         r.err(
@@ -764,13 +767,13 @@ def _placement(doc: LocDict, r: _Reader) -> tuple[PlacementDecl, ...]:
     return tuple(out)
 
 
-def _signals(doc: LocDict, r: _Reader) -> SignalDecl:
+def _signals(doc: LocDict, r: FieldReader) -> SignalDecl:
     sec = r.section(doc, "signals", "signals")
     r.keys(sec, ("lowpass_hz",), "signals")
     return SignalDecl(r.num(sec, "lowpass_hz", "signals", refs=False, positive=True))
 
 
-def _start(doc: LocDict, r: _Reader) -> StartDecl:
+def _start(doc: LocDict, r: FieldReader) -> StartDecl:
     sec = r.section(doc, "start", "start")
     r.keys(sec, ("relative_to", "offset_m", "disc_radius_m", "height_m", "settle"), "start")
     settle = sec.get("settle") or {}
@@ -788,7 +791,7 @@ def _start(doc: LocDict, r: _Reader) -> StartDecl:
     )
 
 
-def _safety(doc: LocDict, r: _Reader) -> SafetyDecl:
+def _safety(doc: LocDict, r: FieldReader) -> SafetyDecl:
     sec = r.section(doc, "safety", "safety")
     names = [f for f in SafetyDecl.__dataclass_fields__]
     r.keys(sec, names, "safety")
@@ -809,7 +812,7 @@ def _safety(doc: LocDict, r: _Reader) -> SafetyDecl:
     return SafetyDecl(**kw)
 
 
-def _platform(doc: LocDict, r: _Reader) -> dict[str, float]:
+def _platform(doc: LocDict, r: FieldReader) -> dict[str, float]:
     sec = r.section(doc, "platform", "platform")
     r.keys(sec, ("mass_kg", "inertia_kgm2"), "platform")
     out = {}
@@ -820,7 +823,7 @@ def _platform(doc: LocDict, r: _Reader) -> dict[str, float]:
     return out
 
 
-def _end(doc: LocDict, r: _Reader) -> EndDecl:
+def _end(doc: LocDict, r: FieldReader) -> EndDecl:
     sec = r.section(doc, "end", "end")
     r.keys(sec, ("action", "fields", "settle_s"), "end")
     action = r.text(sec, "action", "end", "hold", choices=END_ACTIONS) or "hold"
@@ -850,7 +853,7 @@ def _pair(v: Any) -> tuple[str, str] | None:
     return None
 
 
-def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
+def _judge(doc: LocDict, r: FieldReader) -> JudgeDecl:
     sec = r.section(doc, "judge", "judge")
     r.keys(
         sec,
@@ -997,7 +1000,7 @@ def _judge(doc: LocDict, r: _Reader) -> JudgeDecl:
     )
 
 
-def _check_conditions(v: Any, line: int, fld: str, r: _Reader) -> None:
+def _check_conditions(v: Any, line: int, fld: str, r: FieldReader) -> None:
     """The judge's conditions parse (refused when loaded, at their line, not when the run
     is built): ``$name`` / ``-$name`` stand for task values resolved later."""
     from motiontree.world.condition_spec import condition_from_spec
@@ -1032,7 +1035,7 @@ def _conds(v: Any) -> tuple[Any, ...]:
     return tuple(plain(v)) if isinstance(v, list) else (plain(v),)
 
 
-def _check_refs(doc: LocDict, r: _Reader, known: set[str], has_dims: bool) -> None:
+def _check_refs(doc: LocDict, r: FieldReader, known: set[str], has_dims: bool) -> None:
     """Every ``$name`` of the file names a task param or a scene param (a scene dimension
     is known only when the run is built, from the dimensions factory)."""
 
@@ -1061,7 +1064,7 @@ def _check_refs(doc: LocDict, r: _Reader, known: set[str], has_dims: bool) -> No
 
 
 def _check_labels(
-    r: _Reader, objects: Sequence[ObjectDecl], judge: JudgeDecl, doc: LocDict
+    r: FieldReader, objects: Sequence[ObjectDecl], judge: JudgeDecl, doc: LocDict
 ) -> None:
     labels = {o.label for o in objects}
     start = doc.get("start") if isinstance(doc.get("start"), dict) else {}

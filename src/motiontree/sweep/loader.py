@@ -19,7 +19,7 @@ from typing import Any
 import yaml
 
 from motiontree.runtime.run import shipped_tasks
-from motiontree.runtime.task import _Reader, plain
+from motiontree.runtime.task import FieldReader, plain
 from motiontree.sweep.checks import check_sweep
 from motiontree.sweep.spec import (
     DESIGNS,
@@ -50,7 +50,7 @@ from motiontree.tree.yaml_marks import (
 MAX_SWEEP_FILE_BYTES = 1024 * 1024
 
 
-class _SweepReader(_Reader):
+class _SweepReader(FieldReader):
     """The task file's typed reads, raising :class:`SweepSpecError`."""
 
     def err(self, reason: str, line: int, fld: str) -> None:
