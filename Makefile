@@ -18,9 +18,9 @@ $(STAMP): pyproject.toml src/motiontree/runtime/compiled/_kernels.c
 setup: $(STAMP)
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks
-	$(BIN)/ruff format --check src tests benchmarks
-	$(BIN)/mypy src
+	$(BIN)/ruff check src tests benchmarks scripts
+	$(BIN)/ruff format --check src tests benchmarks scripts
+	$(BIN)/mypy src scripts
 	$(BIN)/lint-imports
 
 test: $(STAMP) lint

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -32,8 +33,11 @@ LICENSES = {BTCPP: "MIT", NAV2: "Apache-2.0"}
 
 
 def git(repo: Path, *args: str) -> str:
-    out = subprocess.run(
-        ["git", "--git-dir", str(repo), *args], check=True, capture_output=True, text=True
+    exe = shutil.which("git")
+    if exe is None:
+        sys.exit("build_btcpp_corpus: git is not on PATH")
+    out = subprocess.run(  # noqa: S603 - git's own path; arguments are ours and the user's dirs
+        [exe, "--git-dir", str(repo), *args], check=True, capture_output=True, text=True
     )
     return out.stdout
 
