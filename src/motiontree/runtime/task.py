@@ -21,6 +21,7 @@ Example::
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -54,9 +55,9 @@ from motiontree.tree.yaml_marks import (
     LocList,
     as_loc,
     bad_numbers,
-    decode_error_line,
     load_yaml,
     plain,
+    read_text_file,
     yaml_error_line,
     yaml_error_reason,
 )
@@ -264,20 +265,8 @@ TOP_KEYS = (
 def load_task(path: str | Path) -> Task:
     """Load and validate a task file (see the module docstring)."""
     p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_TASK_FILE_BYTES:
-            raise TaskFileError(
-                f"task file is {size} bytes, more than {MAX_TASK_FILE_BYTES}", file=str(p)
-            )
-        text = p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise TaskFileError(f"cannot read task file: {e.strerror}", file=str(p)) from None
-    except UnicodeDecodeError as e:
-        raise TaskFileError(
-            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p), line=decode_error_line(e)
-        ) from None
-    return parse_task(text, file=p)
+    error = functools.partial(TaskFileError, file=str(p))
+    return parse_task(read_text_file(p, MAX_TASK_FILE_BYTES, "task file", error), file=p)
 
 
 def parse_task(text: str, *, file: Path) -> Task:

@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from motiontree.safety import SafetyLimits
+
 Num = float | str
 """A number, or a ``$name`` reference resolved when the run is built."""
 
@@ -171,13 +173,16 @@ class StartDecl:
 
 @dataclass(frozen=True)
 class SafetyDecl:
-    force_limit_n: float = 120.0
-    torque_limit_nm: float = 15.0
-    force_limit_samples: int = 3
-    stale_after_s: float = 0.010
+    """A task's ``safety:`` section; a limit it leaves out is the supervisor's own default
+    (:class:`~motiontree.safety.SafetyLimits`)."""
+
+    force_limit_n: float = SafetyLimits.force_limit_n
+    torque_limit_nm: float = SafetyLimits.torque_limit_nm
+    force_limit_samples: int = SafetyLimits.force_limit_samples
+    stale_after_s: float = SafetyLimits.stale_after_s
     tree_deadline_ticks: float = 4.0
-    min_tree_deadline_s: float = 0.2
-    relief_time_constant_s: float = 0.050
+    min_tree_deadline_s: float = SafetyLimits.tree_deadline_s
+    relief_time_constant_s: float = SafetyLimits.relief_time_constant_s
     torque_feedback: bool = False
 
 

@@ -12,6 +12,7 @@ Example::
 
 from __future__ import annotations
 
+import functools
 import itertools
 from pathlib import Path
 from typing import Any
@@ -41,8 +42,8 @@ from motiontree.tree.yaml_marks import (
     DuplicateKeyError,
     LocDict,
     LocList,
-    decode_error_line,
     load_yaml,
+    read_text_file,
     yaml_error_line,
     yaml_error_reason,
 )
@@ -67,19 +68,8 @@ def load_sweep(path: str | Path, *, check: bool = True) -> SweepSpec:
     """Read and validate a sweep spec; ``check=False`` skips the checks against the task
     (a report reading the copy kept beside the results, where the task may not be)."""
     p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_SWEEP_FILE_BYTES:
-            raise SweepSpecError(
-                f"sweep spec is {size} bytes, more than {MAX_SWEEP_FILE_BYTES}", file=str(p)
-            )
-        text = p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise SweepSpecError(f"cannot read sweep spec: {e.strerror}", file=str(p)) from None
-    except UnicodeDecodeError as e:
-        raise SweepSpecError(
-            f"not UTF-8 text: {e.reason} at byte {e.start}", file=str(p), line=decode_error_line(e)
-        ) from None
+    error = functools.partial(SweepSpecError, file=str(p))
+    text = read_text_file(p, MAX_SWEEP_FILE_BYTES, "sweep spec", error)
     return parse_sweep(text, file=p, check=check)
 
 

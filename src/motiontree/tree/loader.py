@@ -19,6 +19,7 @@ Example::
 
 from __future__ import annotations
 
+import functools
 import gc
 import math
 import re
@@ -45,10 +46,10 @@ from motiontree.tree.yaml_marks import (
     LocList,
     as_loc,
     bad_numbers,
-    decode_error_line,
     line_of,
     load_yaml,
     plain,
+    read_text_file,
     yaml_error_line,
     yaml_error_reason,
 )
@@ -106,21 +107,9 @@ def load_tree(
 
 def read_tree_file(p: Path) -> str:
     """The text of a tree file, or :class:`TreeDefinitionError` saying why it cannot be read."""
-    try:
-        size = p.stat().st_size
-        if size > MAX_TREE_FILE_BYTES:  # bounded memory: never read a huge file whole
-            raise TreeDefinitionError(
-                f"tree file is {size} bytes, more than {MAX_TREE_FILE_BYTES}", file=str(p)
-            )
-        return p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise TreeDefinitionError(f"cannot read tree file: {e.strerror}", file=str(p)) from None
-    except UnicodeDecodeError as e:  # UTF-16 / Latin-1 / binary files
-        raise TreeDefinitionError(
-            f"not UTF-8 text: {e.reason} at byte {e.start}",
-            file=str(p),
-            line=decode_error_line(e),
-        ) from None
+    return read_text_file(
+        p, MAX_TREE_FILE_BYTES, "tree file", functools.partial(TreeDefinitionError, file=str(p))
+    )
 
 
 def parse_tree_text(text: str, *, file: str = "<string>") -> Any:

@@ -23,7 +23,8 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from pathlib import Path
 from typing import Any, ClassVar, Literal
 
 import yaml
@@ -346,3 +347,21 @@ def yaml_error_reason(e: yaml.YAMLError) -> str:
 def decode_error_line(e: UnicodeDecodeError) -> int:
     """The 1-based line of the first byte that is not UTF-8 (the lines before it decode)."""
     return bytes(e.object).count(b"\n", 0, e.start) + 1
+
+
+def read_text_file(p: Path, max_bytes: int, what: str, error: Callable[..., Exception]) -> str:
+    """The UTF-8 text of the file ``p`` (a ``what``: "tree file", "task file", ...), read
+    only when at most ``max_bytes`` long (bounded memory: a huge file is never read whole);
+    else ``error(reason, line=N)`` raised, the loader's own error type naming the file —
+    N the line of the first byte that is not UTF-8, 0 where no line is at fault."""
+    try:
+        size = p.stat().st_size
+        if size > max_bytes:
+            raise error(f"{what} is {size} bytes, more than {max_bytes}", line=0)
+        return p.read_text(encoding="utf-8")
+    except OSError as e:
+        raise error(f"cannot read {what}: {e.strerror}", line=0) from None
+    except UnicodeDecodeError as e:  # UTF-16 / Latin-1 / binary files
+        raise error(
+            f"not UTF-8 text: {e.reason} at byte {e.start}", line=decode_error_line(e)
+        ) from None
