@@ -52,7 +52,7 @@ def test_stalled_garbage_and_leaving_clients_change_nothing_in_the_run() -> None
 
         leaver = threading.Thread(target=leave_mid_run)
         leaver.start()
-        wait_until("three clients", lambda: len(mon.server.clients) >= 2)  # type: ignore[union-attr]
+        wait_until("the stalled and the leaving client", lambda: len(mon.server.clients) >= 2)  # type: ignore[union-attr]
         result = run.run(on_sample=mon.on_sample)
         leaver.join(10.0)
         mon.finish(result)

@@ -29,7 +29,7 @@ def piston_view() -> View:
 def test_the_nodes_carry_the_papers_notation() -> None:
     view = piston_view()
     by_path = {n["path"]: n for n in view.nodes}
-    assert view.paths()[0] == "Insert" and by_path["Insert"]["parent"] is None
+    assert view.paths[0] == "Insert" and by_path["Insert"]["parent"] is None
     roles = {r["role"]: r for r in by_path["Insert"]["rows"]}
     assert roles["symbol"]["text"] == "||"  # the root is a parallel
     push = by_path["Insert/Config/Branch1/Push"]

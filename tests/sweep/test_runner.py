@@ -61,7 +61,7 @@ def test_a_row_per_trial_with_every_spec_and_result_field(tmp_path: Path) -> Non
         time_limit_s=0.3,
     )
     again = Run(spec).run()
-    assert row["trial_key"] == table.column("trial_key").to_pylist()[5]
+    assert row["trial_key"] == trial_key(spec, "piston")
     assert (row["success"], row["failure_mode"], row["sim_time_s"]) == (
         again.success,
         again.failure_mode,

@@ -153,18 +153,15 @@ def run(args: argparse.Namespace) -> int:
 
 def plan(sweep: Any, out: Path) -> int:
     """Print the sweep's size and what ``out`` holds of it; run nothing."""
-    from motiontree.sweep import check_sweep, read_results, sweep_trials
+    from motiontree.sweep import check_sweep, sweep_trials
 
     task = check_sweep(sweep)
     trials = sweep_trials(sweep, task=task)
     cells = len({t.cell for t in trials})
     from motiontree.sweep.results import code_version, source_of
+    from motiontree.sweep.store import stored_sources
 
-    versions: dict[str, str] = {}  # trial key -> the source that ran it
-    if any(out.glob("part-*.parquet")):
-        t = read_results(out, columns=["trial_key", "code_version"])
-        keys, ran_by = t.column("trial_key").to_pylist(), t.column("code_version").to_pylist()
-        versions = {k: source_of(str(v)) for k, v in zip(keys, ran_by, strict=True)}
+    versions = stored_sources(out)
     mine = [versions[t.key] for t in trials if t.key in versions]
     other = sum(v != source_of(code_version()) for v in mine)
     print(

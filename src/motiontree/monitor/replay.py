@@ -113,11 +113,11 @@ def replay_server(
     server = MonitorServer(
         view.as_json(), token=secrets.token_hex(16), bind=bind, port=port, allow_remote=allow_remote
     )
-    known = set(view.paths())
-    for i, sample in enumerate(rec.samples):
-        extra = sorted(set(sample.statuses) - known)
-        if extra and i == 0:
+    if rec.samples:
+        extra = sorted(set(rec.samples[0].statuses) - set(view.paths))
+        if extra:
             log.warning("view: the recording has nodes the tree has not: %s", extra[:5])
+    for i, sample in enumerate(rec.samples):
         server.history.append(_frame_text(view, i, sample))
     return server
 

@@ -18,6 +18,7 @@ Example::
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -64,8 +65,10 @@ class View:
     truth_force: str | None = None
     info: Mapping[str, Any] = field(default_factory=dict)
 
-    def paths(self) -> list[str]:
-        return [n["path"] for n in self.nodes]
+    @functools.cached_property
+    def paths(self) -> tuple[str, ...]:
+        """The node paths in the order of ``nodes`` (computed once: every frame uses them)."""
+        return tuple(n["path"] for n in self.nodes)
 
     def as_json(self) -> dict[str, Any]:
         return {
@@ -205,7 +208,7 @@ def tick_frame(
         "type": "tick",
         "i": index,
         "t_s": sample.t_s,
-        "statuses": [st.get(p) for p in view.paths()],
+        "statuses": [st.get(p) for p in view.paths],
         "active": list(sample.active),
         "motion_config": dict(sample.motion_config),
         "conflicts": list(sample.conflicts),

@@ -91,9 +91,7 @@ def _type_of(values: Iterable[Any]) -> pa.DataType:
         return pa.int64()
     if kinds <= {int, float}:
         return pa.float64()
-    if kinds == {str}:
-        return pa.string()
-    return pa.string()  # JSON
+    return pa.string()  # text, or JSON of anything else
 
 
 def _spec_columns(trials: Sequence[Trial], task: Task) -> list[tuple[str, pa.DataType]]:

@@ -23,6 +23,7 @@ import functools
 import json
 import sys
 import time
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -245,19 +246,12 @@ def run_sweep(
 def _stored(store: ResultStore | None, keys: set[str], reuse: str) -> set[str]:
     """The trials of this sweep (``keys``) that ``store`` holds; refused when other code
     ran some of them and ``reuse`` is not ``"any"`` (:func:`run_sweep`)."""
-    if store is None or not store.parts():
+    if store is None:
         return set()
-    t = read_results(store.path, columns=["trial_key", "code_version"])
+    sources = store.stored_sources()
     here = source_of(code_version())
-    done: set[str] = set()
-    other: dict[str, int] = {}
-    for key, version in zip(
-        t.column("trial_key").to_pylist(), t.column("code_version").to_pylist(), strict=True
-    ):
-        if key in keys:
-            done.add(key)
-            if source_of(str(version)) != here:
-                other[source_of(str(version))] = other.get(source_of(str(version)), 0) + 1
+    done = keys & sources.keys()
+    other = Counter(sources[k] for k in done if sources[k] != here)
     if other and reuse != "any":
         versions = ", ".join(f"{n} by {v}" for v, n in sorted(other.items()))
         raise SweepResultsError(

@@ -24,7 +24,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from motiontree.sweep.results import SweepResultsError, rows_table
+from motiontree.sweep.results import SweepResultsError, rows_table, source_of
 
 SPEC_FILE = "_sweep.yaml"
 LOCK_FILE = "_lock"
@@ -32,9 +32,9 @@ LOCK_FILE = "_lock"
 
 class ResultStore:
     """A results directory being written (module docstring): :meth:`write` adds one part
-    atomically; :meth:`stored_keys` says which trials are done. Holds ``_lock`` while open,
-    so two sweeps cannot write one directory (the lock goes with the process that held it).
-    """
+    atomically; :meth:`stored_sources` says which trials are done, and by which code. Holds
+    ``_lock`` while open, so two sweeps cannot write one directory (the lock goes with the
+    process that held it)."""
 
     def __init__(
         self, path: str | Path, schema: pa.Schema, *, spec_text: str | None = None
@@ -75,10 +75,9 @@ class ResultStore:
                 path=str(self.path),
             )
 
-    def stored_keys(self) -> set[str]:
-        if not self.parts():
-            return set()
-        return set(read_results(self.path, columns=["trial_key"]).column("trial_key").to_pylist())
+    def stored_sources(self) -> dict[str, str]:
+        """:func:`stored_sources` of this directory."""
+        return stored_sources(self.path)
 
     def write(self, rows: Sequence[Mapping[str, Any]]) -> Path | None:
         """Add ``rows`` as one part (none for no rows); returns its path."""
@@ -138,3 +137,15 @@ def read_results(path: str | Path, *, columns: Sequence[str] | None = None) -> p
     if columns is not None and "index" not in columns:
         table = table.drop(["index"])
     return table
+
+
+def stored_sources(path: str | Path) -> dict[str, str]:
+    """The trials a results directory holds: trial key -> the source that ran it
+    (:func:`~motiontree.sweep.results.source_of` its ``code_version``); empty for a
+    directory without results."""
+    p = Path(path)
+    if not any(p.glob("part-*.parquet")):
+        return {}
+    t = read_results(p, columns=["trial_key", "code_version"])
+    keys, versions = t.column("trial_key").to_pylist(), t.column("code_version").to_pylist()
+    return {k: source_of(str(v)) for k, v in zip(keys, versions, strict=True)}

@@ -22,7 +22,7 @@ from typing import Any
 
 from motiontree.runtime import RunSpec
 from motiontree.runtime.run import RunSpecError, run_task
-from motiontree.sweep import LocalBackend, SweepSpec, check_sweep, load_sweep, run_sweep
+from motiontree.sweep import LocalBackend, SweepSpec, cell_stats, check_sweep, load_sweep, run_sweep
 from motiontree.sweep.design import sweep_trials
 
 EXPERIMENTS = ("A", "B", "C")
@@ -186,10 +186,9 @@ def run_table2(
     )
     rows = done.table.to_pylist()
     counts: dict[str, dict[str, tuple[int, int]]] = {}
-    for row in rows:
-        cell = counts.setdefault(str(row["cell.variant"]), {b: (0, 0) for b, _, _ in BINS_MM})
-        ok, n = cell[row[f"cell.{BIN_FACTOR}"]]
-        cell[row[f"cell.{BIN_FACTOR}"]] = (ok + int(bool(row["success"])), n + 1)
+    for c in cell_stats(done.table):
+        cell = counts.setdefault(c.levels["variant"], {b: (0, 0) for b, _, _ in BINS_MM})
+        cell[c.levels[BIN_FACTOR]] = (c.successes, c.n)
     rates = {
         e: {b: (ok / n if n else math.nan) for b, (ok, n) in c.items()} for e, c in counts.items()
     }
