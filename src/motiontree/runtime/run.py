@@ -28,6 +28,7 @@ Example::
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Mapping
@@ -201,7 +202,6 @@ class RunResult:
 
 @dataclass
 class _Tally:
-    order: list[str] = field(default_factory=list)
     success_t: float | None = None
     failed_t: float | None = None
     finished_t: float | None = None
@@ -364,10 +364,7 @@ class Run:
             )
         else:
             base = BUILTIN_ROBOTS[decl.name]
-            model = base if not decl.gains else RobotModel(
-                base.name, base.mjcf, base.control, base.joints, base.flange,
-                base.seed_postures, dict(decl.gains),
-            )  # fmt: skip
+            model = dataclasses.replace(base, gains=dict(decl.gains)) if decl.gains else base
         tool = ToolModel(
             self._spec_of(t.tool.source, "scene.tool"),
             t.tool.root,
@@ -467,8 +464,7 @@ class Run:
         """The simulated robot at ``start``, and what the controller reads of it (behind a
         :class:`FaultyRobot` when a sensor fault is injected)."""
         spec = self.spec
-        self.sim_robot: SimRobot = make_robot(self.scene, start_position=start)
-        self.sim_robot.reset(start)
+        self.sim_robot: SimRobot = make_robot(self.scene, start_position=start)  # reset there
         settle = self.task.start
         if settle.settle_s > 0.0:  # start in contact: land on the robot's own impedance
             r = self.sim_robot
@@ -480,7 +476,7 @@ class Run:
         self.robot: Robot = self.sim_robot
         if spec.fault in SENSOR_FAULTS:
             faulty = FaultyRobot(self.sim_robot)
-            faulty.inject("dropout" if spec.fault == "dropout" else spec.fault, spec.fault_at_s)
+            faulty.inject(spec.fault, spec.fault_at_s)
             self.robot = faulty
 
     def _build_controller(self) -> None:
@@ -614,9 +610,6 @@ class Run:
             status = self.guard.last_status
             if status is not None and status is not RUNNING and not self.guard.failed:
                 self._tree_finished(t, tally, status.name)
-        for name in self.activations:
-            if name not in tally.order:
-                tally.order.append(name)
         last = self.guard.last_status
         facts = {
             "tree_finished": tally.finished_t is not None,
@@ -800,7 +793,7 @@ class Run:
             ended=ended,
             failure_mode=self.judge.failure_mode(success, outcome),
             tree_status=self.tree.status.name,
-            skills=tally.order,
+            skills=list(self.activations),  # in the order of first activation
             activations=dict(self.activations),
             sim_time_s=t,
             max_force_n=sup.max_force_n,

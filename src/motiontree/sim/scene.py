@@ -227,13 +227,7 @@ class SimScene:
         Returns the number of geoms removed."""
         m = self.model
         root = self.body_id(name)
-
-        def in_subtree(b: int) -> bool:
-            while b > 0 and b != root:
-                b = int(m.body_parentid[b])
-            return b == root
-
-        self.removed_bodies.update(b for b in range(m.nbody) if in_subtree(b))
+        self.removed_bodies.update(b for b in range(m.nbody) if self._descends(b, root))
         n = 0
         for g in range(m.ngeom):
             if int(m.geom_bodyid[g]) in self.removed_bodies:

@@ -80,33 +80,10 @@ class TruthProbe:
         d = self.scene.data
         return np.array(d.site_xpos[i] if is_site else d.xpos[i])
 
-    def quaternion(self, name: str) -> NDArray[np.float64]:
-        """World orientation (w, x, y, z) of point ``name`` now."""
-        is_site, i = self._points[name]
-        d = self.scene.data
-        if not is_site:
-            return np.array(d.xquat[i])
-        q = np.zeros(4)
-        mujoco.mju_mat2Quat(q, d.site_xmat[i])
-        return q
-
     def touching(self) -> dict[str, bool]:
         """Per contact probe: do its two sides touch now (a penetrating contact)?"""
-        out = dict.fromkeys(self._contacts, False)
-        if not self._contacts:
-            return out
-        d = self.scene.data
-        for k in range(d.ncon):
-            c = d.contact[k]
-            if c.dist > 0.0:
-                continue
-            g1, g2 = int(c.geom1), int(c.geom2)
-            for name, (a, b) in self._contacts.items():
-                if out[name]:
-                    continue
-                if (g1 in a and (b is None or g2 in b)) or (g2 in a and (b is None or g1 in b)):
-                    out[name] = True
-        return out
+        found = self._matches(self.scene.data) if self._contacts else {}
+        return {name: name in found for name in self._contacts}
 
     def contact_forces(self) -> dict[str, tuple[bool, float]]:
         """Per contact probe: (touching now, the summed normal force of its contacts, N).
@@ -164,11 +141,3 @@ class TruthProbe:
             if dist < 0.0 and -dist > deepest:
                 deepest = -dist
         return deepest
-
-    @property
-    def points(self) -> tuple[str, ...]:
-        return tuple(self._points)
-
-    @property
-    def contact_names(self) -> tuple[str, ...]:
-        return tuple(self._contacts)
