@@ -23,7 +23,7 @@ from motiontree.sim import (
 )
 from motiontree.sim.scene import SENSORS
 
-from .scenes import TARGET, piston_scene
+from .scenes import PUSH_N, piston_scene, robot_on_deck
 
 DATA = Path(__file__).with_name("data")
 PAD = """<mujoco><worldbody>
@@ -108,6 +108,17 @@ def test_a_timestep_that_does_not_divide_the_control_period_is_refused() -> None
 
 
 def test_the_contact_force_maxima_count_only_the_tool() -> None:
-    scene = piston_scene()
+    # the head pressed on the deck: the scene's maximum is the largest contact force on a
+    # tool body, as the test reads it from MuJoCo's cfrc_ext itself after every period
+    r = robot_on_deck("gantry")
+    scene = r.scene
+    scene.reset_truth_stats()
     assert scene.max_tool_contact_force_n == 0.0
-    assert TARGET.shape == (3,)
+    tool = range(scene.tool_bodies.start, scene.tool_bodies.stop)
+    most = 0.0
+    for _ in range(100):
+        r.step(1)
+        forces = np.linalg.norm(scene.data.cfrc_ext[:, 3:], axis=1)
+        most = max(most, *(float(forces[b]) for b in tool))
+    assert scene.max_tool_contact_force_n == pytest.approx(most, rel=1e-12)
+    assert scene.tool_contact_force_n() == pytest.approx(PUSH_N, rel=0.1)
