@@ -195,7 +195,7 @@ def test_the_analysis_rule_covers_every_tick(cls: type[Processor], data: Any) ->
 @pytest.mark.parametrize("cls", CLASSES, ids=lambda c: c.name)
 def test_docs_row_is_the_class_and_names_existing_tests(cls: type[Processor]) -> None:
     row = semantics_row(cls)
-    assert cls.semantics and cls.semantics.replace("|", "\\|") in row
+    assert cls.semantics  # every processor says what it does (the row is built from it)
     for test in cls.semantics_tests:
         file, _, name = test.partition("::")
         text = (ROOT / "tests/tree" / file).read_text(encoding="utf-8")

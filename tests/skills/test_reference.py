@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from motiontree.skills import FLOW_SKILLS, MOTION_SKILLS, standard_registry
-from motiontree.skills.reference import BEGIN, END, reference_markdown, skill_section, spliced
+from motiontree.skills.reference import BEGIN, END, skill_section, spliced
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "skills.md"
 
@@ -18,15 +18,17 @@ def test_the_doc_holds_the_generated_reference() -> None:
 
 
 def test_every_registered_skill_has_a_section_with_every_param() -> None:
-    ref = reference_markdown()
+    # read from the doc (the registry and the classes, not the generator, say what must be
+    # there): a skill registered in the standard library without a section fails here
+    text = DOC.read_text(encoding="utf-8")
     lib = standard_registry()
-    for cls in (*MOTION_SKILLS, *FLOW_SKILLS):
-        assert cls.__name__ in lib
-        section = skill_section(cls)
-        assert section in ref
+    for name in lib:
+        cls = lib.get(name)
+        assert f"### {name}\n" in text, name
+        section = text.split(f"### {name}\n", 1)[1].split("\n### ", 1)[0]
         for p in cls.params:
-            assert f"| `{p.name}` |" in section
-    assert ref.count("### ") == len(MOTION_SKILLS) + len(FLOW_SKILLS)
+            assert f"| `{p.name}` |" in section, (name, p.name)
+    assert set(lib) == {c.__name__ for c in (*MOTION_SKILLS, *FLOW_SKILLS)}
 
 
 def test_a_required_param_and_a_default_read_as_such() -> None:

@@ -72,9 +72,15 @@ def test_overlong_integer_is_shortened_in_the_message() -> None:
 def test_a_nan_no_field_reads_is_still_refused_at_its_line() -> None:
     errs = errors(SKILLS + "tree: Align\nextras:\n  x: .nan\n")
     assert [(e.line, e.field) for e in errs] == [(5, "extras")]  # the unknown key says it
-    # not read by any field, but not under an unknown key either: the net reports it
+    # a node's name is checked where the node is built
     errs = errors(SKILLS + "tree: {skill: Align, name: .nan}\n")
     assert any(e.field == "name" and e.line == 4 and "non-finite" in e.reason for e in errs)
+    # a key no field reads, not under an unknown key either: the net at the end reports it
+    errs = errors(SKILLS + "  X: {primitive: Contribute, type: .nan}\ntree: X\n")
+    assert any(
+        (e.line, e.node_path, e.field) == (4, "", "skills.X.type") and "non-finite" in e.reason
+        for e in errs
+    )
 
 
 def test_nesting_deeper_than_the_limit_is_refused_at_the_line_of_the_node() -> None:

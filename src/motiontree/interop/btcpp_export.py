@@ -22,7 +22,7 @@ from motiontree.interop.btcpp_hooks import hooks_texts
 from motiontree.interop.btcpp_ids import BTCPP_BUILTINS, PROCEDURE
 from motiontree.interop.values import encode
 from motiontree.tree import BUILTIN_PROCESSORS, Node, ParamSpec, Registry, Tree
-from motiontree.tree.processor import Processor
+from motiontree.tree.processor import Processor, doc_summary
 
 PROCEDURE_DOC = (
     "abstract procedure: the first child whose pre-conditions hold is chosen at activation"
@@ -173,9 +173,9 @@ class _Exporter:
                     f"      <input_port name={quoteattr(name)} type={quoteattr(spec.type)}"
                     f"{default}>{_esc(spec.description)}</input_port>"
                 )
-            doc = (cls.__doc__ or "").strip().split("\n\n")[0]
+            doc = doc_summary(cls)
             if doc:
-                out.append(f"      <description>{_esc(' '.join(doc.split()))}</description>")
+                out.append(f"      <description>{_esc(doc)}</description>")
             out.append(f"    </{kind}>")
         out.append("  </TreeNodesModel>")
         return out

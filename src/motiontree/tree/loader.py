@@ -141,17 +141,17 @@ def load_tree_text(
     max_nodes: int = MAX_TREE_NODES,
 ) -> Tree:
     """Like :func:`load_tree` for YAML text already in memory."""
-    with paused_gc():  # the YAML document is all kept until the tree is built
+    with paused_gc():  # the YAML document is all kept until the tree is built (nested: one)
         doc = parse_tree_text(text, file=file)
-    return build_tree(
-        doc,
-        registry,
-        file=file,
-        world=world,
-        conditions=conditions,
-        params=params,
-        max_nodes=max_nodes,
-    )
+        return build_tree(
+            doc,
+            registry,
+            file=file,
+            world=world,
+            conditions=conditions,
+            params=params,
+            max_nodes=max_nodes,
+        )
 
 
 def build_tree(
@@ -271,17 +271,6 @@ def _probe(v: Any, scope: Scope) -> Any:
         spec = scope.specs.get(v.name)
         return spec.default if spec is not None else None
     return v
-
-
-def _finite(v: Any) -> bool:
-    """No NaN / inf anywhere in ``v`` (numbers, or inside mappings and lists)."""
-    if isinstance(v, float):
-        return math.isfinite(v)
-    if isinstance(v, dict):
-        return all(_finite(x) for x in v.values())
-    if isinstance(v, list | tuple):
-        return all(_finite(x) for x in v)
-    return True
 
 
 _COMPATIBLE = {("int", "float")}
@@ -1373,6 +1362,12 @@ def _field_lines(out: dict[str, int], prefix: str, raw: Any, line: int) -> None:
             stack.extend((f"{where}.{k}", x, key_line(v, k) or ln) for k, x in v.items())
 
 
+def _shown(v: Any) -> str:
+    """``repr(v)`` for a message, cut after 40 characters when longer than 60."""
+    text = repr(v)
+    return text if len(text) <= 60 else text[:40] + "..."
+
+
 def _bad_entry(spec: ParamSpec, value: Any) -> tuple[str, str] | None:
     """The first entry of a ``mapping`` value that does not fit one (a number, a string, a
     bool or a list of numbers) and why, or None."""
@@ -1380,7 +1375,7 @@ def _bad_entry(spec: ParamSpec, value: Any) -> tuple[str, str] | None:
         return None
     for k, x in value.items():
         if not make_checker("mapping", finite=spec.finite)({k: x}):
-            shown = repr(x) if len(repr(x)) <= 60 else repr(x)[:40] + "..."
+            shown = _shown(x)
             kind = "list" if isinstance(x, list) else "mapping" if isinstance(x, dict) else None
             return str(k), (
                 "a mapping entry is a number, a string, a bool or a list of numbers; got "
@@ -1393,9 +1388,9 @@ def _misfit(spec: ParamSpec, value: Any) -> tuple[str, str]:
     """Where inside ``value`` (``""`` or ``.v_max``) and why it does not fit ``spec``,
     quoting it: a non-finite number is named so, and a word given for a number is "not a
     number" (a ``--param x=ten``)."""
-    shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:40] + "..."
+    shown = _shown(value)
     for where, x in _numbers(value):
-        if not _finite(x):
+        if not math.isfinite(x):
             what = f"for {spec.type} " if not where else ""
             return where, f"non-finite number {x!r} {what}(NaN and inf are not allowed)"
     if spec.type in ("float", "int") and isinstance(value, str):

@@ -155,8 +155,9 @@ class TickAnalysis(Protocol[O]):
         ...
 
 
-def _summary(cls: type) -> str:
-    """The first paragraph of a class's docstring, on one line."""
+def doc_summary(cls: type) -> str:
+    """The first paragraph of a class's own docstring, on one line ("" without one): what
+    a docs row, the skills reference and a BT.CPP model's description say of it."""
     doc = (cls.__doc__ or "").strip().split("\n\n")[0]
     return " ".join(doc.split())
 
@@ -201,9 +202,9 @@ class Processor:
             cls.symbol = cls.name
         if "btcpp" not in own:
             ports = {a.name: a.name for a in cls.arguments}
-            cls.btcpp = Btcpp(cls.name, ports=ports, custom=_summary(cls) or cls.name)
+            cls.btcpp = Btcpp(cls.name, ports=ports, custom=doc_summary(cls) or cls.name)
         if "semantics" not in own:
-            cls.semantics = _summary(cls)
+            cls.semantics = doc_summary(cls)
         if "semantics_tests" not in own:
             cls.semantics_tests = ()
 
