@@ -79,6 +79,10 @@ CASES = {
         '<Sequence><Script code="k:=1"/><Precondition if="k==1" else="FAILURE"><L0/>'
         '</Precondition><Precondition if="k==2" else="SUCCESS"><L1/></Precondition></Sequence>'
     ),
+    "PreconditionDefaultElse": (  # no else: BT.CPP's default FAILURE
+        '<Sequence><Script code="k:=1"/><Fallback><Precondition if="k==2"><L0/>'
+        "</Precondition><L1/></Fallback></Sequence>"
+    ),
     "Sleep0": '<Sequence><Sleep msec="0"/><L0/></Sequence>',
     "SetBlackboard": (
         '<Sequence><SetBlackboard output_key="v" value="3"/><ScriptCondition code="v == 3"/>'

@@ -111,3 +111,24 @@ def test_timeout_msec_must_be_a_whole_number_of_milliseconds(msec: str) -> None:
     with pytest.raises(InteropError) as e:
         load_btcpp_text(xml, registry(), file="t.xml")
     assert e.value.field == "msec" and "whole number of milliseconds" in str(e.value)
+
+
+def test_a_precondition_goes_through_yaml_and_back_as_it_ticks() -> None:
+    # its ports are the keys 'if' and 'else' in both documents (the YAML export wrote
+    # if_/else_, which the loader refused)
+    from motiontree.interop import export_btcpp, tree_to_yaml
+    from motiontree.interop.btcpp_import import builtin_registry
+    from motiontree.tree import Registry, load_tree_text
+
+    xml = (
+        '<root BTCPP_format="4"><BehaviorTree ID="M"><Sequence><Script code="k:=1"/>'
+        '<Precondition if="k==2" else="SUCCESS"><AlwaysFailure/></Precondition>'
+        "</Sequence></BehaviorTree></root>"
+    )
+    first = load_btcpp_text(xml, Registry())
+    text = tree_to_yaml(first)
+    assert "if: k==2" in text and "else: SUCCESS" in text
+    again = load_tree_text(text, builtin_registry(Registry()))
+    assert [first.tick(0.0).name, first.tick(0.05).name] == ["SUCCESS", "SUCCESS"]
+    assert [again.tick(0.0).name, again.tick(0.05).name] == ["SUCCESS", "SUCCESS"]
+    assert 'if="k==2"' in export_btcpp(again) and 'else="SUCCESS"' in export_btcpp(again)

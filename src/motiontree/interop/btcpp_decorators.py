@@ -101,23 +101,14 @@ class Precondition(_BtDecorator):
     name = "Precondition"
     port_types: ClassVar[PortTypes] = {"if": ("string", None), "else": ("NodeStatus", "FAILURE")}
     arguments = _ports(**{"if": ("string", None), "else": ("NodeStatus", "FAILURE")})
-    btcpp = Btcpp("Precondition", ports={"if_": "if", "else_": "else"})
+    btcpp = Btcpp("Precondition", ports={"if": "if", "else": "else"})
     required_ports = ("if",)
     running_when_skipped = False
 
-    def __init__(self, **texts: Any) -> None:
-        texts = {
-            ("if" if k == "if_" else "else" if k == "else_" else k): v for k, v in texts.items()
-        }
+    def __init__(self, **texts: Any) -> None:  # ``if`` / ``else``: keys, never keywords
         super().__init__(**texts)
         self.running = False
         self._if: Script | None = None
-
-    def args(self) -> dict[str, object]:
-        return {
-            ("if_" if k == "if" else "else_" if k == "else" else k): v
-            for k, v in self.texts.items()
-        }
 
     def prepare(self) -> None:
         text = self.texts["if"]
