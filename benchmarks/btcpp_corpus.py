@@ -433,10 +433,6 @@ def run_file(rel: str, mirror: Path, bt: BtcppWorker, ticks: int = TICKS) -> Res
     return res
 
 
-def _first_line(e: BaseException) -> str:
-    return (str(e) or type(e).__name__).splitlines()[0][:200]
-
-
 def corpus_files() -> list[str]:
     rows = (CORPUS / "SOURCES.tsv").read_text(encoding="utf-8").splitlines()[1:]
     return [r.split("\t")[0] for r in rows]

@@ -66,6 +66,7 @@ class BtcppProcessor(Scoped, Processor):
     def __init__(self, **texts: Any) -> None:
         self._bt = None
         self.configure(**texts)
+        self.prepare()  # scripts parsed once, in the root scope until the importer scopes it
 
     def configure(self, **texts: Any) -> None:
         unknown = sorted(set(texts) - set(self.port_types))

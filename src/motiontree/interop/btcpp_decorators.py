@@ -106,9 +106,9 @@ class Precondition(_BtDecorator):
     running_when_skipped = False
 
     def __init__(self, **texts: Any) -> None:  # ``if`` / ``else``: keys, never keywords
-        super().__init__(**texts)
         self.running = False
         self._if: Script | None = None
+        super().__init__(**texts)  # prepare(): ``if`` parsed once
 
     def prepare(self) -> None:
         text = self.texts["if"]
@@ -399,5 +399,3 @@ DECORATORS: tuple[type[Processor], ...] = (
 )
 """BT.CPP's decorators motiontree imports besides its own (Inverter, ForceSuccess, Retry,
 Repeat, Timeout)."""
-
-_ = BtScriptError  # raised by the reads above

@@ -18,15 +18,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from motiontree.interop.btcpp_ids import SCRIPT_ATTRS, SCRIPT_POST, SCRIPT_PRE
 from motiontree.interop.btcpp_script import Script, ScriptEnv
 from motiontree.tree.status import FAILURE, RUNNING, SKIPPED, SUCCESS, Status
 
 if TYPE_CHECKING:
     from motiontree.tree import Node, TickContext
 
-PRE = ("_failureIf", "_successIf", "_skipIf", "_while")
-POST = ("_onSuccess", "_onFailure", "_post", "_onHalted")
-ATTRS = (*PRE, *POST)
+PRE, POST, ATTRS = SCRIPT_PRE, SCRIPT_POST, SCRIPT_ATTRS
 
 
 @dataclass
@@ -52,7 +51,7 @@ class BtcppHooks:
             if got is not None:
                 return got
         s = self.scripts
-        if not s.keys() & set(PRE):
+        if s.keys().isdisjoint(PRE):
             return None
         env = self._env(ctx)
         if node.status is not RUNNING:  # BT.CPP: IDLE (a skipped node stays IDLE)

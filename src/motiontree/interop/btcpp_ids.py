@@ -5,6 +5,7 @@ from a registry, so a user's control node is found like a built-in one."""
 
 from __future__ import annotations
 
+from motiontree.interop.xml import Elem
 from motiontree.tree import Registry
 from motiontree.tree.processor import Processor
 
@@ -61,17 +62,11 @@ BTCPP_BUILTINS = frozenset(
 #: our custom control for an abstract procedure (a node kind, not a processor)
 PROCEDURE = "Procedure"
 EXPLICIT = ("Action", "Condition", "Control", "Decorator")
-#: BT.CPP scripted pre/post conditions: we cannot evaluate BT.CPP scripts
-SCRIPT_ATTRS = (
-    "_skipIf",
-    "_failureIf",
-    "_successIf",
-    "_while",
-    "_onSuccess",
-    "_onFailure",
-    "_onHalted",
-    "_post",
-)
+#: BT.CPP's pre-condition scripts, in the order BT.CPP checks them (btcpp_hooks runs them)
+SCRIPT_PRE = ("_failureIf", "_successIf", "_skipIf", "_while")
+#: BT.CPP's post-condition scripts
+SCRIPT_POST = ("_onSuccess", "_onFailure", "_post", "_onHalted")
+SCRIPT_ATTRS = (*SCRIPT_PRE, *SCRIPT_POST)
 MT_ATTRS = (
     "_mt_pre",
     "_mt_post",
@@ -98,3 +93,9 @@ def processor_ids(registry: Registry) -> dict[str, list[type[Processor]]]:
 def supported_ids(registry: Registry) -> list[str]:
     """The BT.CPP built-ins the importer maps (for the "no equivalent" error)."""
     return sorted((set(processor_ids(registry)) & BTCPP_BUILTINS) | {"SubTree"})
+
+
+def element_id(el: Elem) -> str:
+    """The node ID of an element: its ``ID`` in the explicit form (``<Action ID="X">``),
+    else its tag."""
+    return el.attrs.get("ID", "") if el.tag in EXPLICIT else el.tag

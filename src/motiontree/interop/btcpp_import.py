@@ -14,12 +14,13 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from motiontree.interop.btcpp_hooks import ATTRS as SCRIPT_ATTRS
 from motiontree.interop.btcpp_hooks import BtcppHooks
 from motiontree.interop.btcpp_ids import (
     BTCPP_BUILTINS,
     EXPLICIT,
     PROCEDURE,
+    SCRIPT_ATTRS,
+    element_id,
     processor_ids,
     supported_ids,
 )
@@ -413,7 +414,7 @@ class _Importer(NodeMapper):
         classes = self.processors.get(tag)
         if (
             tag == "ReactiveSequence"
-            and sum(_element_id(c) == "AsyncSequence" for c in el.children) > 1
+            and sum(element_id(c) == "AsyncSequence" for c in el.children) > 1
         ):
             raise self.err(
                 el, "A ReactiveSequence cannot have more than one async child (BT.CPP)", path
@@ -469,10 +470,8 @@ class _Importer(NodeMapper):
         constants: dict[str, str] = {}
         written = {**self.subtree_defaults.get(tid, {}), **el.attrs}
         for port, text in written.items():
-            if port in ("ID", "name", "_autoremap") or port in SCRIPT_ATTRS:
-                continue
-            if port.startswith("_"):
-                continue  # _description, _uid, ...: not ports
+            if port in ("ID", "name") or port.startswith("_"):
+                continue  # _autoremap, the scripts, _description, _uid, ...: not ports
             name = pointer(text, port)
             if name is None:
                 constants[port] = text
@@ -512,10 +511,6 @@ def _checked_enums(enums: Mapping[str, int]) -> dict[str, int]:
             raise ValueError(f"enum {name}: the value is an int, got {value!r}")
         out[name] = value
     return out
-
-
-def _element_id(el: Elem) -> str:
-    return el.attrs.get("ID", "") if el.tag in EXPLICIT else el.tag
 
 
 def _bt_first(ids: dict[str, list[type[Processor]]]) -> dict[str, list[type[Processor]]]:

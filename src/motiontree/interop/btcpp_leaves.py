@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 from motiontree.interop import btcpp_script
 from motiontree.interop.btcpp_runtime import PortTypes, Scoped, pointer
-from motiontree.interop.btcpp_values import EMPTY, STRONG, BtScriptError, parse_string
+from motiontree.interop.btcpp_values import EMPTY, STRONG, BtScriptError, parse_string, to_bool
 from motiontree.tree import ParamSpec, Primitive, Status, TickContext
 
 
@@ -92,8 +92,6 @@ class ScriptCondition(_Scripted):
     btcpp_kind = "Condition"
 
     def on_tick(self, ctx: TickContext) -> Status:
-        from motiontree.interop.btcpp_values import to_bool
-
         return Status.SUCCESS if to_bool(self._run(ctx)) else Status.FAILURE
 
 

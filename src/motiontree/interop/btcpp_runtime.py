@@ -45,8 +45,10 @@ class Scoped:
         return st if st is not None else (ROOT, {})
 
     def btcpp_scope(self, scope: Scope, enums: Mapping[str, int]) -> None:
+        changed = scope is not self._scope_state()[0]
         self._bt = (scope, dict(enums))
-        self.prepare()
+        if changed:  # its scripts name the keys of another scope: parse them again
+            self.prepare()
 
     def prepare(self) -> None:
         """Parse what can be parsed before the first tick (scripts): a

@@ -14,7 +14,12 @@ from collections.abc import Sequence as Seq
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from motiontree.interop.btcpp_ids import BTCPP_BUILTINS, EXPLICIT, PROCEDURE, processor_ids
+from motiontree.interop.btcpp_ids import (
+    BTCPP_BUILTINS,
+    PROCEDURE,
+    element_id,
+    processor_ids,
+)
 from motiontree.interop.xml import Elem, parse_xml
 from motiontree.tree import ParamSpec, Primitive, Registry, Status
 from motiontree.tree.processor import Btcpp, Processor
@@ -94,10 +99,6 @@ class StubControl(_Stub):
 _REACTIVE = Sequence()  # no state of its own: one serves every stub
 
 
-def _element_id(el: Elem) -> str:
-    return el.attrs.get("ID", "") if el.tag in EXPLICIT else el.tag
-
-
 def _walk(el: Elem) -> list[Elem]:
     out, stack = [], [el]
     while stack:
@@ -138,7 +139,7 @@ def used_ids(root: Elem) -> dict[str, tuple[str, list[str]]]:
         if bt.tag != "BehaviorTree":
             continue
         for el in _walk(bt)[1:]:
-            nid = _element_id(el)
+            nid = element_id(el)
             if not nid or nid in ("SubTree", "SubTreePlus") or (el.tag == "SubTree"):
                 continue
             if nid in trees and not el.children:
